@@ -1,0 +1,69 @@
+# CenterlineVote: centerline graphs of tubular shapes by confidence vote in an
+# accumulation map. BSD-3-Clause, see LICENSE.
+cmake_minimum_required(VERSION 3.16)
+project(CenterlineVote VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+include(GNUInstallDirs)
+
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(CENTERLINEVOTE_BUILD_TESTING "Build the tests in Testing/" ON)
+
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+# Binaries land in one place of the build tree so that tests and tools find them.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore
+  CommonDataModel
+  CommonExecutionModel
+  CommonSystem
+  FiltersCore
+  ImagingCore
+  ImagingMorphological
+  IOXML
+  IOLegacy)
+
+# The library is one VTK module: Filters/vtk.module.
+vtk_module_find_modules(_centerlinevote_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
+vtk_module_scan(
+  MODULE_FILES     ${_centerlinevote_module_files}
+  REQUEST_MODULES  CenterlineVote::Filters
+  PROVIDES_MODULES _centerlinevote_modules
+  ENABLE_TESTS     OFF)
+
+vtk_module_build(
+  MODULES             ${_centerlinevote_modules}
+  PACKAGE             CenterlineVote
+  INSTALL_EXPORT      CenterlineVote
+  INSTALL_HEADERS     ON
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/CenterlineVote"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/CenterlineVote"
+  VERSION             "${PROJECT_VERSION}"
+  SOVERSION           "0")
+
+# find_package(CenterlineVote) for C++ applications.
+include(CMakePackageConfigHelpers)
+set(_centerlinevote_cmake_dir "${CMAKE_INSTALL_LIBDIR}/cmake/CenterlineVote")
+configure_package_config_file(cmake/CenterlineVoteConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/${_centerlinevote_cmake_dir}/CenterlineVoteConfig.cmake"
+  INSTALL_DESTINATION "${_centerlinevote_cmake_dir}")
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${_centerlinevote_cmake_dir}/CenterlineVoteConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/${_centerlinevote_cmake_dir}/CenterlineVoteConfig.cmake"
+  "${CMAKE_BINARY_DIR}/${_centerlinevote_cmake_dir}/CenterlineVoteConfigVersion.cmake"
+  DESTINATION "${_centerlinevote_cmake_dir}")
+
+if (CENTERLINEVOTE_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif ()

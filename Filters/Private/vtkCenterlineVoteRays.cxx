@@ -1,0 +1,317 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+#include "vtkCenterlineVoteRays.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <atomic>
+#include <sstream>
+
+namespace centerlinevote
+{
+namespace
+{
+
+vtkDataArray* FindNormals(vtkDataSetAttributes* attributes)
+{
+  vtkDataArray* normals = attributes->GetNormals();
+  if (!normals)
+  {
+    normals = attributes->GetArray("Normals");
+  }
+  return (normals && normals->GetNumberOfComponents() == 3) ? normals : nullptr;
+}
+
+vtkIdType CountNonFinitePoints(vtkPoints* points)
+{
+  std::atomic<vtkIdType> bad(0);
+  vtkSMPTools::For(0, points->GetNumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType local = 0;
+    double p[3];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      points->GetPoint(i, p);
+      local += !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]));
+    }
+    bad += local;
+  });
+  return bad.load();
+}
+
+bool Normalize(double n[3])
+{
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(len > 0) || !std::isfinite(len))
+  {
+    return false;
+  }
+  n[0] /= len;
+  n[1] /= len;
+  n[2] /= len;
+  return true;
+}
+
+bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string& error)
+{
+  vtkDataArray* normals = FindNormals(input->GetPointData());
+  if (!normals)
+  {
+    error = "the input has no faces and no point normals: a point cloud needs a "
+            "3-component point-data normals array to cast rays from";
+    return false;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  std::vector<char> valid(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    double v[3];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      normals->GetTuple(i, v);
+      valid[i] = Normalize(v);
+    }
+  });
+  // Prefix sum, sequential so that sample order never depends on the thread count.
+  std::vector<vtkIdType> offset(n + 1, 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    offset[i + 1] = offset[i] + valid[i];
+  }
+  const vtkIdType count = offset[n];
+  samples.FromPointCloud = true;
+  samples.Skipped = n - count;
+  samples.Origins.resize(3 * count);
+  samples.Normals.resize(3 * count);
+  vtkPoints* points = input->GetPoints();
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    double v[3];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      if (!valid[i])
+      {
+        continue;
+      }
+      const vtkIdType s = offset[i];
+      points->GetPoint(i, &samples.Origins[3 * s]);
+      normals->GetTuple(i, v);
+      Normalize(v);
+      for (int a = 0; a < 3; ++a)
+      {
+        samples.Normals[3 * s + a] = static_cast<float>(v[a]);
+      }
+    }
+  });
+  return true;
+}
+
+// A point of the triangle from a point of the unit square, folded so that the
+// square's uniform measure maps to the triangle's.
+inline void PointInTriangle(
+  const double a[3], const double b[3], const double c[3], double u, double v, double out[3])
+{
+  if (u + v > 1)
+  {
+    u = 1 - u;
+    v = 1 - v;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = a[k] + u * (b[k] - a[k]) + v * (c[k] - a[k]);
+  }
+}
+
+bool BuildSurfaceSamples(vtkPolyData* input, double voxelSize, double density,
+  vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error)
+{
+  vtkSmartPointer<vtkPolyData> surface = input;
+  if (input->GetNumberOfStrips() > 0)
+  {
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(input);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    surface = triangulate->GetOutput();
+  }
+
+  // Fan-triangulate the polygons; remember the cell each triangle comes from.
+  std::vector<vtkIdType> triangles;
+  std::vector<vtkIdType> triangleCell;
+  triangles.reserve(3 * surface->GetNumberOfPolys());
+  triangleCell.reserve(surface->GetNumberOfPolys());
+  {
+    auto it = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+    const vtkIdType cellOffset = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      it->GetCurrentCell(npts, pts);
+      for (vtkIdType k = 1; k + 1 < npts; ++k)
+      {
+        triangles.push_back(pts[0]);
+        triangles.push_back(pts[k]);
+        triangles.push_back(pts[k + 1]);
+        triangleCell.push_back(cellOffset + it->GetCurrentCellId());
+      }
+    }
+  }
+  const vtkIdType nTri = static_cast<vtkIdType>(triangleCell.size());
+  vtkPoints* points = surface->GetPoints();
+  vtkDataArray* cellNormals = FindNormals(surface->GetCellData());
+  if (cellNormals && cellNormals->GetNumberOfTuples() != surface->GetNumberOfCells())
+  {
+    cellNormals = nullptr;
+  }
+
+  // Area and normal of every triangle; a triangle without a usable normal
+  // (degenerate, or a zero normal in the cell-normals array) gets no area.
+  std::vector<double> area(nTri);
+  std::vector<float> normal(3 * nTri);
+  std::vector<char> bad(nTri, 0);
+  vtkSMPTools::For(0, nTri, [&](vtkIdType begin, vtkIdType end) {
+    double a[3], b[3], c[3], n[3];
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      points->GetPoint(triangles[3 * t], a);
+      points->GetPoint(triangles[3 * t + 1], b);
+      points->GetPoint(triangles[3 * t + 2], c);
+      const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      double w[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0] };
+      const double twiceArea = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+      bool ok = std::isfinite(twiceArea) && twiceArea > 0 && Normalize(w);
+      if (ok && cellNormals)
+      {
+        cellNormals->GetTuple(triangleCell[t], n);
+        ok = Normalize(n);
+        std::copy(n, n + 3, w);
+      }
+      area[t] = ok ? 0.5 * twiceArea : 0.0;
+      // A face without area has no surface to sample: not worth a warning.
+      bad[t] = !ok && std::isfinite(twiceArea) && twiceArea > 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        normal[3 * t + k] = ok ? static_cast<float>(w[k]) : 0.f;
+      }
+    }
+  });
+
+  // Stratified sampling along the running sum of area: sample j of N sits at
+  // area (j + 1/2) A / N, so every triangle gets its share of samples however the
+  // surface is cut into triangles. Sequential sums keep it thread-count free.
+  std::vector<double> cumulative(nTri + 1, 0.0);
+  vtkIdType skipped = 0;
+  for (vtkIdType t = 0; t < nTri; ++t)
+  {
+    cumulative[t + 1] = cumulative[t] + area[t];
+    skipped += bad[t];
+  }
+  const double totalArea = cumulative[nTri];
+  const double wanted = totalArea * density / (voxelSize * voxelSize);
+  if (!(wanted <= static_cast<double>(maximumNumberOfSamples)))
+  {
+    std::ostringstream msg;
+    msg << "the surface (area " << totalArea << ") would need " << wanted
+        << " rays at SamplingDensity " << density << " and VoxelSize " << voxelSize
+        << ", more than the " << maximumNumberOfSamples
+        << " allowed: raise VoxelSize or lower SamplingDensity";
+    error = msg.str();
+    return false;
+  }
+  const vtkIdType total = static_cast<vtkIdType>(std::llround(wanted));
+  std::vector<vtkIdType> first(nTri + 1, 0);
+  const double perArea = totalArea > 0 ? total / totalArea : 0.0;
+  for (vtkIdType t = 0; t <= nTri; ++t)
+  {
+    first[t] = std::min<vtkIdType>(total, static_cast<vtkIdType>(std::floor(cumulative[t] * perArea + 0.5)));
+  }
+  first[nTri] = total;
+
+  samples.FromPointCloud = false;
+  samples.Skipped = skipped;
+  samples.Origins.resize(3 * total);
+  samples.Normals.resize(3 * total);
+  // Sample s sits at point s of the R2 low-discrepancy sequence (Roberts 2018) of
+  // its triangle. The sequence runs on across triangles rather than restarting in
+  // each, so that triangles of the same shape do not all put their samples at the
+  // same places (which aliases on long thin faces).
+  constexpr double alpha1 = 0.7548776662466927;
+  constexpr double alpha2 = 0.5698402909980532;
+  vtkSMPTools::For(0, nTri, [&](vtkIdType begin, vtkIdType end) {
+    double a[3], b[3], c[3];
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      if (first[t + 1] == first[t])
+      {
+        continue;
+      }
+      points->GetPoint(triangles[3 * t], a);
+      points->GetPoint(triangles[3 * t + 1], b);
+      points->GetPoint(triangles[3 * t + 2], c);
+      for (vtkIdType s = first[t]; s < first[t + 1]; ++s)
+      {
+        const double u = 0.5 + alpha1 * s;
+        const double v = 0.5 + alpha2 * s;
+        PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), &samples.Origins[3 * s]);
+        std::copy(&normal[3 * t], &normal[3 * t] + 3, &samples.Normals[3 * s]);
+      }
+    }
+  });
+  return true;
+}
+
+} // namespace
+
+bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
+  vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error)
+{
+  samples = RaySamples();
+  if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
+  {
+    return true; // nothing to sample: no rays, not an error
+  }
+  const vtkIdType bad = CountNonFinitePoints(input->GetPoints());
+  if (bad > 0)
+  {
+    error = std::to_string(bad) + " of the input's " +
+      std::to_string(input->GetNumberOfPoints()) +
+      " points have non-finite coordinates (NaN or infinity); remove them first";
+    return false;
+  }
+  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
+  {
+    return BuildSurfaceSamples(input, voxelSize, density, maximumNumberOfSamples, samples, error);
+  }
+  return BuildPointCloudSamples(input, samples, error);
+}
+
+double PlanVoxelGrid(const double bounds[6], double spacing, double padding, VoxelGrid& grid)
+{
+  grid.Spacing = spacing;
+  double voxels = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = bounds[2 * a] - padding;
+    const double hi = bounds[2 * a + 1] + padding;
+    // One voxel more than the span so that both padded ends have a centre.
+    const double n = std::floor((hi - lo) / spacing) + 2;
+    grid.Origin[a] = lo;
+    grid.Dimensions[a] = n < std::numeric_limits<int>::max() ? static_cast<int>(n) : 0;
+    voxels *= n;
+  }
+  return voxels;
+}
+
+} // namespace centerlinevote

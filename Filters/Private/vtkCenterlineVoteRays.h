@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * Internal to CenterlineVote::Filters (not installed, not wrapped).
+ *
+ * The rays that vtkNormalAccumulation casts and vtkAccumulationConfidence walks
+ * again: where they start (samples spread evenly over a surface, or the points of
+ * an oriented point cloud), the grid they are walked on, and the exact voxel walk
+ * (a 3D DDA, Amanatides and Woo 1987) that visits every voxel a ray crosses once.
+ * Both filters build their rays with the same code so that they see the same rays.
+ */
+#ifndef vtkCenterlineVoteRays_h
+#define vtkCenterlineVoteRays_h
+
+#include "vtkAlgorithm.h"
+#include "vtkType.h"
+#include "vtkVersionMacros.h"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace centerlinevote
+{
+
+/** Where rays start and the normal they were given there (unit, not yet oriented). */
+struct RaySamples
+{
+  std::vector<double> Origins; // 3 per sample
+  std::vector<float> Normals;  // 3 per sample, unit length
+  /** True when the samples are the points of an oriented point cloud. */
+  bool FromPointCloud = false;
+  /** Input elements (faces or points) skipped for a zero or non-finite normal. */
+  vtkIdType Skipped = 0;
+
+  vtkIdType GetNumberOfSamples() const
+  {
+    return static_cast<vtkIdType>(this->Normals.size() / 3);
+  }
+};
+
+/**
+ * Build the ray samples of `input`. A surface (polygons or strips) is sampled with
+ * `density` samples per voxel face area (`voxelSize` squared), spread evenly over
+ * its area whatever its triangulation; the normal is the cell-normals array when
+ * the input has one, else the face winding (v1 - v0) x (v2 - v0). Without faces,
+ * every point with a valid point normal is one sample. Returns false and sets
+ * `error` to a sentence for the user when the input cannot give rays.
+ */
+bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
+  vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error);
+
+/** An axis-aligned voxel grid: voxel (i, j, k) is centred on Origin + (i, j, k) Spacing. */
+struct VoxelGrid
+{
+  double Origin[3] = { 0, 0, 0 };
+  double Spacing = 1;
+  int Dimensions[3] = { 0, 0, 0 };
+
+  vtkIdType GetNumberOfVoxels() const
+  {
+    return static_cast<vtkIdType>(this->Dimensions[0]) * this->Dimensions[1] *
+      this->Dimensions[2];
+  }
+};
+
+/**
+ * The grid over `bounds` padded by `padding` on every side (rays of that length
+ * stay inside). Returns the number of voxels it would have as a double, so that a
+ * caller can refuse a grid too large to index before building it.
+ */
+double PlanVoxelGrid(const double bounds[6], double spacing, double padding, VoxelGrid& grid);
+
+/**
+ * Walk the ray origin + t dir, 0 <= t <= length (world units, `dir` unit), over
+ * `grid`, calling visit(voxelId, i, j, k) once for every voxel it crosses, in order
+ * from the origin. Stops early when visit returns false or the ray leaves the grid.
+ */
+template <typename Visitor>
+inline void WalkRay(const VoxelGrid& grid, const double origin[3], const float dir[3],
+  double length, Visitor&& visit)
+{
+  const double inv = 1.0 / grid.Spacing;
+  const double len = length * inv; // in voxel units
+  double u[3];
+  int idx[3];
+  int step[3];
+  double tMax[3];
+  double tDelta[3];
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    // Voxel i covers [i - 1/2, i + 1/2) around its centre; shift so it is [i, i + 1).
+    u[a] = (origin[a] - grid.Origin[a]) * inv + 0.5;
+    idx[a] = static_cast<int>(std::floor(u[a]));
+    const double d = dir[a];
+    if (d > 0)
+    {
+      step[a] = 1;
+      tDelta[a] = 1.0 / d;
+      tMax[a] = (idx[a] + 1 - u[a]) / d;
+    }
+    else if (d < 0)
+    {
+      step[a] = -1;
+      tDelta[a] = -1.0 / d;
+      tMax[a] = (u[a] - idx[a]) / -d;
+    }
+    else
+    {
+      step[a] = 0;
+      tDelta[a] = inf;
+      tMax[a] = inf;
+    }
+  }
+  const vtkIdType nx = grid.Dimensions[0];
+  const vtkIdType nxy = nx * grid.Dimensions[1];
+  for (;;)
+  {
+    if (idx[0] < 0 || idx[1] < 0 || idx[2] < 0 || idx[0] >= grid.Dimensions[0] ||
+      idx[1] >= grid.Dimensions[1] || idx[2] >= grid.Dimensions[2])
+    {
+      return; // the grid is convex: a ray that left it does not come back
+    }
+    if (!visit(idx[0] + nx * idx[1] + nxy * idx[2], idx[0], idx[1], idx[2]))
+    {
+      return;
+    }
+    const int a = (tMax[0] <= tMax[1]) ? (tMax[0] <= tMax[2] ? 0 : 2) : (tMax[1] <= tMax[2] ? 1 : 2);
+    if (tMax[a] > len)
+    {
+      return;
+    }
+    idx[a] += step[a];
+    tMax[a] += tDelta[a];
+  }
+}
+
+/** True when the user asked the algorithm to stop (ParaView's abort button). */
+inline bool AbortRequested(vtkAlgorithm* algorithm)
+{
+#if defined(VTK_VERSION_CHECK) && VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+  return algorithm->CheckAbort();
+#else
+  return algorithm->GetAbortExecute() != 0;
+#endif
+}
+
+/** Names shared by the filters: arrays of the images and the ray parameters in field data. */
+namespace names
+{
+constexpr const char* Accumulation = "Accumulation";
+constexpr const char* Confidence = "Confidence";
+constexpr const char* Radius = "Radius";
+constexpr const char* AccumulationDistance = "AccumulationDistance";
+constexpr const char* SamplingDensity = "SamplingDensity";
+constexpr const char* RayInward = "RayAlongNormal";
+}
+
+} // namespace centerlinevote
+
+#endif

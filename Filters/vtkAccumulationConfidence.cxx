@@ -1,0 +1,299 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+#include "vtkAccumulationConfidence.h"
+
+#include "Private/vtkCenterlineVoteRays.h"
+
+#include "vtkBitArray.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedIntArray.h"
+
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkAccumulationConfidence);
+
+namespace
+{
+using centerlinevote::RaySamples;
+using centerlinevote::VoxelGrid;
+using centerlinevote::WalkRay;
+namespace names = centerlinevote::names;
+
+constexpr vtkTypeUInt64 NoVote = std::numeric_limits<vtkTypeUInt64>::max();
+
+// Each ray finds the voxel of largest accumulation on it (the first on a tie) and
+// writes its vote as a key (voxel << 32 | ray): no shared writes, and sorting the
+// keys groups the votes of a voxel in an order that does not depend on threads.
+struct FindVotes
+{
+  const VoxelGrid& Grid;
+  const RaySamples& Samples;
+  const vtkBitArray* AlongNormal;
+  const double Length;
+  const vtkTypeUInt32* Counts;
+  const vtkTypeUInt32 MinimumCount;
+  std::vector<vtkTypeUInt64>& Keys;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    for (vtkIdType s = begin; s < end; ++s)
+    {
+      const float* n = &this->Samples.Normals[3 * s];
+      const float sign = this->AlongNormal->GetValue(s) ? 1.f : -1.f;
+      const float d[3] = { sign * n[0], sign * n[1], sign * n[2] };
+      vtkTypeUInt32 best = 0;
+      vtkIdType winner = -1;
+      WalkRay(this->Grid, &this->Samples.Origins[3 * s], d, this->Length,
+        [&](vtkIdType v, int, int, int) {
+          if (this->Counts[v] > best)
+          {
+            best = this->Counts[v];
+            winner = v;
+          }
+          return true;
+        });
+      this->Keys[s] = (winner >= 0 && best >= this->MinimumCount)
+        ? (static_cast<vtkTypeUInt64>(winner) << 32) | static_cast<vtkTypeUInt64>(s)
+        : NoVote;
+    }
+  }
+};
+
+// Turns each run of keys of one voxel into its confidence and mean voter distance.
+struct TallyVotes
+{
+  const VoxelGrid& Grid;
+  const RaySamples& Samples;
+  const vtkTypeUInt32* Counts;
+  const std::vector<vtkTypeUInt64>& Keys;
+  float* Confidence;
+  float* Radius;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    const vtkIdType n = static_cast<vtkIdType>(this->Keys.size());
+    const vtkIdType nx = this->Grid.Dimensions[0];
+    const vtkIdType nxy = nx * this->Grid.Dimensions[1];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const vtkTypeUInt64 key = this->Keys[i];
+      if (key == NoVote)
+      {
+        return; // sorted last
+      }
+      const vtkTypeUInt64 voxel = key >> 32;
+      if (i > 0 && (this->Keys[i - 1] >> 32) == voxel)
+      {
+        continue; // not the start of a run: the thread owning the start tallies it
+      }
+      const vtkIdType v = static_cast<vtkIdType>(voxel);
+      const double c[3] = { this->Grid.Origin[0] + this->Grid.Spacing * (v % nx),
+        this->Grid.Origin[1] + this->Grid.Spacing * ((v / nx) % this->Grid.Dimensions[1]),
+        this->Grid.Origin[2] + this->Grid.Spacing * (v / nxy) };
+      double sum = 0;
+      vtkIdType votes = 0;
+      for (vtkIdType j = i; j < n && (this->Keys[j] >> 32) == voxel; ++j, ++votes)
+      {
+        const double* o = &this->Samples.Origins[3 * (this->Keys[j] & 0xffffffffu)];
+        sum += std::sqrt((c[0] - o[0]) * (c[0] - o[0]) + (c[1] - o[1]) * (c[1] - o[1]) +
+          (c[2] - o[2]) * (c[2] - o[2]));
+      }
+      this->Confidence[v] = static_cast<float>(static_cast<double>(votes) / this->Counts[v]);
+      this->Radius[v] = static_cast<float>(sum / votes);
+    }
+  }
+};
+
+double FieldValue(vtkFieldData* fd, const char* name)
+{
+  vtkDataArray* a = fd ? vtkDataArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
+  return (a && a->GetNumberOfTuples() == 1) ? a->GetTuple1(0) : 0.0;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkAccumulationConfidence::vtkAccumulationConfidence()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkAccumulationConfidence::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkImageData" : "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAccumulationConfidence::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestInformation(request, inputVector, outputVector);
+  vtkDataObject::SetPointDataActiveScalarInfo(
+    outputVector->GetInformationObject(0), VTK_FLOAT, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAccumulationConfidence::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Rays cross the whole grid: always ask for all of it.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkAccumulationConfidence::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[1], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  output->Initialize();
+  if (!image || image->GetNumberOfPoints() == 0)
+  {
+    return 1; // an empty accumulation gives an empty image
+  }
+  if (!surface)
+  {
+    vtkErrorMacro("No surface on input port 1: connect the surface the accumulation was "
+                  "computed from.");
+    return 0;
+  }
+
+  vtkDataArray* accumulation = image->GetPointData()->GetArray(names::Accumulation);
+  vtkFieldData* fd = image->GetFieldData();
+  const double length = FieldValue(fd, names::AccumulationDistance);
+  const double density = FieldValue(fd, names::SamplingDensity);
+  auto* alongNormal = vtkBitArray::SafeDownCast(fd ? fd->GetAbstractArray(names::RayInward) : nullptr);
+  if (!accumulation || accumulation->GetNumberOfComponents() != 1 || !(length > 0) ||
+    !(density > 0) || !alongNormal)
+  {
+    vtkErrorMacro("Input port 0 is not an accumulation image: it needs the point-data array '"
+      << names::Accumulation << "' and the field data '" << names::AccumulationDistance << "', '"
+      << names::SamplingDensity << "' and '" << names::RayInward
+      << "' that vtkNormalAccumulation writes.");
+    return 0;
+  }
+  double spacing[3];
+  image->GetSpacing(spacing);
+  if (std::abs(spacing[1] - spacing[0]) > 1e-9 * spacing[0] ||
+    std::abs(spacing[2] - spacing[0]) > 1e-9 * spacing[0] || !(spacing[0] > 0))
+  {
+    vtkErrorMacro("The accumulation image must have cubic voxels.");
+    return 0;
+  }
+
+  VoxelGrid grid;
+  int extent[6];
+  image->GetExtent(extent);
+  double origin[3];
+  image->GetOrigin(origin);
+  grid.Spacing = spacing[0];
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.Origin[a] = origin[a] + extent[2 * a] * spacing[0];
+    grid.Dimensions[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+  }
+  const vtkIdType nVoxels = grid.GetNumberOfVoxels();
+  if (nVoxels >= (vtkIdType(1) << 32))
+  {
+    vtkErrorMacro("The accumulation image has " << nVoxels
+                                                << " voxels, more than the 2^32 supported.");
+    return 0;
+  }
+
+  RaySamples samples;
+  std::string error;
+  if (!centerlinevote::BuildRaySamples(
+        surface, grid.Spacing, density, (vtkIdType(1) << 31) - 1, samples, error))
+  {
+    vtkErrorMacro(<< "Cannot cast rays: " << error << ".");
+    return 0;
+  }
+  const vtkIdType nRays = samples.GetNumberOfSamples();
+  if (nRays != alongNormal->GetNumberOfTuples())
+  {
+    vtkErrorMacro("The surface on port 1 gives " << nRays << " rays but the accumulation was made of "
+      << alongNormal->GetNumberOfTuples()
+      << ": connect the same surface to both filters.");
+    return 0;
+  }
+  this->UpdateProgress(0.1);
+
+  // The counts as 32-bit integers, without a copy when they already are.
+  std::vector<vtkTypeUInt32> copied;
+  const vtkTypeUInt32* counts = nullptr;
+  if (auto* u = vtkUnsignedIntArray::SafeDownCast(accumulation))
+  {
+    counts = u->GetPointer(0);
+  }
+  else
+  {
+    copied.resize(nVoxels);
+    vtkSMPTools::For(0, nVoxels, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType v = b; v < e; ++v)
+      {
+        const double x = accumulation->GetTuple1(v);
+        copied[v] = x > 0 ? static_cast<vtkTypeUInt32>(std::min(x, 4294967295.0)) : 0;
+      }
+    });
+    counts = copied.data();
+  }
+
+  std::vector<vtkTypeUInt64> keys(nRays);
+  vtkSMPTools::For(0, nRays,
+    FindVotes{ grid, samples, alongNormal, length, counts,
+      static_cast<vtkTypeUInt32>(this->MinimumAccumulation), keys });
+  this->UpdateProgress(0.5);
+  if (centerlinevote::AbortRequested(this))
+  {
+    return 1;
+  }
+  vtkSMPTools::Sort(keys.begin(), keys.end());
+  this->UpdateProgress(0.7);
+
+  vtkNew<vtkFloatArray> confidence;
+  confidence->SetName(names::Confidence);
+  confidence->SetNumberOfTuples(nVoxels);
+  confidence->FillValue(0.f);
+  vtkNew<vtkFloatArray> radius;
+  radius->SetName(names::Radius);
+  radius->SetNumberOfTuples(nVoxels);
+  radius->FillValue(0.f);
+  vtkSMPTools::For(0, nRays,
+    TallyVotes{ grid, samples, counts, keys, confidence->GetPointer(0), radius->GetPointer(0) });
+
+  output->CopyStructure(image);
+  output->GetPointData()->PassData(image->GetPointData());
+  output->GetFieldData()->PassData(fd);
+  output->GetPointData()->AddArray(radius);
+  // Add, then activate: SetScalars would replace the passed Accumulation array.
+  output->GetPointData()->AddArray(confidence);
+  output->GetPointData()->SetActiveScalars(names::Confidence);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkAccumulationConfidence::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MinimumAccumulation: " << this->MinimumAccumulation << "\n";
+}

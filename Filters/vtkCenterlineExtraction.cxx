@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+#include "vtkCenterlineExtraction.h"
+
+#include "vtkAccumulationConfidence.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkGeodesicCenterlineGraph.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNormalAccumulation.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <cctype>
+#include <string>
+
+vtkStandardNewMacro(vtkCenterlineExtraction);
+
+namespace
+{
+// Collects the errors of an inner filter so that the composite reports them as its own.
+struct InnerErrors
+{
+  std::string Messages;
+  vtkNew<vtkCallbackCommand> Command;
+  InnerErrors()
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* message) {
+      // The message reads "ERROR: In file, line N\nvtkClass (address): text": keep the text.
+      auto* errors = static_cast<InnerErrors*>(self);
+      std::string text = message ? static_cast<const char*>(message) : "unknown error";
+      const size_t start = text.find("): ");
+      if (start != std::string::npos)
+      {
+        text = text.substr(start + 3);
+      }
+      while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+      {
+        text.pop_back();
+      }
+      errors->Messages += (errors->Messages.empty() ? "" : " ") + text;
+    });
+  }
+  void Watch(vtkAlgorithm* algorithm) { algorithm->AddObserver(vtkCommand::ErrorEvent, this->Command); }
+};
+
+// Forwards the progress of one stage as a share of the composite's progress.
+struct StageProgress
+{
+  vtkAlgorithm* Owner;
+  double Begin;
+  double Width;
+  vtkNew<vtkCallbackCommand> Command;
+  StageProgress(vtkAlgorithm* owner, double begin, double width)
+    : Owner(owner)
+    , Begin(begin)
+    , Width(width)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
+      auto* stage = static_cast<StageProgress*>(self);
+      stage->Owner->UpdateProgress(
+        stage->Begin + stage->Width * static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    });
+  }
+  void Watch(vtkAlgorithm* algorithm)
+  {
+    algorithm->AddObserver(vtkCommand::ProgressEvent, this->Command);
+  }
+};
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkCenterlineExtraction::vtkCenterlineExtraction()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkCenterlineExtraction::~vtkCenterlineExtraction() = default;
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkCenterlineExtraction::GetConfidenceImage()
+{
+  return vtkImageData::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+//------------------------------------------------------------------------------
+int vtkCenterlineExtraction::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkCenterlineExtraction::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkPolyData" : "vtkImageData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkCenterlineExtraction::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector*)
+{
+  // The image's extent is only known once the surface is read: nothing to announce.
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkCenterlineExtraction::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* graph = vtkPolyData::GetData(outputVector, 0);
+  vtkImageData* image = vtkImageData::GetData(outputVector, 1);
+  graph->Initialize();
+  image->Initialize();
+  if (!input)
+  {
+    return 1;
+  }
+
+  // The inner pipeline runs on a shallow copy so that it never reaches upstream.
+  vtkNew<vtkPolyData> surface;
+  surface->ShallowCopy(input);
+
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(surface);
+  accumulate->SetAccumulationDistance(this->AccumulationDistance);
+  accumulate->SetVoxelSize(this->VoxelSize);
+  accumulate->SetSamplingDensity(this->SamplingDensity);
+  accumulate->SetOrientationMode(this->OrientationMode);
+  accumulate->SetMaximumNumberOfVoxels(this->MaximumNumberOfVoxels);
+
+  vtkNew<vtkAccumulationConfidence> vote;
+  vote->SetInputConnection(accumulate->GetOutputPort());
+  vote->SetSurfaceData(surface);
+  vote->SetMinimumAccumulation(this->MinimumAccumulation);
+
+  vtkNew<vtkGeodesicCenterlineGraph> extract;
+  extract->SetInputConnection(vote->GetOutputPort());
+  extract->SetConfidenceThreshold(this->ConfidenceThreshold);
+  extract->SetDilationRadius(this->DilationRadius);
+  extract->SetGeodesicStep(this->GeodesicStep);
+  extract->SetMinimumComponentSize(this->MinimumComponentSize);
+
+  InnerErrors errors;
+  StageProgress p1(this, 0.0, 0.4), p2(this, 0.4, 0.4), p3(this, 0.8, 0.2);
+  errors.Watch(accumulate);
+  errors.Watch(vote);
+  errors.Watch(extract);
+  p1.Watch(accumulate);
+  p2.Watch(vote);
+  p3.Watch(extract);
+
+  extract->Update();
+  if (!errors.Messages.empty())
+  {
+    vtkErrorMacro(<< errors.Messages);
+    return 0;
+  }
+  if (this->GetAbortExecute())
+  {
+    return 1;
+  }
+  graph->ShallowCopy(extract->GetOutput());
+  image->ShallowCopy(vote->GetOutput());
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "AccumulationDistance: " << this->AccumulationDistance << "\n";
+  os << indent << "VoxelSize: " << this->VoxelSize << "\n";
+  os << indent << "SamplingDensity: " << this->SamplingDensity << "\n";
+  os << indent << "OrientationMode: " << this->OrientationMode << "\n";
+  os << indent << "MaximumNumberOfVoxels: " << this->MaximumNumberOfVoxels << "\n";
+  os << indent << "MinimumAccumulation: " << this->MinimumAccumulation << "\n";
+  os << indent << "ConfidenceThreshold: " << this->ConfidenceThreshold << "\n";
+  os << indent << "DilationRadius: " << this->DilationRadius << "\n";
+  os << indent << "GeodesicStep: " << this->GeodesicStep << "\n";
+  os << indent << "MinimumComponentSize: " << this->MinimumComponentSize << "\n";
+}

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * @class   vtkCenterlineExtraction
+ * @brief   centerline graph of a tubular surface in one step
+ *
+ * Runs vtkNormalAccumulation, vtkAccumulationConfidence and
+ * vtkGeodesicCenterlineGraph one after the other on its input, with the parameters
+ * below (each documented on the filter it belongs to). Use the three filters when
+ * you want to look at or reuse the intermediate images.
+ *
+ * Input: a surface or an oriented point cloud (vtkPolyData), as for
+ * vtkNormalAccumulation. Output port 0: the centerline graph, as
+ * vtkGeodesicCenterlineGraph makes it. Output port 1: the confidence image
+ * (`Accumulation`, `Confidence`, `Radius`) the graph was extracted from.
+ *
+ * Errors of the inner filters are reported by this filter, and give empty outputs.
+ *
+ * @sa vtkNormalAccumulation vtkAccumulationConfidence vtkGeodesicCenterlineGraph
+ */
+#ifndef vtkCenterlineExtraction_h
+#define vtkCenterlineExtraction_h
+
+#include "CenterlineVoteFiltersModule.h" // for export macro
+#include "vtkNew.h"                      // for members
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkImageData;
+class vtkNormalAccumulation;
+class vtkAccumulationConfidence;
+class vtkGeodesicCenterlineGraph;
+
+class CENTERLINEVOTEFILTERS_EXPORT vtkCenterlineExtraction : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkCenterlineExtraction* New();
+  vtkTypeMacro(vtkCenterlineExtraction, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** Ray length, world units, no default (see vtkNormalAccumulation). */
+  vtkSetClampMacro(AccumulationDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(AccumulationDistance, double);
+  ///@}
+  ///@{
+  /** Voxel edge, world units; 0 (default) = AccumulationDistance / 8. */
+  vtkSetClampMacro(VoxelSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(VoxelSize, double);
+  ///@}
+  ///@{
+  /** Rays per voxel face area of surface, in [0.01, 1000]; default 4. */
+  vtkSetClampMacro(SamplingDensity, double, 0.01, 1000.0);
+  vtkGetMacro(SamplingDensity, double);
+  ///@}
+  ///@{
+  /** vtkNormalAccumulation::INWARD, OUTWARD or AUTOMATIC (default). */
+  vtkSetClampMacro(OrientationMode, int, 0, 2);
+  vtkGetMacro(OrientationMode, int);
+  ///@}
+  ///@{
+  /** Largest accumulation grid allowed, in voxels; default 268435456. */
+  vtkSetClampMacro(MaximumNumberOfVoxels, vtkIdType, 1, VTK_ID_MAX);
+  vtkGetMacro(MaximumNumberOfVoxels, vtkIdType);
+  ///@}
+  ///@{
+  /** Voxels crossed by fewer rays get confidence 0; default 2. */
+  vtkSetClampMacro(MinimumAccumulation, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MinimumAccumulation, int);
+  ///@}
+  ///@{
+  /** Confidence threshold of the axis set, in [0, 1]; default 0.5. */
+  vtkSetClampMacro(ConfidenceThreshold, double, 0.0, 1.0);
+  vtkGetMacro(ConfidenceThreshold, double);
+  ///@}
+  ///@{
+  /** Dilation radius, world units; 0 (default) = 2 voxels. */
+  vtkSetClampMacro(DilationRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(DilationRadius, double);
+  ///@}
+  ///@{
+  /** Geodesic band width, world units; 0 (default) = 3 voxels. */
+  vtkSetClampMacro(GeodesicStep, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(GeodesicStep, double);
+  ///@}
+  ///@{
+  /** Parts with fewer confident voxels are dropped; default 8. */
+  vtkSetClampMacro(MinimumComponentSize, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MinimumComponentSize, int);
+  ///@}
+
+  /** The confidence image of the last run (output port 1). */
+  vtkImageData* GetConfidenceImage();
+
+protected:
+  vtkCenterlineExtraction();
+  ~vtkCenterlineExtraction() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double AccumulationDistance = 0.0;
+  double VoxelSize = 0.0;
+  double SamplingDensity = 4.0;
+  int OrientationMode = 2;
+  vtkIdType MaximumNumberOfVoxels = vtkIdType(1) << 28;
+  int MinimumAccumulation = 2;
+  double ConfidenceThreshold = 0.5;
+  double DilationRadius = 0.0;
+  double GeodesicStep = 0.0;
+  int MinimumComponentSize = 8;
+
+private:
+  vtkCenterlineExtraction(const vtkCenterlineExtraction&) = delete;
+  void operator=(const vtkCenterlineExtraction&) = delete;
+};
+
+#endif

@@ -1,0 +1,695 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+#include "vtkGeodesicCenterlineGraph.h"
+
+#include "Private/vtkCenterlineVoteRays.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+vtkStandardNewMacro(vtkGeodesicCenterlineGraph);
+
+namespace
+{
+namespace names = centerlinevote::names;
+
+// The 26 neighbours of a voxel; the first 6 share a face with it.
+struct Neighbourhood
+{
+  int Offset[26][3];
+  Neighbourhood()
+  {
+    int n = 0;
+    const int faces[6][3] = { { -1, 0, 0 }, { 1, 0, 0 }, { 0, -1, 0 }, { 0, 1, 0 }, { 0, 0, -1 },
+      { 0, 0, 1 } };
+    for (const auto& f : faces)
+    {
+      std::copy(f, f + 3, this->Offset[n++]);
+    }
+    for (int z = -1; z <= 1; ++z)
+      for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x)
+        {
+          if (std::abs(x) + std::abs(y) + std::abs(z) > 1)
+          {
+            this->Offset[n][0] = x;
+            this->Offset[n][1] = y;
+            this->Offset[n][2] = z;
+            ++n;
+          }
+        }
+  }
+};
+
+struct UnionFind
+{
+  std::vector<int32_t> Parent;
+  explicit UnionFind(size_t n)
+    : Parent(n)
+  {
+    for (size_t i = 0; i < n; ++i)
+    {
+      this->Parent[i] = static_cast<int32_t>(i);
+    }
+  }
+  int32_t Find(int32_t i)
+  {
+    while (this->Parent[i] != i)
+    {
+      this->Parent[i] = this->Parent[this->Parent[i]];
+      i = this->Parent[i];
+    }
+    return i;
+  }
+  void Union(int32_t a, int32_t b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a != b)
+    {
+      // The smaller index wins: roots do not depend on the order of unions.
+      this->Parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+};
+
+// The dilated confident set, stored only where it is (it is thin: tube axes),
+// with each voxel's neighbours inside the set (-1 outside).
+struct SparseSet
+{
+  std::vector<vtkIdType> Voxels; // sorted voxel ids
+  std::vector<int32_t> Neighbours; // 26 per voxel
+};
+
+// First-order fast marching (Sethian) on the 6-neighbour grid, unit speed, in voxel
+// units, from several seeds at distance 0.
+std::vector<double> FastMarching(const SparseSet& set, const std::vector<int32_t>& seeds)
+{
+  const size_t n = set.Voxels.size();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> t(n, inf);
+  std::vector<char> known(n, 0);
+  using Item = std::pair<double, int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  for (int32_t s : seeds)
+  {
+    t[s] = 0;
+    heap.emplace(0.0, s);
+  }
+  while (!heap.empty())
+  {
+    const auto [ti, i] = heap.top();
+    heap.pop();
+    if (known[i] || ti > t[i])
+    {
+      continue;
+    }
+    known[i] = 1;
+    for (int k = 0; k < 6; ++k)
+    {
+      const int32_t j = set.Neighbours[26 * i + k];
+      if (j < 0 || known[j])
+      {
+        continue;
+      }
+      // Smallest known value along each axis around j, then the upwind update.
+      double m[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        m[a] = inf;
+        for (int side = 0; side < 2; ++side)
+        {
+          const int32_t q = set.Neighbours[26 * j + 2 * a + side];
+          if (q >= 0 && known[q])
+          {
+            m[a] = std::min(m[a], t[q]);
+          }
+        }
+      }
+      std::sort(m, m + 3);
+      double u = m[0] + 1;
+      if (u > m[1])
+      {
+        const double d = m[0] - m[1];
+        u = 0.5 * (m[0] + m[1] + std::sqrt(2 - d * d));
+        if (u > m[2])
+        {
+          const double s = m[0] + m[1] + m[2];
+          const double q = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];
+          u = (s + std::sqrt(std::max(0.0, s * s - 3 * (q - 1)))) / 3;
+        }
+      }
+      if (u < t[j])
+      {
+        t[j] = u;
+        heap.emplace(u, j);
+      }
+    }
+  }
+  return t;
+}
+
+struct NodeSums
+{
+  double Weight = 0;
+  double Position[3] = { 0, 0, 0 };
+  double PlainPosition[3] = { 0, 0, 0 };
+  vtkIdType Count = 0;
+  double Radius = 0;
+  double Confidence = 0;
+};
+
+// The dilation reaches past the confident voxels, so bands end in pieces that no
+// ray voted for: tips that stick out of the axis by the dilation radius. Remove
+// such vertices while they are ends (or alone); unvoted vertices that join voted
+// ones stay, since they carry the connection.
+void PruneUnvotedLeaves(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int32_t>>& edges)
+{
+  const size_t n = sums.size();
+  std::vector<std::vector<int32_t>> neighbours(n);
+  for (const auto& e : edges)
+  {
+    neighbours[e.first].push_back(e.second);
+    neighbours[e.second].push_back(e.first);
+  }
+  std::vector<size_t> degree(n);
+  std::vector<char> removed(n, 0);
+  std::vector<int32_t> queue;
+  for (size_t v = 0; v < n; ++v)
+  {
+    degree[v] = neighbours[v].size();
+    if (sums[v].Weight == 0 && degree[v] <= 1)
+    {
+      queue.push_back(static_cast<int32_t>(v));
+    }
+  }
+  while (!queue.empty())
+  {
+    const int32_t v = queue.back();
+    queue.pop_back();
+    if (removed[v])
+    {
+      continue;
+    }
+    removed[v] = 1;
+    for (int32_t w : neighbours[v])
+    {
+      if (!removed[w] && --degree[w] <= 1 && sums[w].Weight == 0)
+      {
+        queue.push_back(w);
+      }
+    }
+  }
+  std::vector<int32_t> renumber(n, -1);
+  std::vector<NodeSums> kept;
+  for (size_t v = 0; v < n; ++v)
+  {
+    if (!removed[v])
+    {
+      renumber[v] = static_cast<int32_t>(kept.size());
+      kept.push_back(sums[v]);
+    }
+  }
+  std::vector<std::pair<int32_t, int32_t>> keptEdges;
+  for (const auto& e : edges)
+  {
+    if (!removed[e.first] && !removed[e.second])
+    {
+      keptEdges.emplace_back(renumber[e.first], renumber[e.second]);
+    }
+  }
+  sums.swap(kept);
+  edges.swap(keptEdges);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int vtkGeodesicCenterlineGraph::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkGeodesicCenterlineGraph::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkGeodesicCenterlineGraph::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+  if (!image || image->GetNumberOfPoints() == 0)
+  {
+    return 1;
+  }
+  vtkDataArray* confidence = image->GetPointData()->GetArray(names::Confidence);
+  vtkDataArray* accumulation = image->GetPointData()->GetArray(names::Accumulation);
+  vtkDataArray* radius = image->GetPointData()->GetArray(names::Radius);
+  if (!confidence || !accumulation || !radius)
+  {
+    vtkErrorMacro("The input image needs the point-data arrays '"
+      << names::Confidence << "', '" << names::Accumulation << "' and '" << names::Radius
+      << "': connect the output of vtkAccumulationConfidence.");
+    return 0;
+  }
+  double spacing[3];
+  image->GetSpacing(spacing);
+  const double h = spacing[0];
+  if (!(h > 0) || std::abs(spacing[1] - h) > 1e-9 * h || std::abs(spacing[2] - h) > 1e-9 * h)
+  {
+    vtkErrorMacro("The input image must have cubic voxels.");
+    return 0;
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  int extent[6];
+  image->GetExtent(extent);
+  double origin[3];
+  image->GetOrigin(origin);
+  const vtkIdType nx = dims[0];
+  const vtkIdType nxy = nx * dims[1];
+  const vtkIdType nVoxels = nxy * dims[2];
+  auto ijk = [&](vtkIdType v, int c[3]) {
+    c[0] = static_cast<int>(v % nx);
+    c[1] = static_cast<int>((v / nx) % dims[1]);
+    c[2] = static_cast<int>(v / nxy);
+  };
+  auto centre = [&](vtkIdType v, double x[3]) {
+    int c[3];
+    ijk(v, c);
+    for (int a = 0; a < 3; ++a)
+    {
+      x[a] = origin[a] + (extent[2 * a] + c[a]) * h;
+    }
+  };
+
+  // 1. The confident voxels.
+  const double threshold = this->ConfidenceThreshold;
+  vtkSMPThreadLocal<std::vector<vtkIdType>> localConfident;
+  vtkSMPTools::For(0, nVoxels, [&](vtkIdType b, vtkIdType e) {
+    auto& mine = localConfident.Local();
+    for (vtkIdType v = b; v < e; ++v)
+    {
+      const double c = confidence->GetTuple1(v);
+      if (c > 0 && c >= threshold)
+      {
+        mine.push_back(v);
+      }
+    }
+  });
+  std::vector<vtkIdType> confident;
+  for (auto& part : localConfident)
+  {
+    confident.insert(confident.end(), part.begin(), part.end());
+  }
+  std::sort(confident.begin(), confident.end());
+  this->UpdateProgress(0.1);
+  if (confident.empty())
+  {
+    return 1; // nothing is confident: an empty graph
+  }
+
+  // 2. Dilation by a ball, done only around the confident voxels.
+  const double rv = std::max(1.0, (this->DilationRadius > 0 ? this->DilationRadius : 2 * h) / h);
+  const int ri = static_cast<int>(std::floor(rv));
+  std::vector<std::array<int, 3>> ball;
+  for (int z = -ri; z <= ri; ++z)
+    for (int y = -ri; y <= ri; ++y)
+      for (int x = -ri; x <= ri; ++x)
+      {
+        if (x * x + y * y + z * z <= rv * rv + 1e-9)
+        {
+          ball.push_back({ x, y, z });
+        }
+      }
+  SparseSet set;
+  set.Voxels.reserve(confident.size() * ball.size());
+  for (vtkIdType v : confident)
+  {
+    int c[3];
+    ijk(v, c);
+    for (const auto& o : ball)
+    {
+      const int x = c[0] + o[0], y = c[1] + o[1], z = c[2] + o[2];
+      if (x >= 0 && y >= 0 && z >= 0 && x < dims[0] && y < dims[1] && z < dims[2])
+      {
+        set.Voxels.push_back(x + nx * y + nxy * z);
+      }
+    }
+  }
+  std::sort(set.Voxels.begin(), set.Voxels.end());
+  set.Voxels.erase(std::unique(set.Voxels.begin(), set.Voxels.end()), set.Voxels.end());
+  const size_t n = set.Voxels.size();
+  if (n >= static_cast<size_t>(std::numeric_limits<int32_t>::max()))
+  {
+    vtkErrorMacro("The dilated confident set has " << n
+                                                   << " voxels, too many: raise ConfidenceThreshold.");
+    return 0;
+  }
+  std::unordered_map<vtkIdType, int32_t> index;
+  index.reserve(2 * n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    index.emplace(set.Voxels[i], static_cast<int32_t>(i));
+  }
+  static const Neighbourhood hood;
+  set.Neighbours.assign(26 * n, -1);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      int c[3];
+      ijk(set.Voxels[i], c);
+      for (int k = 0; k < 26; ++k)
+      {
+        const int x = c[0] + hood.Offset[k][0], y = c[1] + hood.Offset[k][1],
+                  z = c[2] + hood.Offset[k][2];
+        if (x >= 0 && y >= 0 && z >= 0 && x < dims[0] && y < dims[1] && z < dims[2])
+        {
+          auto it = index.find(x + nx * y + nxy * z);
+          if (it != index.end())
+          {
+            set.Neighbours[26 * i + k] = it->second;
+          }
+        }
+      }
+    }
+  });
+  this->UpdateProgress(0.3);
+
+  // 3. Connected parts; small ones are noise. Each keeps its seed: the voxel of
+  // largest accumulation (the first one on a tie).
+  UnionFind parts(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 26; ++k)
+    {
+      const int32_t j = set.Neighbours[26 * i + k];
+      if (j > static_cast<int32_t>(i))
+      {
+        parts.Union(static_cast<int32_t>(i), j);
+      }
+    }
+  }
+  std::vector<int32_t> part(n);
+  std::vector<vtkIdType> confidentInPart(n, 0);
+  std::vector<int32_t> seedOfPart(n, -1);
+  {
+    size_t c = 0;
+    for (size_t i = 0; i < n; ++i)
+    {
+      part[i] = parts.Find(static_cast<int32_t>(i));
+      while (c < confident.size() && confident[c] < set.Voxels[i])
+      {
+        ++c;
+      }
+      if (c < confident.size() && confident[c] == set.Voxels[i])
+      {
+        ++confidentInPart[part[i]];
+      }
+      int32_t& s = seedOfPart[part[i]];
+      if (s < 0 ||
+        accumulation->GetTuple1(set.Voxels[i]) > accumulation->GetTuple1(set.Voxels[s]))
+      {
+        s = static_cast<int32_t>(i);
+      }
+    }
+  }
+  std::vector<int32_t> seeds;
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (part[i] == static_cast<int32_t>(i) && confidentInPart[i] >= this->MinimumComponentSize)
+    {
+      seeds.push_back(seedOfPart[i]);
+    }
+  }
+  if (seeds.empty())
+  {
+    return 1;
+  }
+  // Parts are connected components: the marching from the kept seeds never
+  // enters a dropped part, whose voxels stay at an infinite distance.
+
+  // 4. Geodesic distance and bands.
+  const std::vector<double> distance = FastMarching(set, seeds);
+  this->UpdateProgress(0.6);
+  if (centerlinevote::AbortRequested(this))
+  {
+    return 1;
+  }
+  const double step = (this->GeodesicStep > 0 ? this->GeodesicStep : 3 * h) / h;
+  std::vector<int64_t> band(n, -1);
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (std::isfinite(distance[i]))
+    {
+      band[i] = static_cast<int64_t>(std::floor(distance[i] / step));
+    }
+  }
+
+  // 5. One vertex per connected piece of a band.
+  UnionFind pieces(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (band[i] < 0)
+    {
+      continue;
+    }
+    for (int k = 0; k < 26; ++k)
+    {
+      const int32_t j = set.Neighbours[26 * i + k];
+      if (j > static_cast<int32_t>(i) && band[j] == band[i])
+      {
+        pieces.Union(static_cast<int32_t>(i), j);
+      }
+    }
+  }
+  std::vector<int32_t> node(n, -1);
+  std::vector<int32_t> nodeOfRoot(n, -1);
+  std::vector<NodeSums> sums;
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (band[i] < 0)
+    {
+      continue;
+    }
+    const int32_t root = pieces.Find(static_cast<int32_t>(i));
+    if (nodeOfRoot[root] < 0)
+    {
+      nodeOfRoot[root] = static_cast<int32_t>(sums.size());
+      sums.emplace_back();
+    }
+    node[i] = nodeOfRoot[root];
+    NodeSums& s = sums[node[i]];
+    const vtkIdType v = set.Voxels[i];
+    const double conf = confidence->GetTuple1(v);
+    const double votes = std::round(conf * accumulation->GetTuple1(v));
+    double x[3];
+    centre(v, x);
+    for (int a = 0; a < 3; ++a)
+    {
+      s.Position[a] += votes * x[a];
+      s.PlainPosition[a] += x[a];
+    }
+    s.Weight += votes;
+    s.Count += 1;
+    s.Radius += votes * radius->GetTuple1(v);
+    s.Confidence += votes * conf;
+  }
+
+  // 6. Edges between touching pieces of consecutive bands.
+  std::vector<std::pair<int32_t, int32_t>> edges;
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (band[i] < 0)
+    {
+      continue;
+    }
+    for (int k = 0; k < 26; ++k)
+    {
+      const int32_t j = set.Neighbours[26 * i + k];
+      if (j >= 0 && band[j] == band[i] + 1)
+      {
+        edges.emplace_back(std::min(node[i], node[j]), std::max(node[i], node[j]));
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  PruneUnvotedLeaves(sums, edges);
+  const vtkIdType nNodes = static_cast<vtkIdType>(sums.size());
+  this->UpdateProgress(0.8);
+
+  // 7. Branches: chains of degree-2 vertices between ends and junctions.
+  std::vector<std::vector<std::pair<int32_t, int32_t>>> adjacency(nNodes);
+  for (size_t e = 0; e < edges.size(); ++e)
+  {
+    adjacency[edges[e].first].emplace_back(edges[e].second, static_cast<int32_t>(e));
+    adjacency[edges[e].second].emplace_back(edges[e].first, static_cast<int32_t>(e));
+  }
+  std::vector<char> used(edges.size(), 0);
+  std::vector<std::vector<vtkIdType>> branches;
+  auto trace = [&](int32_t start, int32_t next, int32_t edge) {
+    std::vector<vtkIdType> chain{ start };
+    used[edge] = 1;
+    int32_t current = next;
+    while (current != start && adjacency[current].size() == 2)
+    {
+      chain.push_back(current);
+      int32_t following = -1;
+      for (const auto& [w, e] : adjacency[current])
+      {
+        if (!used[e])
+        {
+          used[e] = 1;
+          following = w;
+          break;
+        }
+      }
+      if (following < 0)
+      {
+        break;
+      }
+      current = following;
+    }
+    chain.push_back(current);
+    branches.push_back(std::move(chain));
+  };
+  for (int32_t v = 0; v < nNodes; ++v)
+  {
+    if (adjacency[v].size() != 2)
+    {
+      for (const auto& [w, e] : adjacency[v])
+      {
+        if (!used[e])
+        {
+          trace(v, w, e);
+        }
+      }
+    }
+  }
+  for (int32_t v = 0; v < nNodes; ++v) // loops without a junction
+  {
+    for (const auto& [w, e] : adjacency[v])
+    {
+      if (!used[e])
+      {
+        trace(v, w, e);
+      }
+    }
+  }
+
+  // 8. The output.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nNodes);
+  vtkNew<vtkDoubleArray> nodeRadius;
+  nodeRadius->SetName(names::Radius);
+  nodeRadius->SetNumberOfTuples(nNodes);
+  vtkNew<vtkDoubleArray> nodeConfidence;
+  nodeConfidence->SetName(names::Confidence);
+  nodeConfidence->SetNumberOfTuples(nNodes);
+  vtkNew<vtkIntArray> degree;
+  degree->SetName("Degree");
+  degree->SetNumberOfTuples(nNodes);
+  for (vtkIdType v = 0; v < nNodes; ++v)
+  {
+    const NodeSums& s = sums[v];
+    double x[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      x[a] = s.Weight > 0 ? s.Position[a] / s.Weight : s.PlainPosition[a] / s.Count;
+    }
+    points->SetPoint(v, x);
+    nodeRadius->SetValue(v, s.Weight > 0 ? s.Radius / s.Weight : 0.0);
+    nodeConfidence->SetValue(v, s.Weight > 0 ? s.Confidence / s.Weight : 0.0);
+    degree->SetValue(v, static_cast<int>(adjacency[v].size()));
+  }
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIdTypeArray> branchId;
+  branchId->SetName("BranchId");
+  vtkNew<vtkDoubleArray> length;
+  length->SetName("Length");
+  vtkIdType nextBranch = 0;
+  for (vtkIdType v = 0; v < nNodes; ++v)
+  {
+    if (adjacency[v].empty())
+    {
+      verts->InsertNextCell(1, &v);
+      branchId->InsertNextValue(nextBranch++);
+      length->InsertNextValue(0.0);
+    }
+  }
+  for (const auto& chain : branches)
+  {
+    lines->InsertNextCell(static_cast<vtkIdType>(chain.size()), chain.data());
+    double l = 0;
+    for (size_t k = 1; k < chain.size(); ++k)
+    {
+      double a[3], b[3];
+      points->GetPoint(chain[k - 1], a);
+      points->GetPoint(chain[k], b);
+      l += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+    }
+    branchId->InsertNextValue(nextBranch++);
+    length->InsertNextValue(l);
+  }
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(nodeRadius);
+  output->GetPointData()->AddArray(nodeConfidence);
+  output->GetPointData()->AddArray(degree);
+  output->GetPointData()->SetActiveScalars(names::Radius);
+  output->GetCellData()->AddArray(branchId);
+  output->GetCellData()->AddArray(length);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkGeodesicCenterlineGraph::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ConfidenceThreshold: " << this->ConfidenceThreshold << "\n";
+  os << indent << "DilationRadius: " << this->DilationRadius << "\n";
+  os << indent << "GeodesicStep: " << this->GeodesicStep << "\n";
+  os << indent << "MinimumComponentSize: " << this->MinimumComponentSize << "\n";
+}

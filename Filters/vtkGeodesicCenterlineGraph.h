@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * @class   vtkGeodesicCenterlineGraph
+ * @brief   the centerline graph of the confident voxels, by bands of geodesic distance
+ *
+ * The third step of the centerline extraction by confidence vote. The voxels of
+ * confidence at least ConfidenceThreshold form thin sets along the tube axes; they
+ * are dilated by a ball of DilationRadius so that the pieces of one axis join.
+ * Every connected part of the dilated set with at least MinimumComponentSize
+ * confident voxels gives its own part of the graph (two separate tubes give two
+ * graphs): the geodesic distance inside the part is computed by fast marching from
+ * its voxel of largest accumulation, and cut into bands of width GeodesicStep. Each
+ * connected piece of a band is one vertex of the graph, at the barycentre of its
+ * voxels weighted by their votes (a real position, not rounded to voxels); two
+ * pieces of consecutive bands that touch are joined by an edge. Where a tube closes
+ * a loop the bands meet and the graph closes it too.
+ *
+ * Input: the image of vtkAccumulationConfidence, with point-data `Confidence`,
+ * `Accumulation` and `Radius`.
+ *
+ * Output: a vtkPolyData whose points are the graph vertices and whose cells are one
+ * polyline per branch, from an end or a junction to the next end or junction
+ * (junction points are shared, a closed loop without junction is one polyline that
+ * ends where it starts; an isolated vertex is a vertex cell). Point data: `Radius`
+ * (world units, vote-weighted mean of the voxels' radius), `Confidence` (vote-weighted
+ * mean) and `Degree` (number of edges at the vertex: 1 at ends, 3 or more at
+ * junctions). Cell data: `BranchId` (0, 1, ...) and `Length` (world units).
+ *
+ * @sa vtkNormalAccumulation vtkAccumulationConfidence vtkCenterlineExtraction
+ */
+#ifndef vtkGeodesicCenterlineGraph_h
+#define vtkGeodesicCenterlineGraph_h
+
+#include "CenterlineVoteFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class CENTERLINEVOTEFILTERS_EXPORT vtkGeodesicCenterlineGraph : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkGeodesicCenterlineGraph* New();
+  vtkTypeMacro(vtkGeodesicCenterlineGraph, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** Voxels of at least this confidence (and one vote) form the axis set, in [0, 1]; default 0.5. */
+  vtkSetClampMacro(ConfidenceThreshold, double, 0.0, 1.0);
+  vtkGetMacro(ConfidenceThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Radius of the ball the confident voxels are dilated by, in world units. 0 (the
+   * default) means 2 voxels, the paper's value; it is never less than one voxel.
+   */
+  vtkSetClampMacro(DilationRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(DilationRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * Width of the geodesic bands, so about the spacing of the graph vertices along a
+   * branch, in world units. 0 (the default) means 3 voxels, the paper's value.
+   */
+  vtkSetClampMacro(GeodesicStep, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(GeodesicStep, double);
+  ///@}
+
+  ///@{
+  /** Connected parts with fewer confident voxels than this are dropped as noise; default 8. */
+  vtkSetClampMacro(MinimumComponentSize, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MinimumComponentSize, int);
+  ///@}
+
+protected:
+  vtkGeodesicCenterlineGraph() = default;
+  ~vtkGeodesicCenterlineGraph() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double ConfidenceThreshold = 0.5;
+  double DilationRadius = 0.0;
+  double GeodesicStep = 0.0;
+  int MinimumComponentSize = 8;
+
+private:
+  vtkGeodesicCenterlineGraph(const vtkGeodesicCenterlineGraph&) = delete;
+  void operator=(const vtkGeodesicCenterlineGraph&) = delete;
+};
+
+#endif

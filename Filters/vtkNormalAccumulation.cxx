@@ -1,0 +1,282 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+#include "vtkNormalAccumulation.h"
+
+#include "Private/vtkCenterlineVoteRays.h"
+
+#include "vtkBitArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedIntArray.h"
+
+#include <atomic>
+#include <sstream>
+
+vtkStandardNewMacro(vtkNormalAccumulation);
+
+namespace
+{
+using centerlinevote::RaySamples;
+using centerlinevote::VoxelGrid;
+using centerlinevote::WalkRay;
+
+static_assert(sizeof(std::atomic<vtkTypeUInt32>) == sizeof(vtkTypeUInt32) &&
+    std::atomic<vtkTypeUInt32>::is_always_lock_free,
+  "the accumulation is counted with lock-free atomics in place");
+
+// Counts every ray once in each voxel it crosses. Increments commute, so the
+// image is the same whatever the number of threads or the order of rays.
+struct AccumulateRays
+{
+  const VoxelGrid& Grid;
+  const RaySamples& Samples;
+  const double Length;
+  // Per sample, 1 when the ray goes along the normal, 0 against it; null: both.
+  const std::vector<char>* AlongNormal;
+  std::atomic<vtkTypeUInt32>* Counts;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    for (vtkIdType s = begin; s < end; ++s)
+    {
+      const float* n = &this->Samples.Normals[3 * s];
+      const float along[3] = { n[0], n[1], n[2] };
+      const float against[3] = { -n[0], -n[1], -n[2] };
+      auto count = [this](vtkIdType v, int, int, int) {
+        this->Counts[v].fetch_add(1, std::memory_order_relaxed);
+        return true;
+      };
+      const double* o = &this->Samples.Origins[3 * s];
+      if (!this->AlongNormal || (*this->AlongNormal)[s])
+      {
+        WalkRay(this->Grid, o, along, this->Length, count);
+      }
+      if (!this->AlongNormal || !(*this->AlongNormal)[s])
+      {
+        WalkRay(this->Grid, o, against, this->Length, count);
+      }
+    }
+  }
+};
+
+// For the automatic orientation: a tube's rays converge inside it and diverge
+// outside, so of a sample's two rays the inward one meets the larger count.
+struct ChooseDirection
+{
+  const VoxelGrid& Grid;
+  const RaySamples& Samples;
+  const double Length;
+  const std::atomic<vtkTypeUInt32>* Counts;
+  std::vector<char>& AlongNormal;
+
+  vtkTypeUInt32 MaximumOnRay(const double* o, const float* d) const
+  {
+    vtkTypeUInt32 best = 0;
+    WalkRay(this->Grid, o, d, this->Length, [&](vtkIdType v, int, int, int) {
+      best = std::max(best, this->Counts[v].load(std::memory_order_relaxed));
+      return true;
+    });
+    return best;
+  }
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    for (vtkIdType s = begin; s < end; ++s)
+    {
+      const float* n = &this->Samples.Normals[3 * s];
+      const float against[3] = { -n[0], -n[1], -n[2] };
+      const double* o = &this->Samples.Origins[3 * s];
+      // A tie keeps the usual convention of meshes: normals point outward.
+      this->AlongNormal[s] = this->MaximumOnRay(o, n) > this->MaximumOnRay(o, against);
+    }
+  }
+};
+
+void AddFieldValue(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(1);
+  a->SetValue(0, value);
+  fd->AddArray(a);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkNormalAccumulation::vtkNormalAccumulation() = default;
+
+//------------------------------------------------------------------------------
+double vtkNormalAccumulation::GetEffectiveVoxelSize() const
+{
+  return this->VoxelSize > 0 ? this->VoxelSize : this->AccumulationDistance / 8.0;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkNormalAccumulation::GetOrientationModeAsString() const
+{
+  switch (this->OrientationMode)
+  {
+    case INWARD:
+      return "Inward";
+    case OUTWARD:
+      return "Outward";
+    default:
+      return "Automatic";
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkNormalAccumulation::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkNormalAccumulation::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The grid follows the input's bounds. When the input is already there (its
+  // producer has run, or it was given with SetInputData) announce the grid now;
+  // otherwise RequestData sets it on the output.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  const double h = this->GetEffectiveVoxelSize();
+  VoxelGrid grid;
+  double bounds[6];
+  if (input && input->GetNumberOfPoints() > 0 && h > 0)
+  {
+    input->GetBounds(bounds);
+    if (centerlinevote::PlanVoxelGrid(bounds, h, this->AccumulationDistance, grid) <=
+      static_cast<double>(this->MaximumNumberOfVoxels))
+    {
+      const int extent[6] = { 0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0,
+        grid.Dimensions[2] - 1 };
+      const double spacing[3] = { h, h, h };
+      outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+      outInfo->Set(vtkDataObject::ORIGIN(), grid.Origin, 3);
+      outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+    }
+  }
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_INT, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkNormalAccumulation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  output->Initialize();
+
+  if (!(this->AccumulationDistance > 0))
+  {
+    vtkErrorMacro("AccumulationDistance is not set: set it, in the input's units, larger "
+                  "than the radius of the widest tube.");
+    return 0;
+  }
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return 1; // an empty input gives an empty image
+  }
+  const double h = this->GetEffectiveVoxelSize();
+
+  // Plan the grid first so that one too large is refused before anything is built.
+  double bounds[6];
+  input->GetBounds(bounds);
+  VoxelGrid grid;
+  const double voxels = centerlinevote::PlanVoxelGrid(bounds, h, this->AccumulationDistance, grid);
+  if (!std::isfinite(voxels) || voxels > static_cast<double>(this->MaximumNumberOfVoxels))
+  {
+    std::ostringstream msg;
+    msg << "The accumulation grid would be " << grid.Dimensions[0] << " x " << grid.Dimensions[1]
+        << " x " << grid.Dimensions[2] << " = " << voxels << " voxels (" << voxels * 4 / (1 << 20)
+        << " MiB) at VoxelSize " << h << ", more than MaximumNumberOfVoxels ("
+        << this->MaximumNumberOfVoxels << "). Raise VoxelSize or MaximumNumberOfVoxels.";
+    vtkErrorMacro(<< msg.str());
+    return 0;
+  }
+
+  RaySamples samples;
+  std::string error;
+  // Rays are indexed by 32 bits downstream; the guard keeps them in range.
+  const vtkIdType maximumRays = (vtkIdType(1) << 31) - 1;
+  if (!centerlinevote::BuildRaySamples(
+        input, h, this->SamplingDensity, maximumRays, samples, error))
+  {
+    vtkErrorMacro(<< "Cannot cast rays: " << error << ".");
+    return 0;
+  }
+  if (samples.Skipped > 0)
+  {
+    vtkWarningMacro(<< samples.Skipped << (samples.FromPointCloud ? " points" : " faces")
+                    << " were skipped for a zero or non-finite normal.");
+  }
+  this->UpdateProgress(0.1);
+
+  const vtkIdType nVoxels = grid.GetNumberOfVoxels();
+  vtkNew<vtkUnsignedIntArray> counts;
+  counts->SetName(centerlinevote::names::Accumulation);
+  counts->SetNumberOfTuples(nVoxels);
+  counts->FillValue(0);
+  auto* atomicCounts = reinterpret_cast<std::atomic<vtkTypeUInt32>*>(counts->GetPointer(0));
+
+  const vtkIdType nRays = samples.GetNumberOfSamples();
+  std::vector<char> alongNormal(nRays, this->OrientationMode == INWARD ? 1 : 0);
+  if (this->OrientationMode == AUTOMATIC)
+  {
+    vtkSMPTools::For(0, nRays,
+      AccumulateRays{ grid, samples, this->AccumulationDistance, nullptr, atomicCounts });
+    this->UpdateProgress(0.4);
+    if (centerlinevote::AbortRequested(this))
+    {
+      return 1; // aborted: the output stays empty
+    }
+    vtkSMPTools::For(0, nRays,
+      ChooseDirection{ grid, samples, this->AccumulationDistance, atomicCounts, alongNormal });
+    counts->FillValue(0);
+    this->UpdateProgress(0.6);
+  }
+  vtkSMPTools::For(0, nRays,
+    AccumulateRays{ grid, samples, this->AccumulationDistance, &alongNormal, atomicCounts });
+  this->UpdateProgress(0.95);
+
+  output->SetExtent(0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0, grid.Dimensions[2] - 1);
+  output->SetOrigin(grid.Origin);
+  output->SetSpacing(h, h, h);
+  output->GetPointData()->SetScalars(counts);
+
+  vtkFieldData* fd = output->GetFieldData();
+  AddFieldValue(fd, centerlinevote::names::AccumulationDistance, this->AccumulationDistance);
+  AddFieldValue(fd, centerlinevote::names::SamplingDensity, this->SamplingDensity);
+  vtkNew<vtkBitArray> bits;
+  bits->SetName(centerlinevote::names::RayInward);
+  bits->SetNumberOfTuples(nRays);
+  for (vtkIdType s = 0; s < nRays; ++s)
+  {
+    bits->SetValue(s, alongNormal[s]);
+  }
+  fd->AddArray(bits);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkNormalAccumulation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "AccumulationDistance: " << this->AccumulationDistance << "\n";
+  os << indent << "VoxelSize: " << this->VoxelSize << " (effective " << this->GetEffectiveVoxelSize()
+     << ")\n";
+  os << indent << "SamplingDensity: " << this->SamplingDensity << "\n";
+  os << indent << "OrientationMode: " << this->GetOrientationModeAsString() << "\n";
+  os << indent << "MaximumNumberOfVoxels: " << this->MaximumNumberOfVoxels << "\n";
+}

@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * @class   vtkNormalAccumulation
+ * @brief   count, in every voxel, the rays cast inward from a surface along its normals
+ *
+ * The first step of the centerline extraction by confidence vote (Kerautret,
+ * Kr&auml;henb&uuml;hl, Debled-Rennesson and Lachaud). Rays of length
+ * AccumulationDistance are cast from the input along its inward normals; the
+ * output image counts, in each voxel, the rays that cross it. Rays of a tube meet
+ * on its axis, so the count peaks there, even for a partial (one-sided) scan.
+ *
+ * Input: a vtkPolyData, either
+ * - a surface (polygons or triangle strips): rays start from samples spread evenly
+ *   over its area, SamplingDensity per voxel face area, so that the result does not
+ *   depend on how the surface is triangulated; the normal of a face is its cell-data
+ *   normals array when there is one, else the winding (v1 - v0) x (v2 - v0); or
+ * - an oriented point cloud (points, no faces) with a point-data normals array:
+ *   one ray per point.
+ *
+ * Output: a vtkImageData over the bounding box of the input padded by
+ * AccumulationDistance, voxels of VoxelSize (world units), with the point-data array
+ * `Accumulation` (unsigned int, active scalars). Every ray is walked exactly, voxel
+ * by voxel, and counts once in each voxel it crosses. The field data carries what
+ * vtkAccumulationConfidence needs to cast the same rays again:
+ * `AccumulationDistance`, `SamplingDensity` and `RayAlongNormal` (one bit per ray:
+ * 1 when the ray went along the given normal, 0 when against it).
+ *
+ * OrientationMode says which way the normals point. INWARD and OUTWARD trust them;
+ * AUTOMATIC (the default) decides for every ray on its own: rays of a tube converge
+ * on the inside and diverge on the outside, so it first accumulates both directions,
+ * then keeps for each sample the direction whose ray meets the larger count. This
+ * repairs flipped and inconsistent normals, for meshes and point clouds alike.
+ *
+ * The work is multi-threaded with vtkSMPTools; the image does not depend on the
+ * number of threads. It holds 4 bytes per voxel.
+ *
+ * @sa vtkAccumulationConfidence vtkGeodesicCenterlineGraph vtkCenterlineExtraction
+ */
+#ifndef vtkNormalAccumulation_h
+#define vtkNormalAccumulation_h
+
+#include "CenterlineVoteFiltersModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+class vtkPolyData;
+
+class CENTERLINEVOTEFILTERS_EXPORT vtkNormalAccumulation : public vtkImageAlgorithm
+{
+public:
+  static vtkNormalAccumulation* New();
+  vtkTypeMacro(vtkNormalAccumulation, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Which way the input normals point. */
+  enum OrientationModes
+  {
+    INWARD = 0,
+    OUTWARD = 1,
+    AUTOMATIC = 2
+  };
+
+  ///@{
+  /**
+   * Length of every ray, in world units: set it larger than the radius of the
+   * widest tube. No default: 0 (the initial value) is refused with an error.
+   */
+  vtkSetClampMacro(AccumulationDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(AccumulationDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Edge of a voxel, in world units. 0 (the default) chooses AccumulationDistance / 8,
+   * so the same shape in metres and in millimetres gives the same centerline.
+   */
+  vtkSetClampMacro(VoxelSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(VoxelSize, double);
+  ///@}
+
+  /** The voxel size used: VoxelSize, or its automatic value when VoxelSize is 0. */
+  double GetEffectiveVoxelSize() const;
+
+  ///@{
+  /**
+   * Rays cast per voxel face area (VoxelSize squared) of surface, in [0.01, 1000];
+   * default 4. Ignored for point clouds, which cast one ray per point.
+   */
+  vtkSetClampMacro(SamplingDensity, double, 0.01, 1000.0);
+  vtkGetMacro(SamplingDensity, double);
+  ///@}
+
+  ///@{
+  /** Which way the normals point: INWARD, OUTWARD or AUTOMATIC (default). */
+  vtkSetClampMacro(OrientationMode, int, INWARD, AUTOMATIC);
+  vtkGetMacro(OrientationMode, int);
+  void SetOrientationModeToInward() { this->SetOrientationMode(INWARD); }
+  void SetOrientationModeToOutward() { this->SetOrientationMode(OUTWARD); }
+  void SetOrientationModeToAutomatic() { this->SetOrientationMode(AUTOMATIC); }
+  const char* GetOrientationModeAsString() const;
+  ///@}
+
+  ///@{
+  /**
+   * Memory guard: the largest grid, in voxels, the filter will allocate (default
+   * 268435456, i.e. 1 GiB of accumulation). A larger grid is refused with an error
+   * naming its size; raise VoxelSize or this limit.
+   */
+  vtkSetClampMacro(MaximumNumberOfVoxels, vtkIdType, 1, VTK_ID_MAX);
+  vtkGetMacro(MaximumNumberOfVoxels, vtkIdType);
+  ///@}
+
+protected:
+  vtkNormalAccumulation();
+  ~vtkNormalAccumulation() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double AccumulationDistance = 0.0;
+  double VoxelSize = 0.0;
+  double SamplingDensity = 4.0;
+  int OrientationMode = AUTOMATIC;
+  vtkIdType MaximumNumberOfVoxels = vtkIdType(1) << 28;
+
+private:
+  vtkNormalAccumulation(const vtkNormalAccumulation&) = delete;
+  void operator=(const vtkNormalAccumulation&) = delete;
+};
+
+#endif

@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+find_package(VTK 9.1 REQUIRED COMPONENTS FiltersCore FiltersGeneral FiltersSources)
+
+add_executable(CenterlineVoteTests
+  TestShapes.cxx
+  TestNormalAccumulation.cxx
+  TestAccumulationConfidence.cxx
+  TestGeodesicCenterlineGraph.cxx
+  TestCenterlineExtraction.cxx
+  TestOFFReader.cxx)
+target_link_libraries(CenterlineVoteTests PRIVATE
+  CenterlineVote::Filters
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
+  GTest::gtest GTest::gtest_main)
+target_compile_definitions(CenterlineVoteTests PRIVATE
+  CENTERLINEVOTE_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  CENTERLINEVOTE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
+include(GoogleTest)
+gtest_discover_tests(CenterlineVoteTests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+#include "TestShapes.h"
+
+#include "vtkAccumulationConfidence.h"
+#include "vtkCenterlineExtraction.h"
+#include "vtkGeodesicCenterlineGraph.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkNormalAccumulation.h"
+#include "vtkOFFReader.h"
+#include "vtkPointData.h"
+
+#include <gtest/gtest.h>
+
+using namespace testshapes;
+
+TEST(CenterlineExtraction, SameGraphAsTheThreeFiltersChained)
+{
+  auto surface = OneSided(TubeSurface(YAxis(5, 30), 0.5), { 0, 0, 1 });
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(surface);
+  accumulate->SetAccumulationDistance(8);
+  vtkNew<vtkAccumulationConfidence> vote;
+  vote->SetInputConnection(accumulate->GetOutputPort());
+  vote->SetSurfaceData(surface);
+  vtkNew<vtkGeodesicCenterlineGraph> graph;
+  graph->SetInputConnection(vote->GetOutputPort());
+  graph->Update();
+
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputData(surface);
+  extract->SetAccumulationDistance(8);
+  extract->Update();
+  vtkPolyData* one = extract->GetOutput();
+  ASSERT_GT(one->GetNumberOfPoints(), 0);
+  ASSERT_EQ(one->GetNumberOfPoints(), graph->GetOutput()->GetNumberOfPoints());
+  EXPECT_EQ(one->GetNumberOfLines(), graph->GetOutput()->GetNumberOfLines());
+  for (vtkIdType i = 0; i < one->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    one->GetPoint(i, a);
+    graph->GetOutput()->GetPoint(i, b);
+    EXPECT_EQ(a[0], b[0]);
+    EXPECT_EQ(a[1], b[1]);
+    EXPECT_EQ(a[2], b[2]);
+  }
+  // The second output is the confidence image.
+  ASSERT_NE(extract->GetConfidenceImage(), nullptr);
+  EXPECT_NE(extract->GetConfidenceImage()->GetPointData()->GetArray("Confidence"), nullptr);
+}
+
+TEST(CenterlineExtraction, ParametersReachTheInnerFilters)
+{
+  auto surface = TubeSurface(StraightAxis(5, 40), 0.5);
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputData(surface);
+  extract->SetAccumulationDistance(8);
+  extract->Update();
+  const vtkIdType byDefault = extract->GetOutput()->GetNumberOfPoints();
+  extract->SetGeodesicStep(6); // twice the default band: about half the vertices
+  extract->Update();
+  const vtkIdType wider = extract->GetOutput()->GetNumberOfPoints();
+  EXPECT_NEAR(static_cast<double>(wider) / byDefault, 0.5, 0.15);
+  extract->SetVoxelSize(0.5);
+  extract->Update();
+  double spacing[3];
+  extract->GetConfidenceImage()->GetSpacing(spacing);
+  EXPECT_DOUBLE_EQ(spacing[0], 0.5);
+}
+
+TEST(CenterlineExtraction, InnerErrorsAreReportedAndLeaveEmptyOutputs)
+{
+  auto surface = TubeSurface(StraightAxis(5, 40), 0.5);
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputData(surface);
+  MessageLog log;
+  log.Watch(extract);
+  extract->Update(); // AccumulationDistance not set
+  EXPECT_NE(log.Errors().find("AccumulationDistance is not set"), std::string::npos) << log.Errors();
+  EXPECT_EQ(extract->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(extract->GetConfidenceImage()->GetNumberOfPoints(), 0);
+}
+
+TEST(CenterlineExtraction, SampleInDataLiesOnItsAxis)
+{
+  // Data/y-branch-partial.off: a one-sided scan of a Y (see Data/README.md).
+  vtkNew<vtkOFFReader> reader;
+  reader->SetFileName(CENTERLINEVOTE_DATA_DIR "/y-branch-partial.off");
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputConnection(reader->GetOutputPort());
+  extract->SetAccumulationDistance(8);
+  extract->Update();
+  const GraphStats s = Analyze(extract->GetOutput());
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 3);
+  EXPECT_EQ(s.Junctions, 1);
+  // Noisy and one-sided: every vertex within 0.4 radius of the axis, on average
+  // within 0.1 radius.
+  vtkPolyData* graph = extract->GetOutput();
+  const auto axis = YAxis(5, 30);
+  EXPECT_LT(MaxDistanceToAxis(graph, axis), 2.0);
+  double sum = 0;
+  for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+  {
+    sum += DistanceToAxis(axis, graph->GetPoint(i));
+  }
+  EXPECT_LT(sum / graph->GetNumberOfPoints(), 0.5);
+}

@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+//
+// The whole method on shapes whose centerline is known on paper: the graph must
+// lie on the axis and have the axis' topology, for complete and one-sided scans.
+#include "TestShapes.h"
+
+#include "vtkAccumulationConfidence.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkGeodesicCenterlineGraph.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkNormalAccumulation.h"
+#include "vtkPointData.h"
+
+#include <gtest/gtest.h>
+
+using namespace testshapes;
+
+namespace
+{
+// The three filters chained; voxel = dacc / 8.
+vtkSmartPointer<vtkPolyData> Centerline(vtkPolyData* surface, double dacc,
+  int orientation = vtkNormalAccumulation::AUTOMATIC)
+{
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(surface);
+  accumulate->SetAccumulationDistance(dacc);
+  accumulate->SetOrientationMode(orientation);
+  vtkNew<vtkAccumulationConfidence> vote;
+  vote->SetInputConnection(accumulate->GetOutputPort());
+  vote->SetSurfaceData(surface);
+  vtkNew<vtkGeodesicCenterlineGraph> graph;
+  graph->SetInputConnection(vote->GetOutputPort());
+  graph->Update();
+  return graph->GetOutput();
+}
+
+constexpr double R = 5.0;      // tube radius
+constexpr double Dacc = 8.0;   // ray length, so the voxel is 1
+constexpr double Voxel = Dacc / 8;
+}
+
+TEST(GeodesicCenterlineGraph, StraightCylinderGivesItsAxis)
+{
+  const auto axis = StraightAxis(R, 40);
+  auto graph = Centerline(TubeSurface(axis, 0.5), Dacc);
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 2);
+  EXPECT_EQ(s.Junctions, 0);
+  EXPECT_EQ(s.Loops, 0);
+  EXPECT_GE(s.Vertices, 10); // one vertex per 3 voxels along 40
+  EXPECT_LT(MaxDistanceToAxis(graph, axis), 0.5 * Voxel);
+  // One branch, as long as the axis up to about a band at each end.
+  ASSERT_EQ(graph->GetNumberOfLines(), 1);
+  const double length = graph->GetCellData()->GetArray("Length")->GetTuple1(0);
+  EXPECT_GT(length, 40 - 2 * 3 * Voxel);
+  EXPECT_LT(length, 40 + 2 * R);
+}
+
+TEST(GeodesicCenterlineGraph, RadiusIsTheTubeRadius)
+{
+  auto graph = Centerline(TubeSurface(StraightAxis(R, 40), 0.5), Dacc);
+  vtkDataArray* radius = graph->GetPointData()->GetArray("Radius");
+  ASSERT_NE(radius, nullptr);
+  // Vertices away from the caps: the mean distance to the voting rays' origins.
+  int checked = 0;
+  for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    graph->GetPoint(i, p);
+    if (p[2] > R + 3 && p[2] < 40 - R - 3)
+    {
+      EXPECT_NEAR(radius->GetTuple1(i), R, 0.1 * R) << "vertex at z = " << p[2];
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 5);
+}
+
+TEST(GeodesicCenterlineGraph, OneSidedCylinderGivesItsAxis)
+{
+  const auto axis = StraightAxis(R, 40);
+  auto graph = Centerline(OneSided(TubeSurface(axis, 0.5), { 0, 1, 0 }), Dacc);
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 2);
+  EXPECT_EQ(s.Junctions, 0);
+  EXPECT_LT(MaxDistanceToAxis(graph, axis), 1.0 * Voxel);
+}
+
+TEST(GeodesicCenterlineGraph, TorusGivesOneClosedLoop)
+{
+  const auto axis = TorusAxis(20, R);
+  auto graph = Centerline(TubeSurface(axis, 0.5), Dacc);
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Loops, 1);
+  EXPECT_EQ(s.Ends, 0);
+  EXPECT_EQ(s.Junctions, 0);
+  EXPECT_LT(MaxDistanceToAxis(graph, axis), 0.5 * Voxel);
+  // A loop without junction is one polyline closed on itself.
+  ASSERT_EQ(graph->GetNumberOfLines(), 1);
+  auto it = vtk::TakeSmartPointer(graph->GetLines()->NewIterator());
+  it->GoToFirstCell();
+  vtkIdType n;
+  const vtkIdType* ids;
+  it->GetCurrentCell(n, ids);
+  EXPECT_EQ(ids[0], ids[n - 1]);
+}
+
+TEST(GeodesicCenterlineGraph, OneSidedTorusGivesOneClosedLoop)
+{
+  const auto axis = TorusAxis(20, R);
+  auto graph = Centerline(OneSided(TubeSurface(axis, 0.5), { 0, 0, 1 }), Dacc);
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Loops, 1);
+  EXPECT_EQ(s.Ends, 0);
+  EXPECT_LT(MaxDistanceToAxis(graph, axis), 1.0 * Voxel);
+}
+
+TEST(GeodesicCenterlineGraph, YHasOneJunctionOfDegreeThree)
+{
+  const auto axis = YAxis(R, 30);
+  auto graph = Centerline(TubeSurface(axis, 0.5), Dacc);
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 3);
+  EXPECT_EQ(s.Junctions, 1);
+  EXPECT_EQ(s.MaxDegree, 3);
+  EXPECT_EQ(s.Loops, 0);
+  EXPECT_EQ(graph->GetNumberOfLines(), 3);
+  EXPECT_LT(MaxDistanceToAxis(graph, axis, 0, 2), 0.5 * Voxel);
+  // The junction is the band piece where the arms part, up to a band past the
+  // point where the axes meet.
+  EXPECT_LT(MaxJunctionDistance(graph, { 0, 0, 0 }), 2.0 * Voxel);
+}
+
+TEST(GeodesicCenterlineGraph, OneSidedYHasOneJunctionOfDegreeThree)
+{
+  const auto axis = YAxis(R, 30);
+  auto graph = Centerline(OneSided(TubeSurface(axis, 0.5), { 0, 0, 1 }), Dacc);
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 3);
+  EXPECT_EQ(s.Junctions, 1);
+  EXPECT_EQ(s.MaxDegree, 3);
+  EXPECT_LT(MaxDistanceToAxis(graph, axis, 0, 2), 1.0 * Voxel);
+  EXPECT_LT(MaxJunctionDistance(graph, { 0, 0, 0 }), 2.0 * Voxel);
+}
+
+TEST(GeodesicCenterlineGraph, TwoSeparateTubesGiveTwoComponents)
+{
+  auto first = TubeSurface(StraightAxis(R, 30), 0.5);
+  auto second = Translated(first, { 30, 0, 0 });
+  auto graph = Centerline(Merged(first, second), Dacc);
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 2);
+  EXPECT_EQ(s.Ends, 4);
+  EXPECT_EQ(s.Junctions, 0);
+}
+
+TEST(GeodesicCenterlineGraph, OrientedPointCloudGivesTheAxis)
+{
+  const auto axis = StraightAxis(R, 40);
+  auto graph = Centerline(PointCloud(TubeSurface(axis, 0.5)), Dacc);
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 2);
+  EXPECT_EQ(s.Junctions, 0);
+  EXPECT_LT(MaxDistanceToAxis(graph, axis), 0.5 * Voxel);
+}
+
+TEST(GeodesicCenterlineGraph, FlippedNormalsAreRepairedByAutomaticMode)
+{
+  const auto axis = YAxis(R, 30);
+  auto surface = TubeSurface(axis, 0.5);
+  for (double share : { 1.0, 0.2 })
+  {
+    auto graph = Centerline(Reversed(surface, share), Dacc, vtkNormalAccumulation::AUTOMATIC);
+    const GraphStats s = Analyze(graph);
+    EXPECT_EQ(s.Components, 1) << share;
+    EXPECT_EQ(s.Ends, 3) << share;
+    EXPECT_EQ(s.Junctions, 1) << share;
+    EXPECT_LT(MaxDistanceToAxis(graph, axis, 0, 2), 0.5 * Voxel) << share;
+    EXPECT_LT(MaxJunctionDistance(graph, { 0, 0, 0 }), 2.0 * Voxel) << share;
+  }
+}
+
+TEST(GeodesicCenterlineGraph, WrongOrientationModeBreaksTheGraph)
+{
+  // Shows that the orientation matters, so that the test above can fail: rays
+  // cast outward from a closed tube never meet on its axis.
+  const auto axis = StraightAxis(R, 40);
+  auto graph = Centerline(TubeSurface(axis, 0.5), Dacc, vtkNormalAccumulation::INWARD);
+  EXPECT_GT(graph->GetNumberOfPoints() > 0 ? MaxDistanceToAxis(graph, axis) : 1e9, R / 2);
+}
+
+TEST(GeodesicCenterlineGraph, MetresAndMillimetresGiveTheSameCenterline)
+{
+  auto surface = TubeSurface(YAxis(R, 30), 0.5);
+  auto metres = Centerline(surface, Dacc);
+  auto millimetres = Centerline(Scaled(surface, 1000), 1000 * Dacc);
+  ASSERT_EQ(metres->GetNumberOfPoints(), millimetres->GetNumberOfPoints());
+  ASSERT_EQ(metres->GetNumberOfLines(), millimetres->GetNumberOfLines());
+  for (vtkIdType i = 0; i < metres->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    metres->GetPoint(i, a);
+    millimetres->GetPoint(i, b);
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(1000 * a[k], b[k], 1e-3 * Voxel * 1000);
+    }
+  }
+}
+
+TEST(GeodesicCenterlineGraph, EmptyImageGivesEmptyGraph)
+{
+  vtkNew<vtkImageData> empty;
+  vtkNew<vtkGeodesicCenterlineGraph> graph;
+  graph->SetInputData(empty);
+  MessageLog log;
+  log.Watch(graph);
+  graph->Update();
+  EXPECT_EQ(graph->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(log.Errors().empty()) << log.Errors();
+}
+
+TEST(GeodesicCenterlineGraph, ImageWithoutConfidenceIsRefused)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 4, 4);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  vtkNew<vtkGeodesicCenterlineGraph> graph;
+  graph->SetInputData(image);
+  MessageLog log;
+  log.Watch(graph);
+  graph->Update();
+  EXPECT_EQ(graph->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_NE(log.Errors().find("Confidence"), std::string::npos) << log.Errors();
+}
+
+TEST(GeodesicCenterlineGraph, SmallComponentsAreDropped)
+{
+  auto surface = TubeSurface(StraightAxis(R, 40), 0.5);
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(surface);
+  accumulate->SetAccumulationDistance(Dacc);
+  vtkNew<vtkAccumulationConfidence> vote;
+  vote->SetInputConnection(accumulate->GetOutputPort());
+  vote->SetSurfaceData(surface);
+  vtkNew<vtkGeodesicCenterlineGraph> graph;
+  graph->SetInputConnection(vote->GetOutputPort());
+  graph->Update();
+  ASSERT_GT(graph->GetOutput()->GetNumberOfPoints(), 0);
+  graph->SetMinimumComponentSize(100000); // more than the tube has
+  graph->Update();
+  EXPECT_EQ(graph->GetOutput()->GetNumberOfPoints(), 0);
+}

@@ -1,0 +1,333 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+#include "TestShapes.h"
+
+#include "vtkBitArray.h"
+#include "vtkCellData.h"
+#include "vtkCylinderSource.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkNormalAccumulation.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkSMPTools.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnsignedIntArray.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace testshapes;
+
+namespace
+{
+vtkSmartPointer<vtkImageData> Accumulate(vtkPolyData* surface, double dacc,
+  int orientation = vtkNormalAccumulation::AUTOMATIC, double voxel = 0)
+{
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(surface);
+  accumulate->SetAccumulationDistance(dacc);
+  accumulate->SetOrientationMode(orientation);
+  accumulate->SetVoxelSize(voxel);
+  accumulate->Update();
+  return accumulate->GetOutput();
+}
+
+vtkUnsignedIntArray* Counts(vtkImageData* image)
+{
+  return vtkUnsignedIntArray::SafeDownCast(image->GetPointData()->GetArray("Accumulation"));
+}
+
+vtkSmartPointer<vtkPolyData> OneRay(const double origin[3], const double normal[3])
+{
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(origin);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  normals->InsertNextTuple(normal);
+  cloud->SetPoints(points);
+  cloud->GetPointData()->SetNormals(normals);
+  return cloud;
+}
+
+// In a slice across a straight tube along z, the voxel of largest count.
+void PeakOfSlice(vtkImageData* image, double z, double peak[3])
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  double origin[3], spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  const int k = static_cast<int>(std::lround((z - origin[2]) / spacing[2]));
+  vtkUnsignedIntArray* counts = Counts(image);
+  vtkTypeUInt32 best = 0;
+  for (int j = 0; j < dims[1]; ++j)
+    for (int i = 0; i < dims[0]; ++i)
+    {
+      int ijk[3] = { i, j, k };
+      const vtkIdType id = image->ComputePointId(ijk);
+      if (counts->GetValue(id) > best)
+      {
+        best = counts->GetValue(id);
+        image->GetPoint(id, peak);
+      }
+    }
+}
+}
+
+TEST(NormalAccumulation, CountsPeakOnTheAxisOfACylinder)
+{
+  auto image = Accumulate(TubeSurface(StraightAxis(5, 40), 0.5), 8);
+  ASSERT_NE(Counts(image), nullptr);
+  EXPECT_EQ(image->GetPointData()->GetScalars(), Counts(image));
+  double spacing[3];
+  image->GetSpacing(spacing);
+  EXPECT_DOUBLE_EQ(spacing[0], 1.0); // dacc / 8
+  double peak[3];
+  PeakOfSlice(image, 20, peak);
+  EXPECT_LE(std::hypot(peak[0], peak[1]), 0.5 * std::sqrt(2.0) + 1e-9);
+}
+
+TEST(NormalAccumulation, GridCoversTheInputPaddedByTheRayLength)
+{
+  auto surface = TubeSurface(StraightAxis(5, 40), 0.5);
+  auto image = Accumulate(surface, 8);
+  double in[6], out[6];
+  surface->GetBounds(in);
+  image->GetBounds(out);
+  for (int a = 0; a < 3; ++a)
+  {
+    EXPECT_LE(out[2 * a], in[2 * a] - 8);
+    EXPECT_GE(out[2 * a + 1], in[2 * a + 1] + 8);
+    EXPECT_LT(out[2 * a + 1] - out[2 * a], in[2 * a + 1] - in[2 * a] + 16 + 2.0);
+  }
+}
+
+TEST(NormalAccumulation, ARayCountsOnceInEveryVoxelItCrosses)
+{
+  // A ray from inside a voxel in a generic direction: it crosses one voxel more
+  // than the number of grid planes (between voxels) it meets.
+  const double origin[3] = { 0.1, 0.2, 0.3 };
+  double dir[3] = { 0.8, 0.5, -0.33 };
+  const double norm = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+  for (double& d : dir)
+  {
+    d /= norm;
+  }
+  const double dacc = 10, voxel = 1;
+  auto image = Accumulate(OneRay(origin, dir), dacc, vtkNormalAccumulation::INWARD, voxel);
+  double gridOrigin[3];
+  image->GetOrigin(gridOrigin);
+  int crossings = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    // Planes between voxels sit half a voxel off the centres.
+    const double u0 = (origin[a] - gridOrigin[a]) / voxel + 0.5;
+    const double u1 = u0 + dir[a] * dacc / voxel;
+    crossings += std::abs(static_cast<int>(std::floor(u1)) - static_cast<int>(std::floor(u0)));
+  }
+  vtkUnsignedIntArray* counts = Counts(image);
+  vtkIdType nonZero = 0;
+  for (vtkIdType v = 0; v < counts->GetNumberOfTuples(); ++v)
+  {
+    ASSERT_LE(counts->GetValue(v), 1u);
+    nonZero += counts->GetValue(v);
+  }
+  EXPECT_EQ(nonZero, crossings + 1);
+}
+
+TEST(NormalAccumulation, SameImageOnOneAndManyThreads)
+{
+  auto surface = Reversed(TubeSurface(YAxis(5, 25), 0.5), 0.2);
+  vtkSMPTools::Initialize(1);
+  ASSERT_EQ(vtkSMPTools::GetEstimatedNumberOfThreads(), 1);
+  auto one = Accumulate(surface, 8);
+  vtkSMPTools::Initialize(4);
+  ASSERT_GT(vtkSMPTools::GetEstimatedNumberOfThreads(), 1);
+  auto many = Accumulate(surface, 8);
+  vtkSMPTools::Initialize(0);
+  ASSERT_EQ(Counts(one)->GetNumberOfTuples(), Counts(many)->GetNumberOfTuples());
+  for (vtkIdType v = 0; v < Counts(one)->GetNumberOfTuples(); ++v)
+  {
+    ASSERT_EQ(Counts(one)->GetValue(v), Counts(many)->GetValue(v)) << "voxel " << v;
+  }
+}
+
+TEST(NormalAccumulation, AutomaticOrientationFindsInwardForEveryRay)
+{
+  auto surface = TubeSurface(StraightAxis(5, 40), 0.5); // normals point outward
+  for (bool flipped : { false, true })
+  {
+    auto image = Accumulate(flipped ? Reversed(surface).GetPointer() : surface.GetPointer(), 8);
+    auto* along = vtkBitArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayAlongNormal"));
+    ASSERT_NE(along, nullptr);
+    vtkIdType alongCount = 0;
+    for (vtkIdType s = 0; s < along->GetNumberOfTuples(); ++s)
+    {
+      alongCount += along->GetValue(s);
+    }
+    // Outward normals: every ray goes against its normal; flipped: along it.
+    const double share = static_cast<double>(alongCount) / along->GetNumberOfTuples();
+    EXPECT_NEAR(share, flipped ? 1.0 : 0.0, 0.01) << (flipped ? "flipped" : "outward");
+  }
+}
+
+TEST(NormalAccumulation, SamplingDoesNotDependOnTheTriangulation)
+{
+  // An open cylinder of 64 long thin faces (40 long, 0.5 wide) against a fine
+  // mesh of the same tube: the same number of rays and the same peak.
+  vtkNew<vtkCylinderSource> cylinder;
+  cylinder->SetRadius(5);
+  cylinder->SetHeight(40);
+  cylinder->SetResolution(64);
+  cylinder->CappingOff();
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(cylinder->GetOutputPort());
+  triangles->Update();
+  vtkPolyData* coarse = triangles->GetOutput();
+  coarse->GetPointData()->Initialize(); // rely on the winding only
+  ASSERT_EQ(coarse->GetNumberOfPolys(), 128);
+  auto coarseImage = Accumulate(coarse, 8);
+  // The same tube sampled finely everywhere: compare the counts on the axis.
+  vtkNew<vtkCylinderSource> fine;
+  fine->SetRadius(5);
+  fine->SetHeight(40);
+  fine->SetResolution(512);
+  fine->CappingOff();
+  vtkNew<vtkTriangleFilter> fineTriangles;
+  fineTriangles->SetInputConnection(fine->GetOutputPort());
+  fineTriangles->Update();
+  fineTriangles->GetOutput()->GetPointData()->Initialize();
+  auto fineImage = Accumulate(fineTriangles->GetOutput(), 8);
+  const double axis[3] = { 0, 0, 0 };
+  const vtkIdType ca = coarseImage->FindPoint(const_cast<double*>(axis));
+  const vtkIdType fa = fineImage->FindPoint(const_cast<double*>(axis));
+  const double c = Counts(coarseImage)->GetValue(ca);
+  const double f = Counts(fineImage)->GetValue(fa);
+  EXPECT_GT(f, 100);
+  EXPECT_NEAR(c / f, 1.0, 0.05);
+}
+
+TEST(NormalAccumulation, EmptyInputGivesEmptyImage)
+{
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(empty);
+  accumulate->SetAccumulationDistance(1);
+  MessageLog log;
+  log.Watch(accumulate);
+  accumulate->Update();
+  EXPECT_EQ(accumulate->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(log.Errors().empty()) << log.Errors();
+}
+
+namespace
+{
+std::string ErrorsFor(vtkPolyData* input, double dacc, double voxel = 0, vtkIdType maxVoxels = 0)
+{
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(input);
+  accumulate->SetAccumulationDistance(dacc);
+  accumulate->SetVoxelSize(voxel);
+  if (maxVoxels > 0)
+  {
+    accumulate->SetMaximumNumberOfVoxels(maxVoxels);
+  }
+  MessageLog log;
+  log.Watch(accumulate);
+  accumulate->Update();
+  EXPECT_EQ(accumulate->GetOutput()->GetNumberOfPoints(), 0) << "an error leaves an empty output";
+  return log.Errors();
+}
+}
+
+TEST(NormalAccumulation, UnsetAccumulationDistanceIsRefused)
+{
+  auto surface = TubeSurface(StraightAxis(5, 10), 1);
+  EXPECT_NE(ErrorsFor(surface, 0).find("AccumulationDistance is not set"), std::string::npos);
+}
+
+TEST(NormalAccumulation, GridOverTheMemoryGuardIsRefused)
+{
+  auto surface = TubeSurface(StraightAxis(5, 10), 1);
+  const std::string errors = ErrorsFor(surface, 8, 0.01);
+  EXPECT_NE(errors.find("MaximumNumberOfVoxels"), std::string::npos) << errors;
+  EXPECT_NE(errors.find(" x "), std::string::npos) << "names the grid size: " << errors;
+  EXPECT_NE(ErrorsFor(surface, 8, 0, 1000).find("MaximumNumberOfVoxels"), std::string::npos);
+}
+
+TEST(NormalAccumulation, PointCloudWithoutNormalsIsRefused)
+{
+  vtkNew<vtkPolyData> cloud;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  cloud->SetPoints(points);
+  EXPECT_NE(ErrorsFor(cloud, 2).find("no point normals"), std::string::npos);
+}
+
+TEST(NormalAccumulation, NonFiniteCoordinatesAreRefused)
+{
+  auto surface = TubeSurface(StraightAxis(5, 10), 1);
+  vtkNew<vtkPolyData> broken;
+  broken->DeepCopy(surface);
+  broken->GetPoints()->SetPoint(3, std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  EXPECT_NE(ErrorsFor(broken, 8).find("non-finite"), std::string::npos);
+}
+
+TEST(NormalAccumulation, DegenerateFacesAreSkippedSilently)
+{
+  vtkNew<vtkPolyData> mesh;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  points->InsertNextPoint(2, 0, 0); // collinear: no area, no normal
+  points->InsertNextPoint(0, 1, 0);
+  mesh->SetPoints(points);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType flat[3] = { 0, 1, 2 }, good[3] = { 0, 1, 3 };
+  polys->InsertNextCell(3, flat);
+  polys->InsertNextCell(3, good);
+  mesh->SetPolys(polys);
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(mesh);
+  accumulate->SetAccumulationDistance(1);
+  accumulate->SetVoxelSize(0.1);
+  MessageLog log;
+  log.Watch(accumulate);
+  accumulate->Update();
+  EXPECT_TRUE(log.Errors().empty()) << log.Errors();
+  EXPECT_TRUE(log.Warnings().empty()) << log.Warnings();
+  auto* along = accumulate->GetOutput()->GetFieldData()->GetAbstractArray("RayAlongNormal");
+  ASSERT_NE(along, nullptr);
+  // Rays come from the good face only: 0.5 area / 0.01 voxel area * 4 per voxel area.
+  EXPECT_EQ(along->GetNumberOfTuples(), 200);
+}
+
+TEST(NormalAccumulation, ZeroCellNormalsAreSkippedWithAWarning)
+{
+  auto surface = TubeSurface(StraightAxis(5, 10), 1);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(surface->GetNumberOfCells());
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    const float n[3] = { 0, 0, c == 0 ? 0.f : 1.f };
+    normals->SetTypedTuple(c, n);
+  }
+  surface->GetCellData()->SetNormals(normals);
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(surface);
+  accumulate->SetAccumulationDistance(8);
+  MessageLog log;
+  log.Watch(accumulate);
+  accumulate->Update();
+  EXPECT_TRUE(log.Errors().empty()) << log.Errors();
+  EXPECT_NE(log.Warnings().find("1 faces were skipped"), std::string::npos) << log.Warnings();
+}

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+//
+// Shapes whose centerline is known on paper, and helpers to check a graph
+// against it. Shared by the C++ tests.
+#ifndef TestShapes_h
+#define TestShapes_h
+
+#include "vtkAlgorithm.h"
+#include "vtkCommand.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace testshapes
+{
+using Vec3 = std::array<double, 3>;
+
+/** A piece of axis: a segment from A to B, radius going from RA to RB. */
+struct Segment
+{
+  Vec3 A;
+  Vec3 B;
+  double RA;
+  double RB;
+};
+
+/** The closed surface around the axis segments (round-capped tubes, their union),
+ * triangulated at about `edge` world units, with outward winding. */
+vtkSmartPointer<vtkPolyData> TubeSurface(const std::vector<Segment>& axis, double edge);
+
+/** Axis of a straight tube along z from 0 to `length`. */
+std::vector<Segment> StraightAxis(double radius, double length);
+/** Axis of a torus in the plane z = 0: circle of radius `major`, tube radius `minor`. */
+std::vector<Segment> TorusAxis(double major, double minor, int pieces = 96);
+/** Axis of a Y: three arms of `length` from the origin in the plane z = 0, 120 degrees apart. */
+std::vector<Segment> YAxis(double radius, double length);
+
+/** Distance from p to the nearest axis segment. */
+double DistanceToAxis(const std::vector<Segment>& axis, const double p[3]);
+
+/** What a scanner looking along -direction sees: the faces whose normal has a positive
+ * component along `direction`. */
+vtkSmartPointer<vtkPolyData> OneSided(vtkPolyData* mesh, const Vec3& direction);
+/** The mesh scaled by `factor` about the origin. */
+vtkSmartPointer<vtkPolyData> Scaled(vtkPolyData* mesh, double factor);
+/** The mesh with the winding of every face reversed, or of a `share` of them (every k-th). */
+vtkSmartPointer<vtkPolyData> Reversed(vtkPolyData* mesh, double share = 1.0);
+/** An oriented point cloud: the face centres with their (winding) normals, no faces. */
+vtkSmartPointer<vtkPolyData> PointCloud(vtkPolyData* mesh);
+/** Translate the mesh by `offset`. */
+vtkSmartPointer<vtkPolyData> Translated(vtkPolyData* mesh, const Vec3& offset);
+/** Two meshes in one vtkPolyData. */
+vtkSmartPointer<vtkPolyData> Merged(vtkPolyData* a, vtkPolyData* b);
+
+/** Topology of a graph made by vtkGeodesicCenterlineGraph. */
+struct GraphStats
+{
+  int Vertices = 0;
+  int Components = 0;
+  int Ends = 0;      // degree 1
+  int Junctions = 0; // degree 3 or more
+  int MaxDegree = 0;
+  int Loops = 0;     // independent cycles: edges - vertices + components
+};
+GraphStats Analyze(vtkPolyData* graph);
+
+/** Largest distance from a graph vertex to the axis; `minDegree`..`maxDegree` select the
+ * vertices by their number of edges (all by default). */
+double MaxDistanceToAxis(
+  vtkPolyData* graph, const std::vector<Segment>& axis, int minDegree = 0, int maxDegree = 1 << 30);
+/** Largest distance from a junction (degree 3 or more) to `point`. */
+double MaxJunctionDistance(vtkPolyData* graph, const Vec3& point);
+
+/** Records the error and warning messages of algorithms. */
+class MessageLog
+{
+public:
+  MessageLog();
+  void Watch(vtkAlgorithm* algorithm);
+  const std::string& Errors() const { return this->ErrorText; }
+  const std::string& Warnings() const { return this->WarningText; }
+
+private:
+  std::string ErrorText;
+  std::string WarningText;
+  vtkSmartPointer<vtkCommand> Command;
+};
+}
+
+#endif
