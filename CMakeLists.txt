@@ -10,6 +10,7 @@ include(GNUInstallDirs)
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(CENTERLINEVOTE_BUILD_TESTING "Build the tests in Testing/" ON)
+option(CENTERLINEVOTE_WRAP_PYTHON "Build the Python package (VTK's wrapping)" ON)
 
 if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -20,7 +21,15 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
+# VTK's imported Python targets need Python found first.
+set(_centerlinevote_vtk_python_components)
+if (CENTERLINEVOTE_WRAP_PYTHON)
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(_centerlinevote_vtk_python_components Python WrappingPythonCore)
+endif ()
+
 find_package(VTK 9.1 REQUIRED COMPONENTS
+  ${_centerlinevote_vtk_python_components}
   CommonCore
   CommonDataModel
   CommonExecutionModel
@@ -62,6 +71,10 @@ install(FILES
   "${CMAKE_BINARY_DIR}/${_centerlinevote_cmake_dir}/CenterlineVoteConfig.cmake"
   "${CMAKE_BINARY_DIR}/${_centerlinevote_cmake_dir}/CenterlineVoteConfigVersion.cmake"
   DESTINATION "${_centerlinevote_cmake_dir}")
+
+if (CENTERLINEVOTE_WRAP_PYTHON)
+  add_subdirectory(Wrapping)
+endif ()
 
 if (CENTERLINEVOTE_BUILD_TESTING)
   enable_testing()

@@ -5,6 +5,9 @@
 #include "vtkAccumulationConfidence.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkPointData.h"
 #include "vtkGeodesicCenterlineGraph.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -14,7 +17,11 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <utility>
+#include <vector>
 #include <string>
 
 vtkStandardNewMacro(vtkCenterlineExtraction);
@@ -45,7 +52,13 @@ struct InnerErrors
       errors->Messages += (errors->Messages.empty() ? "" : " ") + text;
     });
   }
-  void Watch(vtkAlgorithm* algorithm) { algorithm->AddObserver(vtkCommand::ErrorEvent, this->Command); }
+  void Watch(vtkAlgorithm* algorithm)
+  {
+    algorithm->AddObserver(vtkCommand::ErrorEvent, this->Command);
+    // The executive then says the algorithm "returned failure": nothing to add.
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Silence);
+  }
+  vtkNew<vtkCallbackCommand> Silence;
 };
 
 // Forwards the progress of one stage as a share of the composite's progress.
@@ -127,10 +140,27 @@ int vtkCenterlineExtraction::RequestData(
   // The inner pipeline runs on a shallow copy so that it never reaches upstream.
   vtkNew<vtkPolyData> surface;
   surface->ShallowCopy(input);
+  if (surface->GetNumberOfPoints() == 0)
+  {
+    return 1;
+  }
+
+  this->EffectiveAccumulationDistance = this->AccumulationDistance;
+  if (this->EffectiveAccumulationDistance == 0)
+  {
+    this->EffectiveAccumulationDistance = EstimateAccumulationDistance(surface);
+    if (this->EffectiveAccumulationDistance == 0)
+    {
+      vtkErrorMacro("AccumulationDistance is not set and could not be estimated (no tube "
+                    "axis found): set it, in the input's units, larger than the radius of "
+                    "the widest tube.");
+      return 0;
+    }
+  }
 
   vtkNew<vtkNormalAccumulation> accumulate;
   accumulate->SetInputData(surface);
-  accumulate->SetAccumulationDistance(this->AccumulationDistance);
+  accumulate->SetAccumulationDistance(this->EffectiveAccumulationDistance);
   accumulate->SetVoxelSize(this->VoxelSize);
   accumulate->SetSamplingDensity(this->SamplingDensity);
   accumulate->SetOrientationMode(this->OrientationMode);
@@ -147,6 +177,7 @@ int vtkCenterlineExtraction::RequestData(
   extract->SetDilationRadius(this->DilationRadius);
   extract->SetGeodesicStep(this->GeodesicStep);
   extract->SetMinimumComponentSize(this->MinimumComponentSize);
+  extract->SetSpurLength(this->SpurLength);
 
   InnerErrors errors;
   StageProgress p1(this, 0.0, 0.4), p2(this, 0.4, 0.4), p3(this, 0.8, 0.2);
@@ -173,6 +204,68 @@ int vtkCenterlineExtraction::RequestData(
 }
 
 //------------------------------------------------------------------------------
+double vtkCenterlineExtraction::EstimateAccumulationDistance(vtkPolyData* surface)
+{
+  if (!surface || surface->GetNumberOfPoints() == 0)
+  {
+    return 0;
+  }
+  const double diagonal = surface->GetLength();
+  if (!(diagonal > 0) || !std::isfinite(diagonal))
+  {
+    return 0;
+  }
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(surface);
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(copy);
+  accumulate->SetAccumulationDistance(diagonal / 4);
+  accumulate->SetVoxelSize(diagonal / 128);
+  vtkNew<vtkAccumulationConfidence> vote;
+  vote->SetInputConnection(accumulate->GetOutputPort());
+  vote->SetSurfaceData(copy);
+  InnerErrors errors; // a failed estimate is reported by the caller
+  errors.Watch(accumulate);
+  errors.Watch(vote);
+  vote->Update();
+  vtkImageData* image = vote->GetOutput();
+  vtkDataArray* confidence = image->GetPointData()->GetArray("Confidence");
+  vtkDataArray* counts = image->GetPointData()->GetArray("Accumulation");
+  vtkDataArray* radius = image->GetPointData()->GetArray("Radius");
+  if (!errors.Messages.empty() || !confidence || !counts || !radius)
+  {
+    return 0;
+  }
+  std::vector<std::pair<double, double>> votes; // (radius, votes)
+  double total = 0;
+  for (vtkIdType v = 0; v < image->GetNumberOfPoints(); ++v)
+  {
+    const double c = confidence->GetTuple1(v);
+    if (c >= 0.5)
+    {
+      const double w = c * counts->GetTuple1(v);
+      votes.emplace_back(radius->GetTuple1(v), w);
+      total += w;
+    }
+  }
+  if (votes.empty() || !(total > 0))
+  {
+    return 0;
+  }
+  std::sort(votes.begin(), votes.end());
+  double running = 0;
+  for (const auto& [r, w] : votes)
+  {
+    running += w;
+    if (running >= 0.9 * total)
+    {
+      return 1.5 * r;
+    }
+  }
+  return 1.5 * votes.back().first;
+}
+
+//------------------------------------------------------------------------------
 void vtkCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -186,4 +279,5 @@ void vtkCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DilationRadius: " << this->DilationRadius << "\n";
   os << indent << "GeodesicStep: " << this->GeodesicStep << "\n";
   os << indent << "MinimumComponentSize: " << this->MinimumComponentSize << "\n";
+  os << indent << "SpurLength: " << this->SpurLength << "\n";
 }

@@ -38,7 +38,10 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** Ray length, world units, no default (see vtkNormalAccumulation). */
+  /**
+   * Ray length, world units (see vtkNormalAccumulation). 0 (the default) estimates
+   * it from the data with EstimateAccumulationDistance; set it for real work.
+   */
   vtkSetClampMacro(AccumulationDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(AccumulationDistance, double);
   ///@}
@@ -88,6 +91,23 @@ public:
   vtkGetMacro(MinimumComponentSize, int);
   ///@}
 
+  ///@{
+  /** Free side branches shorter than this many radii are pruned; default 2. */
+  vtkSetClampMacro(SpurLength, double, 0.0, 100.0);
+  vtkGetMacro(SpurLength, double);
+  ///@}
+
+  /** The ray length used by the last run: AccumulationDistance or its estimate. */
+  vtkGetMacro(EffectiveAccumulationDistance, double);
+
+  /**
+   * An AccumulationDistance for `surface`, in its units: 1.5 times the radius that
+   * 90% of the axis votes are within, measured by a first, coarse pass (rays of a
+   * quarter of the bounding-box diagonal, voxels of 1/128 of it). 0 when no axis is
+   * found. Thin tubes, under about 1/100 of the diagonal, need a value set by hand.
+   */
+  static double EstimateAccumulationDistance(vtkPolyData* surface);
+
   /** The confidence image of the last run (output port 1). */
   vtkImageData* GetConfidenceImage();
 
@@ -110,6 +130,8 @@ protected:
   double DilationRadius = 0.0;
   double GeodesicStep = 0.0;
   int MinimumComponentSize = 8;
+  double SpurLength = 2.0;
+  double EffectiveAccumulationDistance = 0.0;
 
 private:
   vtkCenterlineExtraction(const vtkCenterlineExtraction&) = delete;

@@ -185,6 +185,33 @@ struct NodeSums
   double Confidence = 0;
 };
 
+// Drops the `removed` vertices and their edges, numbering the others in order.
+void RemoveNodes(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int32_t>>& edges,
+  const std::vector<char>& removed)
+{
+  const size_t n = sums.size();
+  std::vector<int32_t> renumber(n, -1);
+  std::vector<NodeSums> kept;
+  for (size_t v = 0; v < n; ++v)
+  {
+    if (!removed[v])
+    {
+      renumber[v] = static_cast<int32_t>(kept.size());
+      kept.push_back(sums[v]);
+    }
+  }
+  std::vector<std::pair<int32_t, int32_t>> keptEdges;
+  for (const auto& e : edges)
+  {
+    if (!removed[e.first] && !removed[e.second])
+    {
+      keptEdges.emplace_back(renumber[e.first], renumber[e.second]);
+    }
+  }
+  sums.swap(kept);
+  edges.swap(keptEdges);
+}
+
 // The dilation reaches past the confident voxels, so bands end in pieces that no
 // ray voted for: tips that stick out of the axis by the dilation radius. Remove
 // such vertices while they are ends (or alone); unvoted vertices that join voted
@@ -226,26 +253,98 @@ void PruneUnvotedLeaves(std::vector<NodeSums>& sums, std::vector<std::pair<int32
       }
     }
   }
-  std::vector<int32_t> renumber(n, -1);
-  std::vector<NodeSums> kept;
-  for (size_t v = 0; v < n; ++v)
+  RemoveNodes(sums, edges, removed);
+}
+
+void NodePosition(const NodeSums& s, double x[3])
+{
+  for (int a = 0; a < 3; ++a)
   {
-    if (!removed[v])
-    {
-      renumber[v] = static_cast<int32_t>(kept.size());
-      kept.push_back(sums[v]);
-    }
+    x[a] = s.Weight > 0 ? s.Position[a] / s.Weight : s.PlainPosition[a] / s.Count;
   }
-  std::vector<std::pair<int32_t, int32_t>> keptEdges;
+}
+
+double NodeRadius(const NodeSums& s)
+{
+  return s.Weight > 0 ? s.Radius / s.Weight : 0.0;
+}
+
+// Noise on the surface makes short side branches: chains from a free end to a
+// junction, shorter than the tube is wide there. Remove those shorter than
+// `factor` times the junction's radius, one at a time so that a junction left
+// with two branches becomes a plain vertex before the next spur is judged.
+void PruneSpurs(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int32_t>>& edges, double factor)
+{
+  if (!(factor > 0))
+  {
+    return;
+  }
+  const size_t n = sums.size();
+  std::vector<std::vector<int32_t>> neighbours(n);
   for (const auto& e : edges)
   {
-    if (!removed[e.first] && !removed[e.second])
+    neighbours[e.first].push_back(e.second);
+    neighbours[e.second].push_back(e.first);
+  }
+  std::vector<char> removed(n, 0);
+  std::vector<size_t> degree(n);
+  for (size_t v = 0; v < n; ++v)
+  {
+    degree[v] = neighbours[v].size();
+  }
+  auto next = [&](int32_t at, int32_t from) {
+    for (int32_t w : neighbours[at])
     {
-      keptEdges.emplace_back(renumber[e.first], renumber[e.second]);
+      if (!removed[w] && w != from)
+      {
+        return w;
+      }
+    }
+    return int32_t(-1);
+  };
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    for (size_t end = 0; end < n; ++end)
+    {
+      if (removed[end] || degree[end] != 1)
+      {
+        continue;
+      }
+      std::vector<int32_t> chain{ static_cast<int32_t>(end) };
+      double length = 0;
+      int32_t previous = -1, current = static_cast<int32_t>(end);
+      for (;;)
+      {
+        const int32_t following = next(current, previous);
+        if (following < 0)
+        {
+          break;
+        }
+        double a[3], b[3];
+        NodePosition(sums[current], a);
+        NodePosition(sums[following], b);
+        length += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+        previous = current;
+        current = following;
+        if (degree[current] != 2)
+        {
+          break;
+        }
+        chain.push_back(current);
+      }
+      if (degree[current] >= 3 && length < factor * NodeRadius(sums[current]))
+      {
+        for (int32_t v : chain)
+        {
+          removed[v] = 1;
+        }
+        --degree[current];
+        changed = true;
+      }
     }
   }
-  sums.swap(kept);
-  edges.swap(keptEdges);
+  RemoveNodes(sums, edges, removed);
 }
 } // namespace
 
@@ -554,6 +653,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   PruneUnvotedLeaves(sums, edges);
+  PruneSpurs(sums, edges, this->SpurLength);
   const vtkIdType nNodes = static_cast<vtkIdType>(sums.size());
   this->UpdateProgress(0.8);
 
@@ -633,12 +733,9 @@ int vtkGeodesicCenterlineGraph::RequestData(
   {
     const NodeSums& s = sums[v];
     double x[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      x[a] = s.Weight > 0 ? s.Position[a] / s.Weight : s.PlainPosition[a] / s.Count;
-    }
+    NodePosition(s, x);
     points->SetPoint(v, x);
-    nodeRadius->SetValue(v, s.Weight > 0 ? s.Radius / s.Weight : 0.0);
+    nodeRadius->SetValue(v, NodeRadius(s));
     nodeConfidence->SetValue(v, s.Weight > 0 ? s.Confidence / s.Weight : 0.0);
     degree->SetValue(v, static_cast<int>(adjacency[v].size()));
   }
@@ -692,4 +789,5 @@ void vtkGeodesicCenterlineGraph::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DilationRadius: " << this->DilationRadius << "\n";
   os << indent << "GeodesicStep: " << this->GeodesicStep << "\n";
   os << indent << "MinimumComponentSize: " << this->MinimumComponentSize << "\n";
+  os << indent << "SpurLength: " << this->SpurLength << "\n";
 }

@@ -14,7 +14,8 @@
  * connected piece of a band is one vertex of the graph, at the barycentre of its
  * voxels weighted by their votes (a real position, not rounded to voxels); two
  * pieces of consecutive bands that touch are joined by an edge. Where a tube closes
- * a loop the bands meet and the graph closes it too.
+ * a loop the bands meet and the graph closes it too. Ends that no ray voted for
+ * (the dilation's tips) and side branches shorter than SpurLength radii are pruned.
  *
  * Input: the image of vtkAccumulationConfidence, with point-data `Confidence`,
  * `Accumulation` and `Radius`.
@@ -72,6 +73,15 @@ public:
   vtkGetMacro(MinimumComponentSize, int);
   ///@}
 
+  ///@{
+  /**
+   * Side branches that end free and are shorter than SpurLength times the tube
+   * radius at their junction are removed as noise, in [0, 100]; default 2, 0 keeps all.
+   */
+  vtkSetClampMacro(SpurLength, double, 0.0, 100.0);
+  vtkGetMacro(SpurLength, double);
+  ///@}
+
 protected:
   vtkGeodesicCenterlineGraph() = default;
   ~vtkGeodesicCenterlineGraph() override = default;
@@ -84,6 +94,7 @@ protected:
   double DilationRadius = 0.0;
   double GeodesicStep = 0.0;
   int MinimumComponentSize = 8;
+  double SpurLength = 2.0;
 
 private:
   vtkGeodesicCenterlineGraph(const vtkGeodesicCenterlineGraph&) = delete;

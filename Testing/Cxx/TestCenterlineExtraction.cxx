@@ -69,15 +69,41 @@ TEST(CenterlineExtraction, ParametersReachTheInnerFilters)
   EXPECT_DOUBLE_EQ(spacing[0], 0.5);
 }
 
+TEST(CenterlineExtraction, AccumulationDistanceIsEstimatedWhenNotSet)
+{
+  // 1.5 times the radius, from a coarse first pass: within 15% for these tubes.
+  for (const auto& axis : { StraightAxis(5, 40), YAxis(5, 30), TorusAxis(20, 5) })
+  {
+    auto surface = TubeSurface(axis, 0.5);
+    const double estimate = vtkCenterlineExtraction::EstimateAccumulationDistance(surface);
+    EXPECT_NEAR(estimate, 7.5, 0.15 * 7.5);
+    // The same in millimetres.
+    EXPECT_NEAR(vtkCenterlineExtraction::EstimateAccumulationDistance(Scaled(surface, 1000)),
+      1000 * estimate, 1e-6 * 1000 * estimate);
+  }
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputData(TubeSurface(StraightAxis(5, 40), 0.5));
+  extract->Update();
+  EXPECT_NEAR(extract->GetEffectiveAccumulationDistance(), 7.5, 0.15 * 7.5);
+  const GraphStats s = Analyze(extract->GetOutput());
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 2);
+}
+
 TEST(CenterlineExtraction, InnerErrorsAreReportedAndLeaveEmptyOutputs)
 {
   auto surface = TubeSurface(StraightAxis(5, 40), 0.5);
   vtkNew<vtkCenterlineExtraction> extract;
   extract->SetInputData(surface);
+  extract->SetAccumulationDistance(8);
+  extract->SetMaximumNumberOfVoxels(1000);
   MessageLog log;
   log.Watch(extract);
-  extract->Update(); // AccumulationDistance not set
-  EXPECT_NE(log.Errors().find("AccumulationDistance is not set"), std::string::npos) << log.Errors();
+  extract->Update();
+  EXPECT_NE(log.Errors().find("MaximumNumberOfVoxels"), std::string::npos) << log.Errors();
+  // One message, from the composite, not one per inner filter.
+  EXPECT_EQ(log.Errors().find("ERROR: In"), log.Errors().rfind("ERROR: In")) << log.Errors();
+  EXPECT_NE(log.Errors().find("vtkCenterlineExtraction"), std::string::npos) << log.Errors();
   EXPECT_EQ(extract->GetOutput()->GetNumberOfPoints(), 0);
   EXPECT_EQ(extract->GetConfidenceImage()->GetNumberOfPoints(), 0);
 }

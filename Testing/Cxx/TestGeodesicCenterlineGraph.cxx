@@ -220,6 +220,36 @@ TEST(GeodesicCenterlineGraph, MetresAndMillimetresGiveTheSameCenterline)
   }
 }
 
+TEST(GeodesicCenterlineGraph, SpursShorterThanTwoRadiiArePruned)
+{
+  // A tube along z with a real side branch (16 long, radius 3) and a stub that
+  // pokes 2.5 out of the wall (7 long from the axis, radius 2.5).
+  std::vector<Segment> axis = StraightAxis(R, 60);
+  axis.push_back({ { 0, 0, 20 }, { 16, 0, 20 }, 3, 3 });
+  axis.push_back({ { 0, 0, 40 }, { 0, 7.5, 40 }, 2.5, 2.5 });
+  auto surface = TubeSurface(axis, 0.5);
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(surface);
+  accumulate->SetAccumulationDistance(Dacc);
+  vtkNew<vtkAccumulationConfidence> vote;
+  vote->SetInputConnection(accumulate->GetOutputPort());
+  vote->SetSurfaceData(surface);
+  vtkNew<vtkGeodesicCenterlineGraph> graph;
+  graph->SetInputConnection(vote->GetOutputPort());
+  graph->SetSpurLength(0); // keep everything: the stub shows
+  graph->Update();
+  GraphStats all = Analyze(graph->GetOutput());
+  EXPECT_EQ(all.Ends, 4);
+  EXPECT_EQ(all.Junctions, 2);
+  graph->SetSpurLength(2); // the default
+  graph->Update();
+  GraphStats pruned = Analyze(graph->GetOutput());
+  EXPECT_EQ(pruned.Components, 1);
+  EXPECT_EQ(pruned.Ends, 3);
+  EXPECT_EQ(pruned.Junctions, 1);
+  EXPECT_LT(MaxDistanceToAxis(graph->GetOutput(), axis, 0, 2), 1.0 * Voxel);
+}
+
 TEST(GeodesicCenterlineGraph, EmptyImageGivesEmptyGraph)
 {
   vtkNew<vtkImageData> empty;

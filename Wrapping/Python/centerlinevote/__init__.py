@@ -1,0 +1,172 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""CenterlineVote: centerline graphs of tubular surfaces by confidence vote.
+
+The VTK filters, as ordinary VTK classes::
+
+    from centerlinevote import vtkCenterlineExtraction
+    extract = vtkCenterlineExtraction()
+    extract.SetInputConnection(reader.GetOutputPort())
+    extract.SetAccumulationDistance(8.0)   # larger than the widest radius, mesh units
+    extract.Update()
+    graph = extract.GetOutput()            # vtkPolyData: vertices and branch polylines
+
+and a few helpers for scripts: :func:`read_surface`, :func:`extract_centerline`,
+:func:`graph_to_dict`.
+"""
+from .CenterlineVoteFilters import (  # noqa: F401  (the public classes)
+    vtkAccumulationConfidence,
+    vtkCenterlineExtraction,
+    vtkGeodesicCenterlineGraph,
+    vtkNormalAccumulation,
+    vtkOFFReader,
+)
+
+__version__ = "0.1.0"
+
+#: Readers by file extension: every format the command line tool takes.
+SURFACE_FORMATS = (".off", ".ply", ".stl", ".obj", ".vtp", ".vtk")
+
+
+class InputError(Exception):
+    """The input file cannot be used (missing, unreadable, unknown format)."""
+
+
+def _reader_for(path):
+    import os
+
+    extension = os.path.splitext(path)[1].lower()
+    if extension == ".off":
+        return vtkOFFReader()
+    if extension == ".ply":
+        from vtkmodules.vtkIOPLY import vtkPLYReader
+
+        return vtkPLYReader()
+    if extension == ".stl":
+        from vtkmodules.vtkIOGeometry import vtkSTLReader
+
+        return vtkSTLReader()
+    if extension == ".obj":
+        from vtkmodules.vtkIOGeometry import vtkOBJReader
+
+        return vtkOBJReader()
+    if extension == ".vtp":
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+        return vtkXMLPolyDataReader()
+    if extension == ".vtk":
+        from vtkmodules.vtkIOLegacy import vtkPolyDataReader
+
+        return vtkPolyDataReader()
+    raise InputError(
+        "unknown format '%s': use one of %s" % (extension or path, ", ".join(SURFACE_FORMATS))
+    )
+
+
+def read_surface(path):
+    """Read a mesh or an oriented point cloud (OFF, PLY, STL, OBJ, VTP, legacy VTK).
+
+    Returns a vtkPolyData. Raises InputError with a one-line reason when the file
+    is missing, unreadable or not of a known format.
+    """
+    import os
+
+    if not os.path.isfile(path):
+        raise InputError("no such file: %s" % path)
+    reader = _reader_for(path)
+    errors = _ErrorLog(reader)
+    reader.SetFileName(path)
+    reader.Update()
+    surface = reader.GetOutputDataObject(0)
+    if errors.messages:
+        raise InputError("cannot read %s: %s" % (path, errors.messages[0]))
+    if surface is None or not surface.IsA("vtkPolyData"):
+        raise InputError("cannot read %s: it holds no surface" % path)
+    if surface.GetNumberOfPoints() == 0:
+        raise InputError("cannot read %s: it holds no points" % path)
+    return surface
+
+
+class _ErrorLog:
+    """Collects the error messages of VTK algorithms instead of printing them."""
+
+    def __init__(self, *algorithms):
+        self.messages = []
+        for algorithm in algorithms:
+            algorithm.AddObserver("ErrorEvent", self._on_error)
+
+    def _on_error(self, caller, event, message=None):
+        text = str(message or "unknown error")
+        # VTK's text is "ERROR: In file, line N\nvtkClass (address): what": keep "what".
+        if "): " in text:
+            text = text.split("): ", 1)[1]
+        self.messages.append(" ".join(text.split()))
+
+    # VTK passes the message to observers that declare a string call data.
+    _on_error.CallDataType = 13  # vtkmodules.util.vtkConstants.VTK_STRING
+
+
+def extract_centerline(surface, accumulation_distance=0.0, **parameters):
+    """Run vtkCenterlineExtraction on a vtkPolyData.
+
+    `accumulation_distance` is the ray length in the surface's units (0: estimated
+    from the data). Other keyword arguments set the filter's parameters by name, in
+    snake case (voxel_size, sampling_density, orientation_mode, confidence_threshold,
+    dilation_radius, geodesic_step, minimum_component_size, minimum_accumulation,
+    maximum_number_of_voxels). Returns (graph, confidence image, filter). Raises
+    RuntimeError with the filter's message when it fails.
+    """
+    extract = vtkCenterlineExtraction()
+    extract.SetInputData(surface)
+    extract.SetAccumulationDistance(accumulation_distance)
+    for name, value in parameters.items():
+        setter = "Set" + "".join(part.capitalize() for part in name.split("_"))
+        getattr(extract, setter)(value)
+    errors = _ErrorLog(extract)
+    extract.Update()
+    if errors.messages:
+        raise RuntimeError(errors.messages[0])
+    return extract.GetOutput(), extract.GetConfidenceImage(), extract
+
+
+def graph_to_dict(graph):
+    """The graph as plain Python: nodes (position, radius, confidence, degree),
+    edges (pairs of node ids) and branches (node ids along each polyline, length)."""
+    from vtkmodules.util import numpy_support
+
+    points = graph.GetPoints()
+    pd = graph.GetPointData()
+    radius = pd.GetArray("Radius")
+    confidence = pd.GetArray("Confidence")
+    degree = pd.GetArray("Degree")
+    nodes = []
+    for i in range(graph.GetNumberOfPoints()):
+        x, y, z = points.GetPoint(i)
+        nodes.append(
+            {
+                "id": i,
+                "position": [x, y, z],
+                "radius": radius.GetValue(i) if radius else None,
+                "confidence": confidence.GetValue(i) if confidence else None,
+                "degree": int(degree.GetValue(i)) if degree else None,
+            }
+        )
+    lengths = graph.GetCellData().GetArray("Length")
+    ids = graph.GetCellData().GetArray("BranchId")
+    branches, edges = [], set()
+    lines = graph.GetLines()
+    if lines is not None and lines.GetNumberOfCells() > 0:
+        offsets = numpy_support.vtk_to_numpy(lines.GetOffsetsArray())
+        connectivity = numpy_support.vtk_to_numpy(lines.GetConnectivityArray())
+        first_line = graph.GetNumberOfVerts()
+        for c in range(lines.GetNumberOfCells()):
+            chain = [int(v) for v in connectivity[offsets[c] : offsets[c + 1]]]
+            for a, b in zip(chain, chain[1:]):
+                edges.add((min(a, b), max(a, b)))
+            branches.append(
+                {
+                    "id": int(ids.GetValue(first_line + c)) if ids else c,
+                    "nodes": chain,
+                    "length": float(lengths.GetValue(first_line + c)) if lengths else None,
+                }
+            )
+    return {"nodes": nodes, "edges": [list(e) for e in sorted(edges)], "branches": branches}

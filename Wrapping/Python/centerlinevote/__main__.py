@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""python3 -m centerlinevote: the command line tool."""
+import sys
+
+from .cli import main
+
+sys.exit(main())
