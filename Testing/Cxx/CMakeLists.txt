@@ -1,5 +1,5 @@
 find_package(GTest REQUIRED)
-find_package(VTK 9.1 REQUIRED COMPONENTS FiltersCore FiltersGeneral FiltersSources)
+find_package(VTK 9.1 REQUIRED COMPONENTS FiltersCore FiltersGeneral FiltersSources IOXML)
 
 add_executable(CenterlineVoteTests
   TestShapes.cxx
@@ -10,7 +10,7 @@ add_executable(CenterlineVoteTests
   TestOFFReader.cxx)
 target_link_libraries(CenterlineVoteTests PRIVATE
   CenterlineVote::Filters
-  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::IOXML
   GTest::gtest GTest::gtest_main)
 target_compile_definitions(CenterlineVoteTests PRIVATE
   CENTERLINEVOTE_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"

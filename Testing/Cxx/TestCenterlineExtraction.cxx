@@ -3,15 +3,21 @@
 #include "TestShapes.h"
 
 #include "vtkAccumulationConfidence.h"
+#include "vtkCellArray.h"
 #include "vtkCenterlineExtraction.h"
+#include "vtkMath.h"
 #include "vtkGeodesicCenterlineGraph.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkNormalAccumulation.h"
 #include "vtkOFFReader.h"
 #include "vtkPointData.h"
+#include "vtkXMLPolyDataReader.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
 
 using namespace testshapes;
 
@@ -132,4 +138,42 @@ TEST(CenterlineExtraction, SampleInDataLiesOnItsAxis)
     sum += DistanceToAxis(axis, graph->GetPoint(i));
   }
   EXPECT_LT(sum / graph->GetNumberOfPoints(), 0.5);
+}
+
+TEST(CenterlineExtraction, SampleMatchesTheBaseline)
+{
+  // Testing/Data/y-branch-partial.graph.vtp is the graph of the sample at
+  // accumulation distance 8; the Python tests compare to the same file, so C++
+  // and Python give the same graph. After a deliberate change of the method,
+  // regenerate it with:
+  //   build/bin/centerlinevote Data/y-branch-partial.off -R 8 -o Testing/Data/y-branch-partial.graph.vtp
+  vtkNew<vtkOFFReader> reader;
+  reader->SetFileName(CENTERLINEVOTE_DATA_DIR "/y-branch-partial.off");
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputConnection(reader->GetOutputPort());
+  extract->SetAccumulationDistance(8);
+  extract->Update();
+  vtkNew<vtkXMLPolyDataReader> baseline;
+  baseline->SetFileName(CENTERLINEVOTE_TEST_DATA_DIR "/y-branch-partial.graph.vtp");
+  baseline->Update();
+  vtkPolyData* expected = baseline->GetOutput();
+  vtkPolyData* got = extract->GetOutput();
+  ASSERT_GT(expected->GetNumberOfPoints(), 0);
+  ASSERT_EQ(got->GetNumberOfPoints(), expected->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < got->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    got->GetPoint(i, a);
+    expected->GetPoint(i, b);
+    EXPECT_LT(std::sqrt(vtkMath::Distance2BetweenPoints(a, b)), 1e-9) << "vertex " << i;
+  }
+  ASSERT_EQ(got->GetNumberOfLines(), expected->GetNumberOfLines());
+  vtkIdType n1, n2;
+  const vtkIdType *ids1, *ids2;
+  for (vtkIdType c = 0; c < got->GetNumberOfLines(); ++c)
+  {
+    got->GetLines()->GetCellAtId(c, n1, ids1);
+    expected->GetLines()->GetCellAtId(c, n2, ids2);
+    ASSERT_EQ(std::vector<vtkIdType>(ids1, ids1 + n1), std::vector<vtkIdType>(ids2, ids2 + n2));
+  }
 }

@@ -43,6 +43,7 @@ install(FILES ${_python_files}
   COMPONENT   python)
 
 # `centerlinevote` in the build tree's bin/, for running from a build without installing.
+set(CENTERLINEVOTE_PYTHONPATH "${CMAKE_BINARY_DIR}/${CENTERLINEVOTE_PYTHON_DESTINATION}" PARENT_SCOPE)
 set(CENTERLINEVOTE_PYTHONPATH "${CMAKE_BINARY_DIR}/${CENTERLINEVOTE_PYTHON_DESTINATION}")
 configure_file(centerlinevote-build.sh.in "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/centerlinevote"
   @ONLY FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE

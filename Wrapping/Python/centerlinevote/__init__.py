@@ -78,7 +78,8 @@ def read_surface(path):
     reader.Update()
     surface = reader.GetOutputDataObject(0)
     if errors.messages:
-        raise InputError("cannot read %s: %s" % (path, errors.messages[0]))
+        message = errors.messages[0]
+        raise InputError(message if path in message else "cannot read %s: %s" % (path, message))
     if surface is None or not surface.IsA("vtkPolyData"):
         raise InputError("cannot read %s: it holds no surface" % path)
     if surface.GetNumberOfPoints() == 0:
@@ -93,6 +94,8 @@ class _ErrorLog:
         self.messages = []
         for algorithm in algorithms:
             algorithm.AddObserver("ErrorEvent", self._on_error)
+            # The executive then says the algorithm "returned failure": nothing to add.
+            algorithm.GetExecutive().AddObserver("ErrorEvent", lambda *unused: None)
 
     def _on_error(self, caller, event, message=None):
         text = str(message or "unknown error")

@@ -1,0 +1,109 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The centerlinevote command: outputs on good input, exit codes and messages on bad."""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPolyDataReader
+
+from conftest import SAMPLE
+
+
+def run(*args):
+    result = subprocess.run([sys.executable, "-m", "centerlinevote", *args],
+                            capture_output=True, text=True, timeout=300)
+    return result.returncode, result.stdout, result.stderr
+
+
+def test_help_gives_units_and_defaults():
+    code, out, _ = run("--help")
+    assert code == 0
+    for text in ("--accumulation-distance", "--voxel-size", "--confidence-threshold",
+                 "--dilation-radius", "--geodesic-step", "--orientation", "--threads",
+                 "--json", "--maps", "--png", "input units", "default 0.5", "exit codes"):
+        assert text in out, text
+
+
+def test_writes_every_output(tmp_path):
+    graph, maps, doc, png = (str(tmp_path / n) for n in ("g.vtp", "m.vti", "g.json", "p.png"))
+    code, out, err = run(SAMPLE, "-o", graph, "-R", "8", "--maps", maps, "--json", doc,
+                         "--png", png, "--threads", "2")
+    assert code == 0, err
+    assert "3 ends, 1 junctions" in out
+    assert err == ""  # not a terminal: no progress bar, no VTK chatter
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(graph)
+    reader.Update()
+    assert reader.GetOutput().GetNumberOfLines() == 3
+    image = vtkXMLImageDataReader()
+    image.SetFileName(maps)
+    image.Update()
+    for name in ("Accumulation", "Confidence", "Radius"):
+        assert image.GetOutput().GetPointData().GetArray(name) is not None, name
+    with open(doc) as f:
+        document = json.load(f)
+    assert len(document["nodes"]) == reader.GetOutput().GetNumberOfPoints()
+    assert len(document["branches"]) == 3
+    assert document["parameters"]["accumulation_distance"] == 8
+    assert all(abs(n["radius"] - 5) < 1.0 for n in document["nodes"] if n["degree"] == 2)
+    # The preview is an image with something drawn on it, not a blank page.
+    picture = vtkPNGReader()
+    picture.SetFileName(png)
+    picture.Update()
+    pixels = numpy_support.vtk_to_numpy(picture.GetOutput().GetPointData().GetScalars())
+    assert pixels.shape[0] == 1000 * 800
+    assert pixels.std() > 10
+    # The centerline is drawn in colour (radius map), the mesh in grey.
+    rgb = pixels[:, :3].astype(int)
+    coloured = (np.abs(rgb[:, 0] - rgb[:, 2]) > 60).sum()
+    assert coloured > 500
+    assert not [n for n in os.listdir(tmp_path) if n.startswith(".centerlinevote-")]
+
+
+def test_estimates_the_accumulation_distance_when_not_given(tmp_path):
+    code, out, err = run(SAMPLE, "-o", str(tmp_path / "g.vtp"))
+    assert code == 0, err
+    assert "3 ends, 1 junctions" in out
+    assert "accumulation distance" in out
+
+
+@pytest.mark.parametrize("content,name,code,message", [
+    (None, "missing.off", 3, "no such file"),
+    ("solid x\nendsolid x\n", "shape.xyz", 3, "unknown format"),
+    ("OFF\n3 1 0\n0 0 0\n1 0 0\n", "short.off", 3, "truncated"),
+    ("", "empty.off", 3, "empty"),
+    ("OFF\n2 0 0\n0 0 0\n1 0 0\n", "cloud.off", 4, "no point normals"),
+    ("NOFF\n3 0 0\n0 0 0 0 0 1\n9 0 0 1 0 0\n0 9 0 0 1 0\n", "sparse.off", 5, "no centerline"),
+])
+def test_bad_input_gives_one_line_and_an_exit_code(tmp_path, content, name, code, message):
+    path = tmp_path / name
+    if content is not None:
+        path.write_text(content)
+    output = tmp_path / "out.vtp"
+    got, out, err = run(str(path), "-o", str(output), "-R", "2")
+    assert got == code, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("centerlinevote: error: "), err
+    assert message in lines[0]
+    assert "Traceback" not in err
+    assert not output.exists()
+
+
+def test_bad_parameters_are_usage_errors(tmp_path):
+    for args in (["-t", "1.5"], ["-R", "-1"], ["-R", "0"], ["--threads", "0"], ["--orientation", "up"]):
+        code, _, err = run(SAMPLE, "-o", str(tmp_path / "g.vtp"), *args)
+        assert code == 2, args
+        assert "Traceback" not in err
+    code, _, err = run(SAMPLE, "-o", str(tmp_path / "g.txt"))
+    assert code == 2 and ".vtp" in err
+
+
+def test_memory_guard_is_an_error_not_a_crash(tmp_path):
+    code, _, err = run(SAMPLE, "-o", str(tmp_path / "g.vtp"), "-R", "8", "--voxel-size", "0.005")
+    assert code == 4
+    assert "MaximumNumberOfVoxels" in err and "Raise VoxelSize" in err
