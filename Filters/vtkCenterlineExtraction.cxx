@@ -145,22 +145,9 @@ int vtkCenterlineExtraction::RequestData(
     return 1;
   }
 
-  this->EffectiveAccumulationDistance = this->AccumulationDistance;
-  if (this->EffectiveAccumulationDistance == 0)
-  {
-    this->EffectiveAccumulationDistance = EstimateAccumulationDistance(surface);
-    if (this->EffectiveAccumulationDistance == 0)
-    {
-      vtkErrorMacro("AccumulationDistance is not set and could not be estimated (no tube "
-                    "axis found): set it, in the input's units, larger than the radius of "
-                    "the widest tube.");
-      return 0;
-    }
-  }
-
   vtkNew<vtkNormalAccumulation> accumulate;
   accumulate->SetInputData(surface);
-  accumulate->SetAccumulationDistance(this->EffectiveAccumulationDistance);
+  accumulate->SetAccumulationDistance(this->AccumulationDistance);
   accumulate->SetVoxelSize(this->VoxelSize);
   accumulate->SetSamplingDensity(this->SamplingDensity);
   accumulate->SetOrientationMode(this->OrientationMode);
@@ -189,6 +176,7 @@ int vtkCenterlineExtraction::RequestData(
   p3.Watch(extract);
 
   extract->Update();
+  this->EffectiveAccumulationDistance = accumulate->GetEffectiveAccumulationDistance();
   if (!errors.Messages.empty())
   {
     vtkErrorMacro(<< errors.Messages);
@@ -201,68 +189,6 @@ int vtkCenterlineExtraction::RequestData(
   graph->ShallowCopy(extract->GetOutput());
   image->ShallowCopy(vote->GetOutput());
   return 1;
-}
-
-//------------------------------------------------------------------------------
-double vtkCenterlineExtraction::EstimateAccumulationDistance(vtkPolyData* surface)
-{
-  if (!surface || surface->GetNumberOfPoints() == 0)
-  {
-    return 0;
-  }
-  const double diagonal = surface->GetLength();
-  if (!(diagonal > 0) || !std::isfinite(diagonal))
-  {
-    return 0;
-  }
-  vtkNew<vtkPolyData> copy;
-  copy->ShallowCopy(surface);
-  vtkNew<vtkNormalAccumulation> accumulate;
-  accumulate->SetInputData(copy);
-  accumulate->SetAccumulationDistance(diagonal / 4);
-  accumulate->SetVoxelSize(diagonal / 128);
-  vtkNew<vtkAccumulationConfidence> vote;
-  vote->SetInputConnection(accumulate->GetOutputPort());
-  vote->SetSurfaceData(copy);
-  InnerErrors errors; // a failed estimate is reported by the caller
-  errors.Watch(accumulate);
-  errors.Watch(vote);
-  vote->Update();
-  vtkImageData* image = vote->GetOutput();
-  vtkDataArray* confidence = image->GetPointData()->GetArray("Confidence");
-  vtkDataArray* counts = image->GetPointData()->GetArray("Accumulation");
-  vtkDataArray* radius = image->GetPointData()->GetArray("Radius");
-  if (!errors.Messages.empty() || !confidence || !counts || !radius)
-  {
-    return 0;
-  }
-  std::vector<std::pair<double, double>> votes; // (radius, votes)
-  double total = 0;
-  for (vtkIdType v = 0; v < image->GetNumberOfPoints(); ++v)
-  {
-    const double c = confidence->GetTuple1(v);
-    if (c >= 0.5)
-    {
-      const double w = c * counts->GetTuple1(v);
-      votes.emplace_back(radius->GetTuple1(v), w);
-      total += w;
-    }
-  }
-  if (votes.empty() || !(total > 0))
-  {
-    return 0;
-  }
-  std::sort(votes.begin(), votes.end());
-  double running = 0;
-  for (const auto& [r, w] : votes)
-  {
-    running += w;
-    if (running >= 0.9 * total)
-    {
-      return 1.5 * r;
-    }
-  }
-  return 1.5 * votes.back().first;
 }
 
 //------------------------------------------------------------------------------

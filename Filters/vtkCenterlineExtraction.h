@@ -40,7 +40,7 @@ public:
   ///@{
   /**
    * Ray length, world units (see vtkNormalAccumulation). 0 (the default) estimates
-   * it from the data with EstimateAccumulationDistance; set it for real work.
+   * it from the data (vtkNormalAccumulation::EstimateAccumulationDistance).
    */
   vtkSetClampMacro(AccumulationDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(AccumulationDistance, double);
@@ -99,14 +99,6 @@ public:
 
   /** The ray length used by the last run: AccumulationDistance or its estimate. */
   vtkGetMacro(EffectiveAccumulationDistance, double);
-
-  /**
-   * An AccumulationDistance for `surface`, in its units: 1.5 times the radius that
-   * 90% of the axis votes are within, measured by a first, coarse pass (rays of a
-   * quarter of the bounding-box diagonal, voxels of 1/128 of it). 0 when no axis is
-   * found. Thin tubes, under about 1/100 of the diagonal, need a value set by hand.
-   */
-  static double EstimateAccumulationDistance(vtkPolyData* surface);
 
   /** The confidence image of the last run (output port 1). */
   vtkImageData* GetConfidenceImage();

@@ -3,6 +3,8 @@
 #include "vtkNormalAccumulation.h"
 
 #include "Private/vtkCenterlineVoteRays.h"
+#include "vtkAccumulationConfidence.h"
+#include "vtkDataArray.h"
 
 #include "vtkBitArray.h"
 #include "vtkDoubleArray.h"
@@ -17,7 +19,10 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedIntArray.h"
 
+#include <algorithm>
 #include <atomic>
+#include <utility>
+#include <vector>
 #include <sstream>
 
 vtkStandardNewMacro(vtkNormalAccumulation);
@@ -114,9 +119,9 @@ void AddFieldValue(vtkFieldData* fd, const char* name, double value)
 vtkNormalAccumulation::vtkNormalAccumulation() = default;
 
 //------------------------------------------------------------------------------
-double vtkNormalAccumulation::GetEffectiveVoxelSize() const
+double vtkNormalAccumulation::ResolveVoxelSize(double accumulationDistance) const
 {
-  return this->VoxelSize > 0 ? this->VoxelSize : this->AccumulationDistance / 8.0;
+  return this->VoxelSize > 0 ? this->VoxelSize : accumulationDistance / 8.0;
 }
 
 //------------------------------------------------------------------------------
@@ -149,10 +154,10 @@ int vtkNormalAccumulation::RequestInformation(
   // otherwise RequestData sets it on the output.
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  const double h = this->GetEffectiveVoxelSize();
+  const double h = this->ResolveVoxelSize(this->AccumulationDistance);
   VoxelGrid grid;
   double bounds[6];
-  if (input && input->GetNumberOfPoints() > 0 && h > 0)
+  if (input && input->GetNumberOfPoints() > 0 && this->AccumulationDistance > 0 && h > 0)
   {
     input->GetBounds(bounds);
     if (centerlinevote::PlanVoxelGrid(bounds, h, this->AccumulationDistance, grid) <=
@@ -177,24 +182,32 @@ int vtkNormalAccumulation::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->Initialize();
-
-  if (!(this->AccumulationDistance > 0))
-  {
-    vtkErrorMacro("AccumulationDistance is not set: set it, in the input's units, larger "
-                  "than the radius of the widest tube.");
-    return 0;
-  }
+  this->EffectiveAccumulationDistance = 0;
   if (!input || input->GetNumberOfPoints() == 0)
   {
     return 1; // an empty input gives an empty image
   }
-  const double h = this->GetEffectiveVoxelSize();
+
+  double dacc = this->AccumulationDistance;
+  if (dacc == 0)
+  {
+    dacc = EstimateAccumulationDistance(input);
+    if (dacc == 0)
+    {
+      vtkErrorMacro("AccumulationDistance is not set and could not be estimated (no tube axis "
+                    "found): set it, in the input's units, larger than the radius of the "
+                    "widest tube.");
+      return 0;
+    }
+  }
+  this->EffectiveAccumulationDistance = dacc;
+  const double h = this->ResolveVoxelSize(dacc);
 
   // Plan the grid first so that one too large is refused before anything is built.
   double bounds[6];
   input->GetBounds(bounds);
   VoxelGrid grid;
-  const double voxels = centerlinevote::PlanVoxelGrid(bounds, h, this->AccumulationDistance, grid);
+  const double voxels = centerlinevote::PlanVoxelGrid(bounds, h, dacc, grid);
   if (!std::isfinite(voxels) || voxels > static_cast<double>(this->MaximumNumberOfVoxels))
   {
     std::ostringstream msg;
@@ -235,19 +248,19 @@ int vtkNormalAccumulation::RequestData(
   if (this->OrientationMode == AUTOMATIC)
   {
     vtkSMPTools::For(0, nRays,
-      AccumulateRays{ grid, samples, this->AccumulationDistance, nullptr, atomicCounts });
+      AccumulateRays{ grid, samples, dacc, nullptr, atomicCounts });
     this->UpdateProgress(0.4);
     if (centerlinevote::AbortRequested(this))
     {
       return 1; // aborted: the output stays empty
     }
     vtkSMPTools::For(0, nRays,
-      ChooseDirection{ grid, samples, this->AccumulationDistance, atomicCounts, alongNormal });
+      ChooseDirection{ grid, samples, dacc, atomicCounts, alongNormal });
     counts->FillValue(0);
     this->UpdateProgress(0.6);
   }
   vtkSMPTools::For(0, nRays,
-    AccumulateRays{ grid, samples, this->AccumulationDistance, &alongNormal, atomicCounts });
+    AccumulateRays{ grid, samples, dacc, &alongNormal, atomicCounts });
   this->UpdateProgress(0.95);
 
   output->SetExtent(0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0, grid.Dimensions[2] - 1);
@@ -256,7 +269,7 @@ int vtkNormalAccumulation::RequestData(
   output->GetPointData()->SetScalars(counts);
 
   vtkFieldData* fd = output->GetFieldData();
-  AddFieldValue(fd, centerlinevote::names::AccumulationDistance, this->AccumulationDistance);
+  AddFieldValue(fd, centerlinevote::names::AccumulationDistance, dacc);
   AddFieldValue(fd, centerlinevote::names::SamplingDensity, this->SamplingDensity);
   vtkNew<vtkBitArray> bits;
   bits->SetName(centerlinevote::names::RayInward);
@@ -270,12 +283,71 @@ int vtkNormalAccumulation::RequestData(
 }
 
 //------------------------------------------------------------------------------
+double vtkNormalAccumulation::EstimateAccumulationDistance(vtkPolyData* surface)
+{
+  if (!surface || surface->GetNumberOfPoints() == 0)
+  {
+    return 0;
+  }
+  const double diagonal = surface->GetLength();
+  if (!(diagonal > 0) || !std::isfinite(diagonal))
+  {
+    return 0;
+  }
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(surface);
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(copy);
+  accumulate->SetAccumulationDistance(diagonal / 4);
+  accumulate->SetVoxelSize(diagonal / 128);
+  vtkNew<vtkAccumulationConfidence> vote;
+  vote->SetInputConnection(accumulate->GetOutputPort());
+  vote->SetSurfaceData(copy);
+  vote->Update();
+  vtkImageData* image = vote->GetOutput();
+  vtkDataArray* confidence = image->GetPointData()->GetArray("Confidence");
+  vtkDataArray* counts = image->GetPointData()->GetArray("Accumulation");
+  vtkDataArray* radius = image->GetPointData()->GetArray("Radius");
+  if (!confidence || !counts || !radius)
+  {
+    return 0;
+  }
+  std::vector<std::pair<double, double>> votes; // (radius, votes)
+  double total = 0;
+  for (vtkIdType v = 0; v < image->GetNumberOfPoints(); ++v)
+  {
+    const double c = confidence->GetTuple1(v);
+    if (c >= 0.5)
+    {
+      const double w = c * counts->GetTuple1(v);
+      votes.emplace_back(radius->GetTuple1(v), w);
+      total += w;
+    }
+  }
+  if (votes.empty() || !(total > 0))
+  {
+    return 0;
+  }
+  std::sort(votes.begin(), votes.end());
+  double running = 0;
+  for (const auto& [r, w] : votes)
+  {
+    running += w;
+    if (running >= 0.9 * total)
+    {
+      return 1.5 * r;
+    }
+  }
+  return 1.5 * votes.back().first;
+}
+
+//------------------------------------------------------------------------------
 void vtkNormalAccumulation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "AccumulationDistance: " << this->AccumulationDistance << "\n";
-  os << indent << "VoxelSize: " << this->VoxelSize << " (effective " << this->GetEffectiveVoxelSize()
-     << ")\n";
+  os << indent << "VoxelSize: " << this->VoxelSize << "\n";
+  os << indent << "EffectiveAccumulationDistance: " << this->EffectiveAccumulationDistance << "\n";
   os << indent << "SamplingDensity: " << this->SamplingDensity << "\n";
   os << indent << "OrientationMode: " << this->GetOrientationModeAsString() << "\n";
   os << indent << "MaximumNumberOfVoxels: " << this->MaximumNumberOfVoxels << "\n";

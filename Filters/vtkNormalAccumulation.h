@@ -63,7 +63,8 @@ public:
   ///@{
   /**
    * Length of every ray, in world units: set it larger than the radius of the
-   * widest tube. No default: 0 (the initial value) is refused with an error.
+   * widest tube. 0 (the default) estimates it with EstimateAccumulationDistance,
+   * which is right for plain tubes; set it for real work.
    */
   vtkSetClampMacro(AccumulationDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(AccumulationDistance, double);
@@ -78,8 +79,22 @@ public:
   vtkGetMacro(VoxelSize, double);
   ///@}
 
-  /** The voxel size used: VoxelSize, or its automatic value when VoxelSize is 0. */
-  double GetEffectiveVoxelSize() const;
+  /** The ray length of the last run: AccumulationDistance, or its estimate. */
+  vtkGetMacro(EffectiveAccumulationDistance, double);
+
+  /** The voxel size of the last run: VoxelSize, or its automatic value. */
+  double GetEffectiveVoxelSize() const
+  {
+    return this->ResolveVoxelSize(this->EffectiveAccumulationDistance);
+  }
+
+  /**
+   * An AccumulationDistance for `surface`, in its units: 1.5 times the radius that
+   * 90% of the axis votes are within, measured by a first, coarse pass (rays of a
+   * quarter of the bounding-box diagonal, voxels of 1/128 of it). 0 when no axis is
+   * found. Tubes thinner than about 1/100 of the diagonal need a value set by hand.
+   */
+  static double EstimateAccumulationDistance(vtkPolyData* surface);
 
   ///@{
   /**
@@ -118,7 +133,10 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  double ResolveVoxelSize(double accumulationDistance) const;
+
   double AccumulationDistance = 0.0;
+  double EffectiveAccumulationDistance = 0.0;
   double VoxelSize = 0.0;
   double SamplingDensity = 4.0;
   int OrientationMode = AUTOMATIC;

@@ -81,10 +81,10 @@ TEST(CenterlineExtraction, AccumulationDistanceIsEstimatedWhenNotSet)
   for (const auto& axis : { StraightAxis(5, 40), YAxis(5, 30), TorusAxis(20, 5) })
   {
     auto surface = TubeSurface(axis, 0.5);
-    const double estimate = vtkCenterlineExtraction::EstimateAccumulationDistance(surface);
+    const double estimate = vtkNormalAccumulation::EstimateAccumulationDistance(surface);
     EXPECT_NEAR(estimate, 7.5, 0.15 * 7.5);
     // The same in millimetres.
-    EXPECT_NEAR(vtkCenterlineExtraction::EstimateAccumulationDistance(Scaled(surface, 1000)),
+    EXPECT_NEAR(vtkNormalAccumulation::EstimateAccumulationDistance(Scaled(surface, 1000)),
       1000 * estimate, 1e-6 * 1000 * estimate);
   }
   vtkNew<vtkCenterlineExtraction> extract;

@@ -246,10 +246,33 @@ std::string ErrorsFor(vtkPolyData* input, double dacc, double voxel = 0, vtkIdTy
 }
 }
 
-TEST(NormalAccumulation, UnsetAccumulationDistanceIsRefused)
+TEST(NormalAccumulation, UnsetAccumulationDistanceIsEstimated)
 {
-  auto surface = TubeSurface(StraightAxis(5, 10), 1);
-  EXPECT_NE(ErrorsFor(surface, 0).find("AccumulationDistance is not set"), std::string::npos);
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(TubeSurface(StraightAxis(5, 40), 0.5));
+  accumulate->Update();
+  EXPECT_NEAR(accumulate->GetEffectiveAccumulationDistance(), 7.5, 0.15 * 7.5);
+  EXPECT_DOUBLE_EQ(accumulate->GetEffectiveVoxelSize(), accumulate->GetEffectiveAccumulationDistance() / 8);
+  EXPECT_GT(accumulate->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(NormalAccumulation, NoAxisToEstimateFromIsRefused)
+{
+  // Three rays that never meet: no tube, no estimate.
+  vtkNew<vtkPolyData> cloud;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  const double p[3][3] = { { 0, 0, 0 }, { 9, 0, 0 }, { 0, 9, 0 } };
+  const double n[3][3] = { { 0, 0, 1 }, { 1, 0, 0 }, { 0, 1, 0 } };
+  for (int k = 0; k < 3; ++k)
+  {
+    points->InsertNextPoint(p[k]);
+    normals->InsertNextTuple(n[k]);
+  }
+  cloud->SetPoints(points);
+  cloud->GetPointData()->SetNormals(normals);
+  EXPECT_NE(ErrorsFor(cloud, 0).find("could not be estimated"), std::string::npos);
 }
 
 TEST(NormalAccumulation, GridOverTheMemoryGuardIsRefused)
