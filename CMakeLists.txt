@@ -1,7 +1,7 @@
 # CenterlineVote: centerline graphs of tubular shapes by confidence vote in an
 # accumulation map. BSD-3-Clause, see LICENSE.
 cmake_minimum_required(VERSION 3.16)
-project(CenterlineVote VERSION 0.1.0 LANGUAGES CXX)
+project(CenterlineVote VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,6 +21,35 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
+# The ParaView plugin builds against ParaView's own VTK, in a build folder of its
+# own (never with Debian's VTK in the same CMake run): see ParaViewPlugin/.
+option(CENTERLINEVOTE_BUILD_PARAVIEW_PLUGIN
+  "Build the ParaView plugin (against ParaView's VTK) instead of the library and Python package" OFF)
+if (CENTERLINEVOTE_BUILD_PARAVIEW_PLUGIN)
+  # A ParaView SDK (5.11 or newer): -DParaView_DIR=<sdk>/lib/cmake/paraview-5.x. For
+  # Debian 12's ParaView, run ParaViewPlugin/prepare-debian-paraview.sh first and
+  # pass the folder it prints.
+  find_package(ParaView 5.11 REQUIRED COMPONENTS
+    RemotingCore RemotingServerManager RemotingApplication VTKExtensionsCore)
+  paraview_plugin_scan(
+    PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPlugin/paraview.plugin"
+    PROVIDES_PLUGINS  _centerlinevote_plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
+    PLUGINS              ${_centerlinevote_plugins}
+    TARGET               CenterlineVote::ParaViewPlugins)
+  set(CENTERLINEVOTE_PLUGIN_DIR
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/CenterlineVote")
+  if (CENTERLINEVOTE_BUILD_TESTING)
+    enable_testing()
+    add_subdirectory(Testing/ParaView)
+  endif ()
+  return()
+endif ()
+
 # VTK's imported Python targets need Python found first.
 set(_centerlinevote_vtk_python_components)
 if (CENTERLINEVOTE_WRAP_PYTHON)
@@ -33,12 +62,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore
   CommonDataModel
   CommonExecutionModel
-  CommonSystem
-  FiltersCore
-  ImagingCore
-  ImagingMorphological
-  IOXML
-  IOLegacy)
+  FiltersCore)
 
 # The library is one VTK module: Filters/vtk.module.
 vtk_module_find_modules(_centerlinevote_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters")

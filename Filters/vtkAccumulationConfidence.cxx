@@ -118,7 +118,7 @@ struct TallyVotes
 double FieldValue(vtkFieldData* fd, const char* name)
 {
   vtkDataArray* a = fd ? vtkDataArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
-  return (a && a->GetNumberOfTuples() == 1) ? a->GetTuple1(0) : 0.0;
+  return (a && a->GetNumberOfTuples() == 1) ? a->GetComponent(0, 0) : 0.0;
 }
 } // namespace
 
@@ -251,7 +251,7 @@ int vtkAccumulationConfidence::RequestData(
     vtkSMPTools::For(0, nVoxels, [&](vtkIdType b, vtkIdType e) {
       for (vtkIdType v = b; v < e; ++v)
       {
-        const double x = accumulation->GetTuple1(v);
+        const double x = accumulation->GetComponent(v, 0);
         copied[v] = x > 0 ? static_cast<vtkTypeUInt32>(std::min(x, 4294967295.0)) : 0;
       }
     });

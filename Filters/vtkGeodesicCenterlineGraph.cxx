@@ -427,7 +427,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
     auto& mine = localConfident.Local();
     for (vtkIdType v = b; v < e; ++v)
     {
-      const double c = confidence->GetTuple1(v);
+      const double c = confidence->GetComponent(v, 0);
       if (c > 0 && c >= threshold)
       {
         mine.push_back(v);
@@ -545,7 +545,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
       }
       int32_t& s = seedOfPart[part[i]];
       if (s < 0 ||
-        accumulation->GetTuple1(set.Voxels[i]) > accumulation->GetTuple1(set.Voxels[s]))
+        accumulation->GetComponent(set.Voxels[i], 0) > accumulation->GetComponent(set.Voxels[s], 0))
       {
         s = static_cast<int32_t>(i);
       }
@@ -618,8 +618,8 @@ int vtkGeodesicCenterlineGraph::RequestData(
     node[i] = nodeOfRoot[root];
     NodeSums& s = sums[node[i]];
     const vtkIdType v = set.Voxels[i];
-    const double conf = confidence->GetTuple1(v);
-    const double votes = std::round(conf * accumulation->GetTuple1(v));
+    const double conf = confidence->GetComponent(v, 0);
+    const double votes = std::round(conf * accumulation->GetComponent(v, 0));
     double x[3];
     centre(v, x);
     for (int a = 0; a < 3; ++a)
@@ -629,7 +629,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
     }
     s.Weight += votes;
     s.Count += 1;
-    s.Radius += votes * radius->GetTuple1(v);
+    s.Radius += votes * radius->GetComponent(v, 0);
     s.Confidence += votes * conf;
   }
 

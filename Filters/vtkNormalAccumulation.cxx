@@ -316,11 +316,11 @@ double vtkNormalAccumulation::EstimateAccumulationDistance(vtkPolyData* surface)
   double total = 0;
   for (vtkIdType v = 0; v < image->GetNumberOfPoints(); ++v)
   {
-    const double c = confidence->GetTuple1(v);
+    const double c = confidence->GetComponent(v, 0);
     if (c >= 0.5)
     {
-      const double w = c * counts->GetTuple1(v);
-      votes.emplace_back(radius->GetTuple1(v), w);
+      const double w = c * counts->GetComponent(v, 0);
+      votes.emplace_back(radius->GetComponent(v, 0), w);
       total += w;
     }
   }

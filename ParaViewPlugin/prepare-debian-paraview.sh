@@ -31,6 +31,7 @@ find "$COPY" -name '*.cmake' -print0 | while IFS= read -r -d '' file; do
   sed -i \
     -e "s|get_filename_component(_IMPORT_PREFIX \"\${CMAKE_CURRENT_LIST_FILE}\" PATH)|get_filename_component(_IMPORT_PREFIX \"$original\" PATH)|" \
     -e "s|set(_vtk_module_import_prefix \"\${CMAKE_CURRENT_LIST_DIR}\")|set(_vtk_module_import_prefix \"$(dirname "$original")\")|" \
+    -e "s|\"\${CMAKE_CURRENT_LIST_DIR}/\.\./|\"$(dirname "$original")/../|g" \
     -e "s|\${_IMPORT_PREFIX}/lib/python3/dist-packages|$UNPACKED/usr/lib/python3/dist-packages|g" \
     -e "s|\${_IMPORT_PREFIX}/bin/pvpython|$UNPACKED/usr/bin/pvpython|g" \
     -e "s|\${_vtk_module_import_prefix}/lib/x86_64-linux-gnu/vtk/hierarchy|$UNPACKED/usr/lib/x86_64-linux-gnu/vtk/hierarchy|g" \

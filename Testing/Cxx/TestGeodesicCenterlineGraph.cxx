@@ -15,6 +15,7 @@
 #include "vtkNew.h"
 #include "vtkNormalAccumulation.h"
 #include "vtkPointData.h"
+#include "vtkSMPTools.h"
 
 #include <gtest/gtest.h>
 
@@ -248,6 +249,31 @@ TEST(GeodesicCenterlineGraph, SpursShorterThanTwoRadiiArePruned)
   EXPECT_EQ(pruned.Ends, 3);
   EXPECT_EQ(pruned.Junctions, 1);
   EXPECT_LT(MaxDistanceToAxis(graph->GetOutput(), axis, 0, 2), 1.0 * Voxel);
+}
+
+TEST(GeodesicCenterlineGraph, SameGraphOnOneAndManyThreads)
+{
+  auto surface = OneSided(TubeSurface(YAxis(R, 30), 0.5), { 0, 0, 1 });
+  vtkSMPTools::Initialize(1);
+  ASSERT_EQ(vtkSMPTools::GetEstimatedNumberOfThreads(), 1);
+  auto one = Centerline(surface, Dacc);
+  vtkSMPTools::Initialize(4);
+  ASSERT_GT(vtkSMPTools::GetEstimatedNumberOfThreads(), 1);
+  for (int repeat = 0; repeat < 5; ++repeat)
+  {
+    auto many = Centerline(surface, Dacc);
+    ASSERT_EQ(one->GetNumberOfPoints(), many->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < one->GetNumberOfPoints(); ++i)
+    {
+      double a[3], b[3];
+      one->GetPoint(i, a);
+      many->GetPoint(i, b);
+      ASSERT_EQ(a[0], b[0]);
+      ASSERT_EQ(a[1], b[1]);
+      ASSERT_EQ(a[2], b[2]);
+    }
+  }
+  vtkSMPTools::Initialize(0);
 }
 
 TEST(GeodesicCenterlineGraph, EmptyImageGivesEmptyGraph)

@@ -1,0 +1,87 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The plugin in pvbatch, headless: the reader, the three filters, the composite.
+
+usage: pvbatch --force-offscreen-rendering test_pvbatch.py PLUGIN SAMPLE BASELINE [THREADS]
+Exits non-zero on the first failed check. THREADS, when given, is the number of
+threads vtkSMPTools must report (set VTK_SMP_BACKEND_IN_USE=STDThread for more than 1).
+"""
+import math
+import sys
+
+from paraview.simple import *  # noqa: F403  (the plugin's proxies join these names)
+from vtkmodules.vtkCommonCore import vtkSMPTools
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+plugin, sample, baseline = sys.argv[1:4]
+threads = int(sys.argv[4]) if len(sys.argv) > 4 else None
+failures = []
+
+
+def check(condition, what):
+    print(("ok   " if condition else "FAIL ") + what)
+    if not condition:
+        failures.append(what)
+
+
+def topology(graph):
+    degree = graph.GetPointData().GetArray("Degree")
+    values = [int(degree.GetValue(i)) for i in range(graph.GetNumberOfPoints())]
+    return values.count(1), sum(1 for v in values if v >= 3)
+
+
+def arm_distance(p):
+    best = math.inf
+    for k in range(3):
+        a = math.pi / 2 + 2 * math.pi * k / 3
+        d = (30 * math.cos(a), 30 * math.sin(a), 0.0)
+        t = max(0.0, min(1.0, sum(p[i] * d[i] for i in range(3)) / 900.0))
+        best = min(best, math.dist(p, [t * x for x in d]))
+    return best
+
+
+LoadPlugin(plugin, remote=False, ns=globals())
+if threads is not None:
+    check(vtkSMPTools.GetEstimatedNumberOfThreads() == threads,
+          "vtkSMPTools runs %d threads (backend %s)" % (vtkSMPTools.GetEstimatedNumberOfThreads(),
+                                                         vtkSMPTools.GetBackend()))
+
+# File > Open picks the plugin's reader for .off.
+reader = OpenDataFile(sample)
+check(reader is not None and reader.GetXMLName() == "OFFReader", "OpenDataFile uses the OFF reader")
+surface = servermanager.Fetch(reader)
+check(surface.GetNumberOfPolys() == 12544, "the reader gives the 12544 faces")
+
+# The three filters, composed as a user would in the Pipeline Browser.
+accumulation = NormalAccumulation(Input=reader, AccumulationDistance=8.0)
+confidence = AccumulationConfidence(Input=accumulation, Surface=reader)
+graph_proxy = GeodesicCenterlineGraph(Input=confidence)
+maps = servermanager.Fetch(confidence)
+for name in ("Accumulation", "Confidence", "Radius"):
+    check(maps.IsA("vtkImageData") and maps.GetPointData().GetArray(name) is not None,
+          "the confidence image has %s" % name)
+graph = servermanager.Fetch(graph_proxy)
+ends, junctions = topology(graph)
+check((ends, junctions) == (3, 1), "the graph has 3 ends and 1 junction (got %d, %d)" % (ends, junctions))
+worst = max(arm_distance(graph.GetPoint(i)) for i in range(graph.GetNumberOfPoints()))
+check(worst < 2.0, "every vertex within 0.4 radius of the axis (worst %.2f)" % worst)
+
+# The composite, both outputs.
+composite = CenterlineExtraction(Input=reader, AccumulationDistance=8.0)
+one_step = servermanager.Fetch(composite)
+check(topology(one_step) == (3, 1), "the composite gives the same topology")
+image = servermanager.Fetch(composite, idx=1)
+check(image.IsA("vtkImageData") and all(image.GetPointData().GetArray(name) is not None
+                                        for name in ("Accumulation", "Confidence", "Radius")),
+      "the composite's port 1 is the confidence image")
+
+# Same graph as the C++ library built against Debian's VTK.
+expected_reader = vtkXMLPolyDataReader()
+expected_reader.SetFileName(baseline)
+expected_reader.Update()
+expected = expected_reader.GetOutput()
+same = expected.GetNumberOfPoints() == one_step.GetNumberOfPoints() and all(
+    math.dist(expected.GetPoint(i), one_step.GetPoint(i)) < 1e-9 for i in range(expected.GetNumberOfPoints()))
+check(same, "the graph equals Testing/Data's baseline")
+check(math.dist(graph.GetPoint(0), one_step.GetPoint(0)) < 1e-12, "three filters and composite agree")
+
+sys.exit(1 if failures else 0)
