@@ -11,6 +11,22 @@ include(GNUInstallDirs)
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(CENTERLINEVOTE_BUILD_TESTING "Build the tests in Testing/" ON)
 option(CENTERLINEVOTE_WRAP_PYTHON "Build the Python package (VTK's wrapping)" ON)
+set(CENTERLINEVOTE_SANITIZE "" CACHE STRING
+  "Sanitizers for the whole build, e.g. address,undefined (tests then stop at the first report)")
+option(CENTERLINEVOTE_BUILD_FUZZERS "Build the libFuzzer targets in Testing/Fuzz (clang)" OFF)
+
+if (CENTERLINEVOTE_BUILD_FUZZERS)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CENTERLINEVOTE_BUILD_FUZZERS needs clang (CXX=clang++).")
+  endif ()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif (CENTERLINEVOTE_SANITIZE)
+  add_compile_options(-fsanitize=${CENTERLINEVOTE_SANITIZE} -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${CENTERLINEVOTE_SANITIZE})
+endif ()
 
 if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -103,4 +119,8 @@ endif ()
 if (CENTERLINEVOTE_BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)
+endif ()
+
+if (CENTERLINEVOTE_BUILD_FUZZERS)
+  add_subdirectory(Testing/Fuzz)
 endif ()

@@ -8,6 +8,7 @@ set(classes
 # Shared by the accumulation and the confidence filters: the ray samples and
 # the voxel walk. Not part of the public API.
 set(private_headers
+  Private/vtkCenterlineVoteErrors.h
   Private/vtkCenterlineVoteRays.h)
 set(sources
   Private/vtkCenterlineVoteRays.cxx)

@@ -2,6 +2,7 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkCenterlineExtraction.h"
 
+#include "Private/vtkCenterlineVoteErrors.h"
 #include "vtkAccumulationConfidence.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -28,39 +29,6 @@ vtkStandardNewMacro(vtkCenterlineExtraction);
 
 namespace
 {
-// Collects the errors of an inner filter so that the composite reports them as its own.
-struct InnerErrors
-{
-  std::string Messages;
-  vtkNew<vtkCallbackCommand> Command;
-  InnerErrors()
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* message) {
-      // The message reads "ERROR: In file, line N\nvtkClass (address): text": keep the text.
-      auto* errors = static_cast<InnerErrors*>(self);
-      std::string text = message ? static_cast<const char*>(message) : "unknown error";
-      const size_t start = text.find("): ");
-      if (start != std::string::npos)
-      {
-        text = text.substr(start + 3);
-      }
-      while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
-      {
-        text.pop_back();
-      }
-      errors->Messages += (errors->Messages.empty() ? "" : " ") + text;
-    });
-  }
-  void Watch(vtkAlgorithm* algorithm)
-  {
-    algorithm->AddObserver(vtkCommand::ErrorEvent, this->Command);
-    // The executive then says the algorithm "returned failure": nothing to add.
-    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Silence);
-  }
-  vtkNew<vtkCallbackCommand> Silence;
-};
-
 // Forwards the progress of one stage as a share of the composite's progress.
 struct StageProgress
 {
@@ -166,7 +134,7 @@ int vtkCenterlineExtraction::RequestData(
   extract->SetMinimumComponentSize(this->MinimumComponentSize);
   extract->SetSpurLength(this->SpurLength);
 
-  InnerErrors errors;
+  centerlinevote::InnerErrors errors;
   StageProgress p1(this, 0.0, 0.4), p2(this, 0.4, 0.4), p3(this, 0.8, 0.2);
   errors.Watch(accumulate);
   errors.Watch(vote);
@@ -177,6 +145,10 @@ int vtkCenterlineExtraction::RequestData(
 
   extract->Update();
   this->EffectiveAccumulationDistance = accumulate->GetEffectiveAccumulationDistance();
+  if (!errors.Warnings.empty())
+  {
+    vtkWarningMacro(<< errors.Warnings);
+  }
   if (!errors.Messages.empty())
   {
     vtkErrorMacro(<< errors.Messages);

@@ -2,6 +2,7 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkNormalAccumulation.h"
 
+#include "Private/vtkCenterlineVoteErrors.h"
 #include "Private/vtkCenterlineVoteRays.h"
 #include "vtkAccumulationConfidence.h"
 #include "vtkDataArray.h"
@@ -188,10 +189,24 @@ int vtkNormalAccumulation::RequestData(
     return 1; // an empty input gives an empty image
   }
 
+  // Points first: bounds, grid and estimate all need finite coordinates.
+  std::string invalid;
+  if (!centerlinevote::CheckPoints(input, invalid))
+  {
+    vtkErrorMacro(<< "Cannot cast rays: " << invalid << ".");
+    return 0;
+  }
+
   double dacc = this->AccumulationDistance;
   if (dacc == 0)
   {
-    dacc = EstimateAccumulationDistance(input);
+    std::string why;
+    dacc = Estimate(input, why);
+    if (!why.empty())
+    {
+      vtkErrorMacro(<< why); // the input cannot give rays: say why, not "no estimate"
+      return 0;
+    }
     if (dacc == 0)
     {
       vtkErrorMacro("AccumulationDistance is not set and could not be estimated (no tube axis "
@@ -202,6 +217,12 @@ int vtkNormalAccumulation::RequestData(
   }
   this->EffectiveAccumulationDistance = dacc;
   const double h = this->ResolveVoxelSize(dacc);
+  const double diagonal = input->GetLength();
+  if (dacc > 2 * diagonal)
+  {
+    vtkWarningMacro("AccumulationDistance (" << dacc << ") is more than twice the size of the whole "
+      "input (bounding-box diagonal " << diagonal << "): is it in the input's units?");
+  }
 
   // Plan the grid first so that one too large is refused before anything is built.
   double bounds[6];
@@ -227,6 +248,26 @@ int vtkNormalAccumulation::RequestData(
         input, h, this->SamplingDensity, maximumRays, samples, error))
   {
     vtkErrorMacro(<< "Cannot cast rays: " << error << ".");
+    return 0;
+  }
+  if (samples.GetNumberOfSamples() == 0)
+  {
+    if (samples.FromPointCloud)
+    {
+      vtkErrorMacro("Cannot cast rays: none of the " << input->GetNumberOfPoints()
+                      << " points has a usable (non-zero, finite) normal.");
+    }
+    else if (samples.SurfaceArea > 0)
+    {
+      vtkErrorMacro("Cannot cast rays: the surface (area " << samples.SurfaceArea
+        << ") is too small for voxels of " << h << " (no ray at SamplingDensity "
+        << this->SamplingDensity << "): lower VoxelSize or AccumulationDistance.");
+    }
+    else
+    {
+      vtkErrorMacro("Cannot cast rays: the input's faces have no area (degenerate faces, or all "
+                    "points at one place).");
+    }
     return 0;
   }
   if (samples.Skipped > 0)
@@ -285,6 +326,13 @@ int vtkNormalAccumulation::RequestData(
 //------------------------------------------------------------------------------
 double vtkNormalAccumulation::EstimateAccumulationDistance(vtkPolyData* surface)
 {
+  std::string ignored;
+  return Estimate(surface, ignored);
+}
+
+//------------------------------------------------------------------------------
+double vtkNormalAccumulation::Estimate(vtkPolyData* surface, std::string& error)
+{
   if (!surface || surface->GetNumberOfPoints() == 0)
   {
     return 0;
@@ -292,6 +340,7 @@ double vtkNormalAccumulation::EstimateAccumulationDistance(vtkPolyData* surface)
   const double diagonal = surface->GetLength();
   if (!(diagonal > 0) || !std::isfinite(diagonal))
   {
+    error = "Cannot cast rays: the input's faces have no area (all points at one place).";
     return 0;
   }
   vtkNew<vtkPolyData> copy;
@@ -303,7 +352,11 @@ double vtkNormalAccumulation::EstimateAccumulationDistance(vtkPolyData* surface)
   vtkNew<vtkAccumulationConfidence> vote;
   vote->SetInputConnection(accumulate->GetOutputPort());
   vote->SetSurfaceData(copy);
+  centerlinevote::InnerErrors errors;
+  errors.Watch(accumulate);
+  errors.Watch(vote);
   vote->Update();
+  error = errors.Messages;
   vtkImageData* image = vote->GetOutput();
   vtkDataArray* confidence = image->GetPointData()->GetArray("Confidence");
   vtkDataArray* counts = image->GetPointData()->GetArray("Accumulation");

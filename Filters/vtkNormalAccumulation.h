@@ -43,6 +43,8 @@
 #include "CenterlineVoteFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
+#include <string> // for Estimate
+
 class vtkPolyData;
 
 class CENTERLINEVOTEFILTERS_EXPORT vtkNormalAccumulation : public vtkImageAlgorithm
@@ -134,6 +136,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double ResolveVoxelSize(double accumulationDistance) const;
+  /** EstimateAccumulationDistance, with the error of the input when it cannot give rays. */
+  static double Estimate(vtkPolyData* surface, std::string& error);
 
   double AccumulationDistance = 0.0;
   double EffectiveAccumulationDistance = 0.0;

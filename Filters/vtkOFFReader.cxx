@@ -215,6 +215,10 @@ int vtkOFFReader::RequestData(
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
+  if (this->ReadFromInputString)
+  {
+    return this->Parse(this->InputString, "input string", output);
+  }
   if (this->FileName.empty())
   {
     vtkErrorMacro("No FileName: set the OFF file to read.");
@@ -235,10 +239,24 @@ int vtkOFFReader::RequestData(
     vtkErrorMacro("Cannot read '" << this->FileName << "'.");
     return 0;
   }
+  return this->Parse(buffer, "'" + this->FileName + "'", output);
+}
 
-  const std::string& name = this->FileName;
+//------------------------------------------------------------------------------
+void vtkOFFReader::SetInputString(const std::string& text)
+{
+  if (text != this->InputString)
+  {
+    this->InputString = text;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkOFFReader::Parse(const std::string& buffer, const std::string& name, vtkPolyData* output)
+{
   auto fail = [&](long line, const std::string& what) {
-    vtkErrorMacro("'" << name << "'" << (line > 0 ? ", line " + std::to_string(line) : "")
+    vtkErrorMacro(<< name << (line > 0 ? ", line " + std::to_string(line) : "")
                       << ": " << what << ".");
     output->Initialize();
     return 0;
@@ -372,11 +390,6 @@ int vtkOFFReader::RequestData(
       return fail(lines.GetLineNumber(),
         "face " + std::to_string(f) + " has " + std::to_string(n) + " vertices; a face needs at least 3");
     }
-    if (n > nv)
-    {
-      return fail(lines.GetLineNumber(),
-        "face " + std::to_string(f) + " has more vertices (" + std::to_string(n) + ") than the mesh");
-    }
     for (long long k = 0; k < n; ++k)
     {
       long long id = -1;
@@ -438,4 +451,5 @@ void vtkOFFReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "ReadFromInputString: " << this->ReadFromInputString << "\n";
 }

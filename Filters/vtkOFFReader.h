@@ -42,6 +42,18 @@ public:
   vtkGetCharFromStdStringMacro(FileName);
   ///@}
 
+  ///@{
+  /**
+   * Read the OFF text in InputString instead of FileName (off by default), like
+   * vtkPLYReader and vtkSTLReader do.
+   */
+  vtkSetMacro(ReadFromInputString, bool);
+  vtkGetMacro(ReadFromInputString, bool);
+  vtkBooleanMacro(ReadFromInputString, bool);
+  void SetInputString(const std::string& text);
+  const std::string& GetInputString() const { return this->InputString; }
+  ///@}
+
   /** 1 when the file starts like an OFF file (for ParaView's reader factory). */
   static int CanReadFile(const char* fileName);
 
@@ -52,8 +64,13 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   std::string FileName;
+  bool ReadFromInputString = false;
+  std::string InputString;
 
 private:
+  /** Parse `text` (from `name`) into `output`; 0 and an error on malformed text. */
+  int Parse(const std::string& text, const std::string& name, vtkPolyData* output);
+
   vtkOFFReader(const vtkOFFReader&) = delete;
   void operator=(const vtkOFFReader&) = delete;
 };

@@ -241,6 +241,7 @@ bool BuildSurfaceSamples(vtkPolyData* input, double voxelSize, double density,
 
   samples.FromPointCloud = false;
   samples.Skipped = skipped;
+  samples.SurfaceArea = totalArea;
   samples.Origins.resize(3 * total);
   samples.Normals.resize(3 * total);
   // Sample s sits at point s of the R2 low-discrepancy sequence (Roberts 2018) of
@@ -282,6 +283,23 @@ bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
   {
     return true; // nothing to sample: no rays, not an error
   }
+  if (!CheckPoints(input, error))
+  {
+    return false;
+  }
+  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
+  {
+    return BuildSurfaceSamples(input, voxelSize, density, maximumNumberOfSamples, samples, error);
+  }
+  return BuildPointCloudSamples(input, samples, error);
+}
+
+bool CheckPoints(vtkPolyData* input, std::string& error)
+{
+  if (!input || !input->GetPoints())
+  {
+    return true;
+  }
   const vtkIdType bad = CountNonFinitePoints(input->GetPoints());
   if (bad > 0)
   {
@@ -290,11 +308,7 @@ bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
       " points have non-finite coordinates (NaN or infinity); remove them first";
     return false;
   }
-  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
-  {
-    return BuildSurfaceSamples(input, voxelSize, density, maximumNumberOfSamples, samples, error);
-  }
-  return BuildPointCloudSamples(input, samples, error);
+  return true;
 }
 
 double PlanVoxelGrid(const double bounds[6], double spacing, double padding, VoxelGrid& grid)

@@ -32,6 +32,8 @@ struct RaySamples
 {
   std::vector<double> Origins; // 3 per sample
   std::vector<float> Normals;  // 3 per sample, unit length
+  /** The area of the surface sampled (0 for a point cloud). */
+  double SurfaceArea = 0;
   /** True when the samples are the points of an oriented point cloud. */
   bool FromPointCloud = false;
   /** Input elements (faces or points) skipped for a zero or non-finite normal. */
@@ -53,6 +55,12 @@ struct RaySamples
  */
 bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
   vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error);
+
+/**
+ * False, with `error` set, when some points of `input` have non-finite coordinates
+ * (NaN or infinity): no bounds, grid or ray can be made from them.
+ */
+bool CheckPoints(vtkPolyData* input, std::string& error);
 
 /** An axis-aligned voxel grid: voxel (i, j, k) is centred on Origin + (i, j, k) Spacing. */
 struct VoxelGrid

@@ -7,7 +7,8 @@ add_executable(CenterlineVoteTests
   TestAccumulationConfidence.cxx
   TestGeodesicCenterlineGraph.cxx
   TestCenterlineExtraction.cxx
-  TestOFFReader.cxx)
+  TestOFFReader.cxx
+  TestBadInput.cxx)
 target_link_libraries(CenterlineVoteTests PRIVATE
   CenterlineVote::Filters
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::IOXML
@@ -16,4 +17,4 @@ target_compile_definitions(CenterlineVoteTests PRIVATE
   CENTERLINEVOTE_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
   CENTERLINEVOTE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
 include(GoogleTest)
-gtest_discover_tests(CenterlineVoteTests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(CenterlineVoteTests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

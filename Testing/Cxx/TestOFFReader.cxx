@@ -3,6 +3,7 @@
 #include "TestShapes.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
 #include "vtkNew.h"
 #include "vtkOFFReader.h"
@@ -10,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 using namespace testshapes;
@@ -135,6 +138,59 @@ INSTANTIATE_TEST_SUITE_P(Malformed, OFFReaderBadFile,
     BadFile{ "ShortFace", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "fewer than its 3" },
     BadFile{ "NormalsMissing", "NOFF\n1 0 0\n0 0 0\n", "needs 6 numbers" }),
   [](const testing::TestParamInfo<BadFile>& info) { return std::string(info.param.Name); });
+
+TEST(OFFReader, ReadsFromAnInputString)
+{
+  vtkNew<vtkOFFReader> reader;
+  reader->ReadFromInputStringOn();
+  reader->SetInputString(Tetrahedron);
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 4);
+  reader->SetInputString("OFF\n1 1 0\n0 0 0\n3 0 0 0\n");
+  reader->Update(); // a new string re-executes the reader
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 1);
+}
+
+TEST(OFFReader, FuzzCorpusAndRegressionsReadSafely)
+{
+  // Testing/Data/fuzz-off: the fuzzer's seeds and every input that ever broke the
+  // reader. Each gives a valid mesh or an error with an empty output.
+  int files = 0;
+  for (const auto& entry :
+    std::filesystem::directory_iterator(CENTERLINEVOTE_TEST_DATA_DIR "/fuzz-off"))
+  {
+    ++files;
+    vtkNew<vtkOFFReader> reader;
+    reader->SetFileName(entry.path().string().c_str());
+    MessageLog log;
+    log.Watch(reader);
+    reader->Update();
+    vtkPolyData* mesh = reader->GetOutput();
+    if (!log.Errors().empty())
+    {
+      EXPECT_EQ(mesh->GetNumberOfPoints(), 0) << entry.path();
+      continue;
+    }
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      mesh->GetPoint(i, p);
+      ASSERT_TRUE(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) << entry.path();
+    }
+    auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        ASSERT_TRUE(ids[k] >= 0 && ids[k] < mesh->GetNumberOfPoints()) << entry.path();
+      }
+    }
+  }
+  EXPECT_GE(files, 5);
+}
 
 TEST(OFFReader, MissingFileIsRefused)
 {

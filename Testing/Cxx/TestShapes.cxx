@@ -270,6 +270,10 @@ vtkSmartPointer<vtkPolyData> PointCloud(vtkPolyData* mesh)
     }
     vtkMath::MultiplyScalar(c, 1.0 / n);
     FaceNormal(mesh, n, ids, normal);
+    if (!std::isfinite(normal[0]) || vtkMath::Norm(normal) < 0.5)
+    {
+      continue; // a degenerate face: no point for it
+    }
     points->InsertNextPoint(c);
     normals->InsertNextTuple(normal);
   }

@@ -50,7 +50,8 @@ vtkSmartPointer<vtkPolyData> OneSided(vtkPolyData* mesh, const Vec3& direction);
 vtkSmartPointer<vtkPolyData> Scaled(vtkPolyData* mesh, double factor);
 /** The mesh with the winding of every face reversed, or of a `share` of them (every k-th). */
 vtkSmartPointer<vtkPolyData> Reversed(vtkPolyData* mesh, double share = 1.0);
-/** An oriented point cloud: the face centres with their (winding) normals, no faces. */
+/** An oriented point cloud: the face centres with their (winding) normals, no faces
+ * (degenerate faces give no point). */
 vtkSmartPointer<vtkPolyData> PointCloud(vtkPolyData* mesh);
 /** Translate the mesh by `offset`. */
 vtkSmartPointer<vtkPolyData> Translated(vtkPolyData* mesh, const Vec3& offset);

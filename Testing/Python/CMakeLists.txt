@@ -6,11 +6,26 @@ if (_no_pytest)
     "(Debian: apt install python3-pytest), or configure with -DCENTERLINEVOTE_WRAP_PYTHON=OFF.")
 endif ()
 
+# In a sanitizer build the interpreter is not instrumented: preload the runtimes.
+# CPython keeps memory until exit, so leaks are not checked here.
+set(_sanitizer_environment)
+if (CENTERLINEVOTE_SANITIZE MATCHES "address")
+  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
+    OUTPUT_VARIABLE _asan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(_preload "${_asan}")
+  if (CENTERLINEVOTE_SANITIZE MATCHES "undefined")
+    execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libubsan.so
+      OUTPUT_VARIABLE _ubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(_preload "${_preload}:${_ubsan}")
+  endif ()
+  set(_sanitizer_environment "LD_PRELOAD=${_preload}" "ASAN_OPTIONS=detect_leaks=0")
+endif ()
+
 foreach (_suite IN ITEMS filters cli)
   add_test(NAME Python.${_suite}
     COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
             "${CMAKE_CURRENT_SOURCE_DIR}/test_${_suite}.py")
   set_tests_properties(Python.${_suite} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CENTERLINEVOTE_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1"
+    ENVIRONMENT "PYTHONPATH=${CENTERLINEVOTE_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1;${_sanitizer_environment}"
     TIMEOUT 600)
 endforeach ()
