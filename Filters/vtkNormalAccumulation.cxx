@@ -218,7 +218,7 @@ int vtkNormalAccumulation::RequestData(
   this->EffectiveAccumulationDistance = dacc;
   const double h = this->ResolveVoxelSize(dacc);
   const double diagonal = input->GetLength();
-  if (dacc > 2 * diagonal)
+  if (diagonal > 0 && dacc > 2 * diagonal)
   {
     vtkWarningMacro("AccumulationDistance (" << dacc << ") is more than twice the size of the whole "
       "input (bounding-box diagonal " << diagonal << "): is it in the input's units?");

@@ -8,7 +8,8 @@ add_executable(CenterlineVoteTests
   TestGeodesicCenterlineGraph.cxx
   TestCenterlineExtraction.cxx
   TestOFFReader.cxx
-  TestBadInput.cxx)
+  TestBadInput.cxx
+  TestThreads.cxx)
 target_link_libraries(CenterlineVoteTests PRIVATE
   CenterlineVote::Filters
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::IOXML

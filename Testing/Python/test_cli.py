@@ -79,6 +79,10 @@ def test_estimates_the_accumulation_distance_when_not_given(tmp_path):
     ("", "empty.off", 3, "empty"),
     ("OFF\n2 0 0\n0 0 0\n1 0 0\n", "cloud.off", 4, "no point normals"),
     ("NOFF\n3 0 0\n0 0 0 0 0 1\n9 0 0 1 0 0\n0 9 0 0 1 0\n", "sparse.off", 5, "no centerline"),
+    ("ply\nformat ascii 1.0\nend_header\n", "other-format.off", 3, "not an OFF file"),
+    ("OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "nan.off", 3, "non-finite"),
+    ("OFF\n3 1 0\n1 1 1\n1 1 1\n1 1 1\n3 0 1 2\n", "one-point.off", 4, "no area"),
+    ("NOFF\n2 0 0\n0 0 0 0 0 0\n1 0 0 0 0 0\n", "zero-normals.off", 4, "usable"),
 ])
 def test_bad_input_gives_one_line_and_an_exit_code(tmp_path, content, name, code, message):
     path = tmp_path / name

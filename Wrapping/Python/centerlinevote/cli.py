@@ -191,6 +191,8 @@ def main(argv=None):
     extract.AddObserver("ProgressEvent", progress)
     extract.Update()
     progress.close()
+    for warning in errors.warnings:
+        sys.stderr.write("centerlinevote: warning: %s\n" % warning)
     if errors.messages:
         return fail(EXIT_FAILED, errors.messages[0])
 
