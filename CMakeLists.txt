@@ -78,7 +78,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore
   CommonDataModel
   CommonExecutionModel
-  FiltersCore)
+  FiltersCore
+  eigen)
 
 # The library is one VTK module: Filters/vtk.module.
 vtk_module_find_modules(_centerlinevote_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters")

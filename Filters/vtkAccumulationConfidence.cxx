@@ -6,6 +6,7 @@
 
 #include "vtkBitArray.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -35,35 +36,21 @@ constexpr vtkTypeUInt64 NoVote = std::numeric_limits<vtkTypeUInt64>::max();
 // Each ray finds the voxel of largest accumulation on it (the first on a tie) and
 // writes its vote as a key (voxel << 32 | ray): no shared writes, and sorting the
 // keys groups the votes of a voxel in an order that does not depend on threads.
+// Each ray writes its vote as a key (voxel << 32 | ray): no shared writes, and
+// sorting the keys groups the votes of a voxel in an order that does not depend
+// on the number of threads.
 struct FindVotes
 {
-  const VoxelGrid& Grid;
-  const RaySamples& Samples;
-  const vtkBitArray* AlongNormal;
-  const double Length;
-  const vtkTypeUInt32* Counts;
-  const vtkTypeUInt32 MinimumCount;
+  const centerlinevote::RayCasting& Casting;
   std::vector<vtkTypeUInt64>& Keys;
 
   void operator()(vtkIdType begin, vtkIdType end) const
   {
+    thread_local std::vector<vtkIdType> visited;
     for (vtkIdType s = begin; s < end; ++s)
     {
-      const float* n = &this->Samples.Normals[3 * s];
-      const float sign = this->AlongNormal->GetValue(s) ? 1.f : -1.f;
-      const float d[3] = { sign * n[0], sign * n[1], sign * n[2] };
-      vtkTypeUInt32 best = 0;
-      vtkIdType winner = -1;
-      WalkRay(this->Grid, &this->Samples.Origins[3 * s], d, this->Length,
-        [&](vtkIdType v, int, int, int) {
-          if (this->Counts[v] > best)
-          {
-            best = this->Counts[v];
-            winner = v;
-          }
-          return true;
-        });
-      this->Keys[s] = (winner >= 0 && best >= this->MinimumCount)
+      const vtkIdType winner = this->Casting.Vote(s, visited);
+      this->Keys[s] = winner >= 0
         ? (static_cast<vtkTypeUInt64>(winner) << 32) | static_cast<vtkTypeUInt64>(s)
         : NoVote;
     }
@@ -115,11 +102,6 @@ struct TallyVotes
   }
 };
 
-double FieldValue(vtkFieldData* fd, const char* name)
-{
-  vtkDataArray* a = fd ? vtkDataArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
-  return (a && a->GetNumberOfTuples() == 1) ? a->GetComponent(0, 0) : 0.0;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -178,90 +160,23 @@ int vtkAccumulationConfidence::RequestData(
     return 0;
   }
 
-  vtkDataArray* accumulation = image->GetPointData()->GetArray(names::Accumulation);
-  vtkFieldData* fd = image->GetFieldData();
-  const double length = FieldValue(fd, names::AccumulationDistance);
-  const double density = FieldValue(fd, names::SamplingDensity);
-  auto* alongNormal = vtkBitArray::SafeDownCast(fd ? fd->GetAbstractArray(names::RayInward) : nullptr);
-  if (!accumulation || accumulation->GetNumberOfComponents() != 1 || !(length > 0) ||
-    !(density > 0) || !alongNormal)
-  {
-    vtkErrorMacro("Input port 0 is not an accumulation image: it needs the point-data array '"
-      << names::Accumulation << "' and the field data '" << names::AccumulationDistance << "', '"
-      << names::SamplingDensity << "' and '" << names::RayInward
-      << "' that vtkNormalAccumulation writes.");
-    return 0;
-  }
-  double spacing[3];
-  image->GetSpacing(spacing);
-  if (std::abs(spacing[1] - spacing[0]) > 1e-9 * spacing[0] ||
-    std::abs(spacing[2] - spacing[0]) > 1e-9 * spacing[0] || !(spacing[0] > 0))
-  {
-    vtkErrorMacro("The accumulation image must have cubic voxels.");
-    return 0;
-  }
-
-  VoxelGrid grid;
-  int extent[6];
-  image->GetExtent(extent);
-  double origin[3];
-  image->GetOrigin(origin);
-  grid.Spacing = spacing[0];
-  for (int a = 0; a < 3; ++a)
-  {
-    grid.Origin[a] = origin[a] + extent[2 * a] * spacing[0];
-    grid.Dimensions[a] = extent[2 * a + 1] - extent[2 * a] + 1;
-  }
-  const vtkIdType nVoxels = grid.GetNumberOfVoxels();
-  if (nVoxels >= (vtkIdType(1) << 32))
-  {
-    vtkErrorMacro("The accumulation image has " << nVoxels
-                                                << " voxels, more than the 2^32 supported.");
-    return 0;
-  }
-
-  RaySamples samples;
+  centerlinevote::RayCasting casting;
   std::string error;
-  if (!centerlinevote::BuildRaySamples(
-        surface, grid.Spacing, density, (vtkIdType(1) << 31) - 1, samples, error))
+  if (!centerlinevote::PrepareRayCasting(image, surface, casting, error))
   {
-    vtkErrorMacro(<< "Cannot cast rays: " << error << ".");
+    vtkErrorMacro(<< "Cannot vote: " << error << ".");
     return 0;
   }
+  casting.MinimumCount = static_cast<vtkTypeUInt32>(this->MinimumAccumulation);
+  const VoxelGrid& grid = casting.Grid;
+  const RaySamples& samples = casting.Samples;
+  const vtkTypeUInt32* counts = casting.Counts;
+  const vtkIdType nVoxels = grid.GetNumberOfVoxels();
   const vtkIdType nRays = samples.GetNumberOfSamples();
-  if (nRays != alongNormal->GetNumberOfTuples())
-  {
-    vtkErrorMacro("The surface on port 1 gives " << nRays << " rays but the accumulation was made of "
-      << alongNormal->GetNumberOfTuples()
-      << ": connect the same surface to both filters.");
-    return 0;
-  }
   this->UpdateProgress(0.1);
 
-  // The counts as 32-bit integers, without a copy when they already are.
-  std::vector<vtkTypeUInt32> copied;
-  const vtkTypeUInt32* counts = nullptr;
-  if (auto* u = vtkUnsignedIntArray::SafeDownCast(accumulation))
-  {
-    counts = u->GetPointer(0);
-  }
-  else
-  {
-    copied.resize(nVoxels);
-    vtkSMPTools::For(0, nVoxels, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType v = b; v < e; ++v)
-      {
-        const double x = accumulation->GetComponent(v, 0);
-        copied[v] = x > 0 ? static_cast<vtkTypeUInt32>(std::min(x, 4294967295.0)) : 0;
-      }
-    });
-    counts = copied.data();
-  }
-
   std::vector<vtkTypeUInt64> keys(nRays);
-  vtkSMPTools::For(0, nRays,
-    FindVotes{ grid, samples, alongNormal, length, counts,
-      static_cast<vtkTypeUInt32>(this->MinimumAccumulation), keys });
+  vtkSMPTools::For(0, nRays, FindVotes{ casting, keys });
   this->UpdateProgress(0.5);
   if (centerlinevote::AbortRequested(this))
   {
@@ -283,7 +198,13 @@ int vtkAccumulationConfidence::RequestData(
 
   output->CopyStructure(image);
   output->GetPointData()->PassData(image->GetPointData());
-  output->GetFieldData()->PassData(fd);
+  output->GetFieldData()->PassData(image->GetFieldData());
+  // The graph filter casts the same rays again to place its vertices.
+  vtkNew<vtkDoubleArray> minimum;
+  minimum->SetName(names::MinimumAccumulation);
+  minimum->SetNumberOfTuples(1);
+  minimum->SetValue(0, this->MinimumAccumulation);
+  output->GetFieldData()->AddArray(minimum);
   output->GetPointData()->AddArray(radius);
   // Add, then activate: SetScalars would replace the passed Accumulation array.
   output->GetPointData()->AddArray(confidence);

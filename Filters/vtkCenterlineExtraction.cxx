@@ -118,6 +118,8 @@ int vtkCenterlineExtraction::RequestData(
   accumulate->SetAccumulationDistance(this->AccumulationDistance);
   accumulate->SetVoxelSize(this->VoxelSize);
   accumulate->SetSamplingDensity(this->SamplingDensity);
+  accumulate->SetSmoothNormals(this->SmoothNormals);
+  accumulate->SetNormalSmoothingRadius(this->NormalSmoothingRadius);
   accumulate->SetOrientationMode(this->OrientationMode);
   accumulate->SetMaximumNumberOfVoxels(this->MaximumNumberOfVoxels);
 
@@ -128,6 +130,7 @@ int vtkCenterlineExtraction::RequestData(
 
   vtkNew<vtkGeodesicCenterlineGraph> extract;
   extract->SetInputConnection(vote->GetOutputPort());
+  extract->SetSurfaceData(surface);
   extract->SetConfidenceThreshold(this->ConfidenceThreshold);
   extract->SetDilationRadius(this->DilationRadius);
   extract->SetGeodesicStep(this->GeodesicStep);
@@ -170,6 +173,8 @@ void vtkCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AccumulationDistance: " << this->AccumulationDistance << "\n";
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
   os << indent << "SamplingDensity: " << this->SamplingDensity << "\n";
+  os << indent << "SmoothNormals: " << this->SmoothNormals << "\n";
+  os << indent << "NormalSmoothingRadius: " << this->NormalSmoothingRadius << "\n";
   os << indent << "OrientationMode: " << this->OrientationMode << "\n";
   os << indent << "MaximumNumberOfVoxels: " << this->MaximumNumberOfVoxels << "\n";
   os << indent << "MinimumAccumulation: " << this->MinimumAccumulation << "\n";

@@ -56,6 +56,14 @@ public:
   vtkGetMacro(SamplingDensity, double);
   ///@}
   ///@{
+  /** Smooth the ray normals over NormalSmoothingRadius (0 = 1 voxel); on by default. */
+  vtkSetMacro(SmoothNormals, bool);
+  vtkGetMacro(SmoothNormals, bool);
+  vtkBooleanMacro(SmoothNormals, bool);
+  vtkSetClampMacro(NormalSmoothingRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(NormalSmoothingRadius, double);
+  ///@}
+  ///@{
   /** vtkNormalAccumulation::INWARD, OUTWARD or AUTOMATIC (default). */
   vtkSetClampMacro(OrientationMode, int, 0, 2);
   vtkGetMacro(OrientationMode, int);
@@ -115,6 +123,8 @@ protected:
   double AccumulationDistance = 0.0;
   double VoxelSize = 0.0;
   double SamplingDensity = 4.0;
+  bool SmoothNormals = true;
+  double NormalSmoothingRadius = 0.0;
   int OrientationMode = 2;
   vtkIdType MaximumNumberOfVoxels = vtkIdType(1) << 28;
   int MinimumAccumulation = 2;

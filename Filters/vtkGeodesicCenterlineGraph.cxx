@@ -2,6 +2,9 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkGeodesicCenterlineGraph.h"
 
+#include "vtk_eigen.h"
+#include VTK_EIGEN(Dense)
+
 #include "Private/vtkCenterlineVoteRays.h"
 
 #include "vtkCellArray.h"
@@ -183,11 +186,15 @@ struct NodeSums
   vtkIdType Count = 0;
   double Radius = 0;
   double Confidence = 0;
+  // Set by RefineNodes: the point nearest the lines of the rays that voted here.
+  bool Refined = false;
+  double Point[3] = { 0, 0, 0 };
+  double PointRadius = 0;
 };
 
 // Drops the `removed` vertices and their edges, numbering the others in order.
-void RemoveNodes(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int32_t>>& edges,
-  const std::vector<char>& removed)
+std::vector<int32_t> RemoveNodes(std::vector<NodeSums>& sums,
+  std::vector<std::pair<int32_t, int32_t>>& edges, const std::vector<char>& removed)
 {
   const size_t n = sums.size();
   std::vector<int32_t> renumber(n, -1);
@@ -210,13 +217,15 @@ void RemoveNodes(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int
   }
   sums.swap(kept);
   edges.swap(keptEdges);
+  return renumber;
 }
 
 // The dilation reaches past the confident voxels, so bands end in pieces that no
 // ray voted for: tips that stick out of the axis by the dilation radius. Remove
 // such vertices while they are ends (or alone); unvoted vertices that join voted
 // ones stay, since they carry the connection.
-void PruneUnvotedLeaves(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int32_t>>& edges)
+std::vector<int32_t> PruneUnvotedLeaves(
+  std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int32_t>>& edges)
 {
   const size_t n = sums.size();
   std::vector<std::vector<int32_t>> neighbours(n);
@@ -253,10 +262,10 @@ void PruneUnvotedLeaves(std::vector<NodeSums>& sums, std::vector<std::pair<int32
       }
     }
   }
-  RemoveNodes(sums, edges, removed);
+  return RemoveNodes(sums, edges, removed);
 }
 
-void NodePosition(const NodeSums& s, double x[3])
+void Barycentre(const NodeSums& s, double x[3])
 {
   for (int a = 0; a < 3; ++a)
   {
@@ -264,9 +273,93 @@ void NodePosition(const NodeSums& s, double x[3])
   }
 }
 
+void NodePosition(const NodeSums& s, double x[3])
+{
+  if (s.Refined)
+  {
+    std::copy(s.Point, s.Point + 3, x);
+    return;
+  }
+  Barycentre(s, x);
+}
+
 double NodeRadius(const NodeSums& s)
 {
+  if (s.Refined)
+  {
+    return s.PointRadius;
+  }
   return s.Weight > 0 ? s.Radius / s.Weight : 0.0;
+}
+
+// Sub-voxel vertices. The rays that voted for the voxels of a vertex on a branch
+// or at an end all pass near one point of the axis: move the vertex to the point nearest their lines
+// (least squares: sum of (I - d d^T) over the rays), kept at the barycentre along
+// the directions the lines leave free (along the tube) by a small pull towards
+// it. The radius becomes the mean distance from that point to the rays' origins.
+// Junctions are left at their barycentre: there the rays of several tubes meet on
+// several axes, not at one point. Sums run over rays in order, so the result does
+// not depend on the threads.
+void RefineNodes(std::vector<NodeSums>& sums, const centerlinevote::RayCasting& casting,
+  const std::vector<int32_t>& rayNode, const std::vector<char>& refinable, double maximumMove)
+{
+  using Matrix = Eigen::Matrix3d;
+  using Vector = Eigen::Vector3d;
+  const size_t n = sums.size();
+  std::vector<Matrix> a(n, Matrix::Zero());
+  std::vector<Vector> b(n, Vector::Zero());
+  std::vector<vtkIdType> voters(n, 0);
+  const vtkIdType nRays = static_cast<vtkIdType>(rayNode.size());
+  for (vtkIdType s = 0; s < nRays; ++s)
+  {
+    const int32_t k = rayNode[s];
+    if (k < 0)
+    {
+      continue;
+    }
+    float df[3];
+    casting.Direction(s, df);
+    const Vector d(df[0], df[1], df[2]);
+    const Vector o(casting.Samples.Origins[3 * s], casting.Samples.Origins[3 * s + 1],
+      casting.Samples.Origins[3 * s + 2]);
+    const Matrix p = Matrix::Identity() - d * d.transpose();
+    a[k] += p;
+    b[k] += p * o;
+    ++voters[k];
+  }
+  for (size_t k = 0; k < n; ++k)
+  {
+    if (voters[k] < 3 || !refinable[k])
+    {
+      continue;
+    }
+    double c[3];
+    Barycentre(sums[k], c);
+    const Vector centre(c[0], c[1], c[2]);
+    const double pull = 1e-3 * a[k].trace() / 3;
+    const Vector x = (a[k] + pull * Matrix::Identity()).ldlt().solve(b[k] + pull * centre);
+    if (x.allFinite() && (x - centre).norm() <= maximumMove)
+    {
+      sums[k].Refined = true;
+      std::copy(x.data(), x.data() + 3, sums[k].Point);
+    }
+  }
+  std::vector<double> distance(n, 0);
+  for (vtkIdType s = 0; s < nRays; ++s)
+  {
+    const int32_t k = rayNode[s];
+    if (k >= 0 && sums[k].Refined)
+    {
+      distance[k] += std::sqrt(vtkMath::Distance2BetweenPoints(&casting.Samples.Origins[3 * s], sums[k].Point));
+    }
+  }
+  for (size_t k = 0; k < n; ++k)
+  {
+    if (sums[k].Refined)
+    {
+      sums[k].PointRadius = distance[k] / voters[k];
+    }
+  }
 }
 
 // Noise on the surface makes short side branches: chains from a free end to a
@@ -349,8 +442,20 @@ void PruneSpurs(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int3
 } // namespace
 
 //------------------------------------------------------------------------------
-int vtkGeodesicCenterlineGraph::FillInputPortInformation(int, vtkInformation* info)
+vtkGeodesicCenterlineGraph::vtkGeodesicCenterlineGraph()
 {
+  this->SetNumberOfInputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkGeodesicCenterlineGraph::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
   return 1;
 }
@@ -652,12 +757,54 @@ int vtkGeodesicCenterlineGraph::RequestData(
   }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  PruneUnvotedLeaves(sums, edges);
+  const std::vector<int32_t> renumber = PruneUnvotedLeaves(sums, edges);
+
+  // 7. With the surface, vertices move to where their rays meet.
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[1], 0);
+  if (surface)
+  {
+    centerlinevote::RayCasting casting;
+    std::string error;
+    if (!centerlinevote::PrepareRayCasting(image, surface, casting, error))
+    {
+      vtkErrorMacro(<< "Cannot place the vertices on the rays (Surface input): " << error << ".");
+      return 0;
+    }
+    std::vector<int32_t> rayNode(casting.Samples.GetNumberOfSamples(), -1);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(rayNode.size()), [&](vtkIdType b, vtkIdType e) {
+      thread_local std::vector<vtkIdType> visited;
+      for (vtkIdType r = b; r < e; ++r)
+      {
+        const vtkIdType v = casting.Vote(r, visited);
+        auto it = v >= 0 ? index.find(v) : index.end();
+        rayNode[r] = it != index.end() ? node[it->second] : -1;
+      }
+    });
+    for (int32_t& k : rayNode)
+    {
+      k = k >= 0 ? renumber[k] : -1; // to the vertices left after pruning
+    }
+    std::vector<size_t> degree(sums.size(), 0);
+    for (const auto& e : edges)
+    {
+      ++degree[e.first];
+      ++degree[e.second];
+    }
+    std::vector<char> refinable(sums.size());
+    for (size_t k = 0; k < sums.size(); ++k)
+    {
+      refinable[k] = degree[k] <= 2;
+    }
+    RefineNodes(sums, casting, rayNode, refinable, step * h);
+  }
+  this->UpdateProgress(0.7);
+
+
   PruneSpurs(sums, edges, this->SpurLength);
   const vtkIdType nNodes = static_cast<vtkIdType>(sums.size());
   this->UpdateProgress(0.8);
 
-  // 7. Branches: chains of degree-2 vertices between ends and junctions.
+  // 8. Branches: chains of degree-2 vertices between ends and junctions.
   std::vector<std::vector<std::pair<int32_t, int32_t>>> adjacency(nNodes);
   for (size_t e = 0; e < edges.size(); ++e)
   {
@@ -716,7 +863,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
     }
   }
 
-  // 8. The output.
+  // 9. The output.
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(nNodes);

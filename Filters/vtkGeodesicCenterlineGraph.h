@@ -18,7 +18,8 @@
  * (the dilation's tips) and side branches shorter than SpurLength radii are pruned.
  *
  * Input: the image of vtkAccumulationConfidence, with point-data `Confidence`,
- * `Accumulation` and `Radius`.
+ * `Accumulation` and `Radius`; optionally, on port 1, the surface it was computed
+ * from, to place the vertices on the rays (see SetSurfaceConnection).
  *
  * Output: a vtkPolyData whose points are the graph vertices and whose cells are one
  * polyline per branch, from an end or a junction to the next end or junction
@@ -42,6 +43,15 @@ public:
   static vtkGeodesicCenterlineGraph* New();
   vtkTypeMacro(vtkGeodesicCenterlineGraph, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Optional, port 1: the surface the accumulation was computed from. With it, each
+   * vertex moves to the point nearest the lines of the rays that voted for it, a
+   * sub-voxel position (on the axis of a tube, at the centre of an end cap), and
+   * its radius is measured from there. Without it, vertices stay at the barycentres.
+   */
+  void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetSurfaceData(vtkDataObject* surface) { this->SetInputData(1, surface); }
 
   ///@{
   /** Voxels of at least this confidence (and one vote) form the axis set, in [0, 1]; default 0.5. */
@@ -83,7 +93,7 @@ public:
   ///@}
 
 protected:
-  vtkGeodesicCenterlineGraph() = default;
+  vtkGeodesicCenterlineGraph();
   ~vtkGeodesicCenterlineGraph() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;

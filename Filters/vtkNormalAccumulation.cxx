@@ -244,8 +244,11 @@ int vtkNormalAccumulation::RequestData(
   std::string error;
   // Rays are indexed by 32 bits downstream; the guard keeps them in range.
   const vtkIdType maximumRays = (vtkIdType(1) << 31) - 1;
+  const double smoothing = this->SmoothNormals
+    ? (this->NormalSmoothingRadius > 0 ? this->NormalSmoothingRadius : h)
+    : 0.0;
   if (!centerlinevote::BuildRaySamples(
-        input, h, this->SamplingDensity, maximumRays, samples, error))
+        input, h, this->SamplingDensity, smoothing, maximumRays, samples, error))
   {
     vtkErrorMacro(<< "Cannot cast rays: " << error << ".");
     return 0;
@@ -312,6 +315,7 @@ int vtkNormalAccumulation::RequestData(
   vtkFieldData* fd = output->GetFieldData();
   AddFieldValue(fd, centerlinevote::names::AccumulationDistance, dacc);
   AddFieldValue(fd, centerlinevote::names::SamplingDensity, this->SamplingDensity);
+  AddFieldValue(fd, centerlinevote::names::NormalSmoothingRadius, smoothing);
   vtkNew<vtkBitArray> bits;
   bits->SetName(centerlinevote::names::RayInward);
   bits->SetNumberOfTuples(nRays);
@@ -402,6 +406,8 @@ void vtkNormalAccumulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
   os << indent << "EffectiveAccumulationDistance: " << this->EffectiveAccumulationDistance << "\n";
   os << indent << "SamplingDensity: " << this->SamplingDensity << "\n";
+  os << indent << "SmoothNormals: " << this->SmoothNormals << "\n";
+  os << indent << "NormalSmoothingRadius: " << this->NormalSmoothingRadius << "\n";
   os << indent << "OrientationMode: " << this->GetOrientationModeAsString() << "\n";
   os << indent << "MaximumNumberOfVoxels: " << this->MaximumNumberOfVoxels << "\n";
 }

@@ -23,7 +23,7 @@
  * `Accumulation` (unsigned int, active scalars). Every ray is walked exactly, voxel
  * by voxel, and counts once in each voxel it crosses. The field data carries what
  * vtkAccumulationConfidence needs to cast the same rays again:
- * `AccumulationDistance`, `SamplingDensity` and `RayAlongNormal` (one bit per ray:
+ * `AccumulationDistance`, `SamplingDensity`, `NormalSmoothingRadius` and `RayAlongNormal` (one bit per ray:
  * 1 when the ray went along the given normal, 0 when against it).
  *
  * OrientationMode says which way the normals point. INWARD and OUTWARD trust them;
@@ -108,6 +108,20 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Average each ray's normal with those of the rays starting within
+   * NormalSmoothingRadius (world units; 0, the default, means one voxel), flipped
+   * neighbours turned to agree first. On by default: the noise of a scan tilts face
+   * normals, and tilted rays meet off the axis, towards the scanned side.
+   */
+  vtkSetMacro(SmoothNormals, bool);
+  vtkGetMacro(SmoothNormals, bool);
+  vtkBooleanMacro(SmoothNormals, bool);
+  vtkSetClampMacro(NormalSmoothingRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(NormalSmoothingRadius, double);
+  ///@}
+
+  ///@{
   /** Which way the normals point: INWARD, OUTWARD or AUTOMATIC (default). */
   vtkSetClampMacro(OrientationMode, int, INWARD, AUTOMATIC);
   vtkGetMacro(OrientationMode, int);
@@ -143,6 +157,8 @@ protected:
   double EffectiveAccumulationDistance = 0.0;
   double VoxelSize = 0.0;
   double SamplingDensity = 4.0;
+  bool SmoothNormals = true;
+  double NormalSmoothingRadius = 0.0;
   int OrientationMode = AUTOMATIC;
   vtkIdType MaximumNumberOfVoxels = vtkIdType(1) << 28;
 

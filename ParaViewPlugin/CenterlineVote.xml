@@ -67,6 +67,16 @@
         </EnumerationDomain>
         <Documentation>Which way the normals point. Automatic (default) decides for every ray, from which of its two directions meets more rays: it repairs flipped and inconsistent normals, at three ray casts instead of one.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SmoothNormals" command="SetSmoothNormals" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Average each ray's normal with its neighbours' within Normal Smoothing Radius (flipped ones turned first). On by default: scan noise tilts face normals, and tilted rays meet off the axis, towards the scanned side.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="NormalSmoothingRadius" command="SetNormalSmoothingRadius"
+                            number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Radius of the normal smoothing, in the units of the input; 0 (default) is one voxel.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="SamplingDensity" command="SetSamplingDensity" number_of_elements="1"
                             default_values="4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1000" />
@@ -80,6 +90,8 @@
         <Property name="AccumulationDistance" />
         <Property name="OrientationMode" />
         <Property name="SamplingDensity" />
+        <Property name="SmoothNormals" />
+        <Property name="NormalSmoothingRadius" />
       </PropertyGroup>
       <PropertyGroup label="Grid">
         <Property name="VoxelSize" />
@@ -141,7 +153,8 @@
         The voxels of confidence at least Confidence Threshold are dilated by Dilation
         Radius; in every connected part, the geodesic distance from its voxel of largest
         accumulation (fast marching) is cut into bands of width Geodesic Step, and every
-        connected piece of a band gives a vertex at its vote-weighted barycentre. Pieces
+        connected piece of a band gives a vertex at its vote-weighted barycentre, moved
+        onto the rays that voted for it when the Surface input is given. Pieces
         of consecutive bands that touch are joined; loops close. Free side branches
         shorter than Spur Length radii are pruned. Show the result as tubes (Tube
         filter) coloured by Radius.
@@ -156,6 +169,19 @@
         </DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" />
         <Documentation>The output of Accumulation Confidence.</Documentation>
+      </InputProperty>
+      <InputProperty name="Surface" command="SetInputConnection" port_index="1" label="Surface">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>Optional: the surface given to Normal Accumulation. With it, each vertex moves to the point nearest the rays that voted for it (sub-voxel, on the axis; end vertices at the centre of the end caps) and its radius is measured from there. Without it, vertices are vote-weighted barycentres of voxels.</Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
       </InputProperty>
       <DoubleVectorProperty name="ConfidenceThreshold" command="SetConfidenceThreshold"
                             number_of_elements="1" default_values="0.5">
@@ -240,6 +266,16 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Width of the geodesic bands (vertex spacing); 0 (default) is 3 voxels.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SmoothNormals" command="SetSmoothNormals" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Average each ray's normal with its neighbours' within Normal Smoothing Radius (flipped ones turned first). On by default: scan noise tilts face normals, and tilted rays meet off the axis, towards the scanned side.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="NormalSmoothingRadius" command="SetNormalSmoothingRadius"
+                            number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Radius of the normal smoothing, in the units of the input; 0 (default) is one voxel.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="SamplingDensity" command="SetSamplingDensity" number_of_elements="1"
                             default_values="4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1000" />
@@ -268,6 +304,8 @@
         <Property name="AccumulationDistance" />
         <Property name="OrientationMode" />
         <Property name="SamplingDensity" />
+        <Property name="SmoothNormals" />
+        <Property name="NormalSmoothingRadius" />
         <Property name="VoxelSize" />
         <Property name="MaximumNumberOfVoxels" />
       </PropertyGroup>

@@ -2,17 +2,24 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkCenterlineVoteRays.h"
 
+#include "vtkBitArray.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkIdList.h"
+#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
+#include "vtkUnsignedIntArray.h"
 
 #include <algorithm>
 #include <atomic>
@@ -275,8 +282,57 @@ bool BuildSurfaceSamples(vtkPolyData* input, double voxelSize, double density,
 
 } // namespace
 
+void SmoothNormals(RaySamples& samples, double radius)
+{
+  const vtkIdType n = samples.GetNumberOfSamples();
+  if (!(radius > 0) || n < 2)
+  {
+    return;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  std::copy(samples.Origins.begin(), samples.Origins.end(),
+    static_cast<double*>(points->GetVoidPointer(0)));
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(cloud);
+  locator->BuildLocator(); // once, on this thread: the queries below are then thread safe
+  std::vector<float> smoothed(samples.Normals.size());
+  vtkSMPThreadLocalObject<vtkIdList> neighbours;
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    vtkIdList* ids = neighbours.Local();
+    for (vtkIdType s = begin; s < end; ++s)
+    {
+      const float* own = &samples.Normals[3 * s];
+      locator->FindPointsWithinRadius(radius, &samples.Origins[3 * s], ids);
+      double sum[3] = { 0, 0, 0 };
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        const float* other = &samples.Normals[3 * ids->GetId(k)];
+        const double sign = own[0] * other[0] + own[1] * other[1] + own[2] * other[2] < 0 ? -1 : 1;
+        for (int a = 0; a < 3; ++a)
+        {
+          sum[a] += sign * other[a];
+        }
+      }
+      if (!Normalize(sum))
+      {
+        std::copy(own, own + 3, sum);
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        smoothed[3 * s + a] = static_cast<float>(sum[a]);
+      }
+    }
+  });
+  samples.Normals.swap(smoothed);
+}
+
 bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
-  vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error)
+  double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples,
+  std::string& error)
 {
   samples = RaySamples();
   if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
@@ -287,11 +343,14 @@ bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
   {
     return false;
   }
-  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
+  const bool built = input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0
+    ? BuildSurfaceSamples(input, voxelSize, density, maximumNumberOfSamples, samples, error)
+    : BuildPointCloudSamples(input, samples, error);
+  if (built)
   {
-    return BuildSurfaceSamples(input, voxelSize, density, maximumNumberOfSamples, samples, error);
+    SmoothNormals(samples, smoothingRadius);
   }
-  return BuildPointCloudSamples(input, samples, error);
+  return built;
 }
 
 bool CheckPoints(vtkPolyData* input, std::string& error)
@@ -326,6 +385,100 @@ double PlanVoxelGrid(const double bounds[6], double spacing, double padding, Vox
     voxels *= n;
   }
   return voxels;
+}
+
+void RayCasting::Direction(vtkIdType s, float d[3]) const
+{
+  const float* n = &this->Samples.Normals[3 * s];
+  const float sign = this->AlongNormal->GetValue(s) ? 1.f : -1.f;
+  d[0] = sign * n[0];
+  d[1] = sign * n[1];
+  d[2] = sign * n[2];
+}
+
+namespace
+{
+double FieldValue(vtkFieldData* fd, const char* name, double otherwise)
+{
+  vtkDataArray* a = fd ? vtkDataArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
+  return (a && a->GetNumberOfTuples() == 1) ? a->GetComponent(0, 0) : otherwise;
+}
+}
+
+bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& casting, std::string& error)
+{
+  vtkDataArray* accumulation = image->GetPointData()->GetArray(names::Accumulation);
+  vtkFieldData* fd = image->GetFieldData();
+  casting.Length = FieldValue(fd, names::AccumulationDistance, 0);
+  const double density = FieldValue(fd, names::SamplingDensity, 0);
+  const double smoothing = FieldValue(fd, names::NormalSmoothingRadius, 0);
+  casting.MinimumCount = static_cast<vtkTypeUInt32>(FieldValue(fd, names::MinimumAccumulation, 1));
+  casting.AlongNormal = vtkBitArray::SafeDownCast(fd ? fd->GetAbstractArray(names::RayInward) : nullptr);
+  if (!accumulation || accumulation->GetNumberOfComponents() != 1 || !(casting.Length > 0) ||
+    !(density > 0) || !casting.AlongNormal)
+  {
+    error = std::string("the image is not an accumulation image: it needs the point-data array '") +
+      names::Accumulation + "' and the field data '" + names::AccumulationDistance + "', '" +
+      names::SamplingDensity + "' and '" + names::RayInward + "' that vtkNormalAccumulation writes";
+    return false;
+  }
+  double spacing[3];
+  image->GetSpacing(spacing);
+  if (std::abs(spacing[1] - spacing[0]) > 1e-9 * spacing[0] ||
+    std::abs(spacing[2] - spacing[0]) > 1e-9 * spacing[0] || !(spacing[0] > 0))
+  {
+    error = "the accumulation image must have cubic voxels";
+    return false;
+  }
+  int extent[6];
+  image->GetExtent(extent);
+  double origin[3];
+  image->GetOrigin(origin);
+  casting.Grid.Spacing = spacing[0];
+  for (int a = 0; a < 3; ++a)
+  {
+    casting.Grid.Origin[a] = origin[a] + extent[2 * a] * spacing[0];
+    casting.Grid.Dimensions[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+  }
+  const vtkIdType nVoxels = casting.Grid.GetNumberOfVoxels();
+  if (nVoxels >= (vtkIdType(1) << 32))
+  {
+    error = "the accumulation image has " + std::to_string(nVoxels) +
+      " voxels, more than the 2^32 supported";
+    return false;
+  }
+  if (!BuildRaySamples(surface, casting.Grid.Spacing, density, smoothing, (vtkIdType(1) << 31) - 1,
+        casting.Samples, error))
+  {
+    error = "cannot cast rays: " + error;
+    return false;
+  }
+  const vtkIdType nRays = casting.Samples.GetNumberOfSamples();
+  if (nRays != casting.AlongNormal->GetNumberOfTuples())
+  {
+    error = "the surface gives " + std::to_string(nRays) + " rays but the accumulation was made of " +
+      std::to_string(casting.AlongNormal->GetNumberOfTuples()) +
+      ": connect the same surface that was accumulated";
+    return false;
+  }
+  // The counts as 32-bit integers, without a copy when they already are.
+  if (auto* u = vtkUnsignedIntArray::SafeDownCast(accumulation))
+  {
+    casting.Counts = u->GetPointer(0);
+  }
+  else
+  {
+    casting.CountsCopy.resize(nVoxels);
+    vtkSMPTools::For(0, nVoxels, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType v = b; v < e; ++v)
+      {
+        const double x = accumulation->GetComponent(v, 0);
+        casting.CountsCopy[v] = x > 0 ? static_cast<vtkTypeUInt32>(std::min(x, 4294967295.0)) : 0;
+      }
+    });
+    casting.Counts = casting.CountsCopy.data();
+  }
+  return true;
 }
 
 } // namespace centerlinevote

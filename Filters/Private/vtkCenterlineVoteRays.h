@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+class vtkBitArray;
+class vtkImageData;
 class vtkPolyData;
 
 namespace centerlinevote
@@ -46,7 +48,8 @@ struct RaySamples
 };
 
 /**
- * Build the ray samples of `input`. A surface (polygons or strips) is sampled with
+ * Build the ray samples of `input`, their normals smoothed over `smoothingRadius`
+ * (0: not smoothed; see SmoothNormals). A surface (polygons or strips) is sampled with
  * `density` samples per voxel face area (`voxelSize` squared), spread evenly over
  * its area whatever its triangulation; the normal is the cell-normals array when
  * the input has one, else the face winding (v1 - v0) x (v2 - v0). Without faces,
@@ -54,7 +57,17 @@ struct RaySamples
  * `error` to a sentence for the user when the input cannot give rays.
  */
 bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
-  vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error);
+  double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples,
+  std::string& error);
+
+/**
+ * Average every sample's normal with those of the samples within `radius` (world
+ * units), each turned to agree with the sample's own so that flipped neighbours add
+ * rather than cancel. Noise on a scanned surface tilts face normals by many
+ * degrees, and tilted rays meet off the axis, towards the scanned side of a
+ * partial scan; the average removes most of that tilt.
+ */
+void SmoothNormals(RaySamples& samples, double radius);
 
 /**
  * False, with `error` set, when some points of `input` have non-finite coordinates
@@ -148,6 +161,78 @@ inline void WalkRay(const VoxelGrid& grid, const double origin[3], const float d
   }
 }
 
+/**
+ * The voxel the ray votes for: the one of largest count along it, the middle one
+ * of the first run of equal largest counts (a flat peak must not pull votes
+ * towards the scanned side); -1 when the largest count is below `minimumCount`.
+ * `visited` is scratch space.
+ */
+inline vtkIdType FindVote(const VoxelGrid& grid, const vtkTypeUInt32* counts,
+  vtkTypeUInt32 minimumCount, const double origin[3], const float dir[3], double length,
+  std::vector<vtkIdType>& visited)
+{
+  vtkTypeUInt32 best = 0;
+  vtkIdType runStart = -1, runLength = 0, step = 0;
+  bool inRun = false;
+  visited.clear();
+  WalkRay(grid, origin, dir, length, [&](vtkIdType v, int, int, int) {
+    visited.push_back(v);
+    const vtkTypeUInt32 c = counts[v];
+    if (c > best)
+    {
+      best = c;
+      runStart = step;
+      runLength = 1;
+      inRun = true;
+    }
+    else if (c == best && inRun)
+    {
+      ++runLength;
+    }
+    else
+    {
+      inRun = false;
+    }
+    ++step;
+    return true;
+  });
+  return (runStart >= 0 && best >= minimumCount) ? visited[runStart + (runLength - 1) / 2] : -1;
+}
+
+/**
+ * Everything needed to cast the rays of an accumulation again: its grid and
+ * counts, the ray parameters of its field data, and the samples of its surface.
+ */
+struct RayCasting
+{
+  VoxelGrid Grid;
+  RaySamples Samples;
+  vtkBitArray* AlongNormal = nullptr;
+  double Length = 0;
+  vtkTypeUInt32 MinimumCount = 1;
+  const vtkTypeUInt32* Counts = nullptr;
+  std::vector<vtkTypeUInt32> CountsCopy; // when the image's counts are not 32-bit integers
+
+  /** The direction of ray s (unit). */
+  void Direction(vtkIdType s, float d[3]) const;
+  /** The voxel ray s votes for, or -1. */
+  vtkIdType Vote(vtkIdType s, std::vector<vtkIdType>& visited) const
+  {
+    float d[3];
+    this->Direction(s, d);
+    return FindVote(this->Grid, this->Counts, this->MinimumCount, &this->Samples.Origins[3 * s], d,
+      this->Length, visited);
+  }
+};
+
+/**
+ * Prepare `casting` from an image made by vtkNormalAccumulation (or by
+ * vtkAccumulationConfidence, which keeps its arrays and field data) and the
+ * surface it was made from. False, with `error` set to a sentence, when the image
+ * is not an accumulation or the surface is not the one accumulated.
+ */
+bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& casting, std::string& error);
+
 /** True when the user asked the algorithm to stop (ParaView's abort button). */
 inline bool AbortRequested(vtkAlgorithm* algorithm)
 {
@@ -166,7 +251,9 @@ constexpr const char* Confidence = "Confidence";
 constexpr const char* Radius = "Radius";
 constexpr const char* AccumulationDistance = "AccumulationDistance";
 constexpr const char* SamplingDensity = "SamplingDensity";
+constexpr const char* NormalSmoothingRadius = "NormalSmoothingRadius";
 constexpr const char* RayInward = "RayAlongNormal";
+constexpr const char* MinimumAccumulation = "MinimumAccumulation";
 }
 
 } // namespace centerlinevote

@@ -32,6 +32,7 @@ TEST(CenterlineExtraction, SameGraphAsTheThreeFiltersChained)
   vote->SetSurfaceData(surface);
   vtkNew<vtkGeodesicCenterlineGraph> graph;
   graph->SetInputConnection(vote->GetOutputPort());
+  graph->SetSurfaceData(surface);
   graph->Update();
 
   vtkNew<vtkCenterlineExtraction> extract;

@@ -19,25 +19,54 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 using namespace testshapes;
 
 namespace
 {
-// The three filters chained; voxel = dacc / 8.
+// The three filters chained; voxel = dacc / 8. `refine`: the graph filter gets
+// the surface too and moves its vertices onto the rays.
 vtkSmartPointer<vtkPolyData> Centerline(vtkPolyData* surface, double dacc,
-  int orientation = vtkNormalAccumulation::AUTOMATIC)
+  int orientation = vtkNormalAccumulation::AUTOMATIC, bool refine = true, bool smooth = true)
 {
   vtkNew<vtkNormalAccumulation> accumulate;
   accumulate->SetInputData(surface);
   accumulate->SetAccumulationDistance(dacc);
   accumulate->SetOrientationMode(orientation);
+  accumulate->SetSmoothNormals(smooth);
   vtkNew<vtkAccumulationConfidence> vote;
   vote->SetInputConnection(accumulate->GetOutputPort());
   vote->SetSurfaceData(surface);
   vtkNew<vtkGeodesicCenterlineGraph> graph;
   graph->SetInputConnection(vote->GetOutputPort());
+  if (refine)
+  {
+    graph->SetSurfaceData(surface);
+  }
   graph->Update();
   return graph->GetOutput();
+}
+
+// Mean and largest distance to the axis of a tube along z, over vertices away from the ends.
+void AxisError(vtkPolyData* graph, double zmin, double zmax, double& meanY, double& worst)
+{
+  double sum = 0;
+  int n = 0;
+  worst = 0;
+  for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    graph->GetPoint(i, p);
+    if (p[2] > zmin && p[2] < zmax)
+    {
+      sum += p[1];
+      worst = std::max(worst, std::hypot(p[0], p[1]));
+      ++n;
+    }
+  }
+  meanY = n ? sum / n : 1e9;
 }
 
 constexpr double R = 5.0;      // tube radius
@@ -274,6 +303,68 @@ TEST(GeodesicCenterlineGraph, SameGraphOnOneAndManyThreads)
     }
   }
   vtkSMPTools::Initialize(0);
+}
+
+TEST(GeodesicCenterlineGraph, VerticesAreSubVoxelWithTheSurface)
+{
+  // The grid starts at the bounds minus the ray length: with a radius of 5.3 the
+  // axis falls 0.3 voxel off the voxel centres. Barycentres of voxels are then
+  // off by up to half a voxel; vertices placed on the rays are not.
+  const auto shifted = StraightAxis(5.3, 40);
+  auto surface = TubeSurface(shifted, 0.5);
+  const double onRays = MaxDistanceToAxis(Centerline(surface, Dacc), shifted);
+  const double barycentres =
+    MaxDistanceToAxis(Centerline(surface, Dacc, vtkNormalAccumulation::AUTOMATIC, false), shifted);
+  EXPECT_LT(onRays, 0.1 * Voxel);
+  EXPECT_GT(barycentres, 2 * onRays); // the refinement is what does it
+}
+
+TEST(GeodesicCenterlineGraph, EndsSitAtTheCapCentres)
+{
+  // The rays of a round cap meet at its centre: the end vertices are there.
+  auto graph = Centerline(TubeSurface(StraightAxis(R, 40), 0.5), Dacc);
+  double zmin = 1e9, zmax = -1e9;
+  for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+  {
+    zmin = std::min(zmin, graph->GetPoint(i)[2]);
+    zmax = std::max(zmax, graph->GetPoint(i)[2]);
+  }
+  EXPECT_NEAR(zmin, 0, Voxel);
+  EXPECT_NEAR(zmax, 40, Voxel);
+}
+
+TEST(GeodesicCenterlineGraph, NoisyOneSidedScanIsNotPulledToTheScannedSide)
+{
+  // Vertex noise of 2% of the radius tilts face normals by about 15 degrees;
+  // tilted rays meet nearer the scanned side (+y). Smoothed normals do not.
+  auto scan = Noisy(OneSided(TubeSurface(StraightAxis(R, 40), 0.6), { 0, 1, 0 }), 0.02 * R);
+  double meanY, worst;
+  AxisError(Centerline(scan, Dacc), 5, 35, meanY, worst);
+  EXPECT_LT(std::abs(meanY), 0.02 * R);
+  EXPECT_LT(worst, 0.1 * R);
+  double rawMeanY, rawWorst;
+  AxisError(Centerline(scan, Dacc, vtkNormalAccumulation::AUTOMATIC, true, false), 5, 35, rawMeanY,
+    rawWorst);
+  EXPECT_GT(rawMeanY, 0.04 * R); // without smoothing, the bias this test is about
+}
+
+TEST(GeodesicCenterlineGraph, ADifferentSurfaceForTheVerticesIsRefused)
+{
+  auto surface = TubeSurface(StraightAxis(R, 40), 0.5);
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(surface);
+  accumulate->SetAccumulationDistance(Dacc);
+  vtkNew<vtkAccumulationConfidence> vote;
+  vote->SetInputConnection(accumulate->GetOutputPort());
+  vote->SetSurfaceData(surface);
+  vtkNew<vtkGeodesicCenterlineGraph> graph;
+  graph->SetInputConnection(vote->GetOutputPort());
+  graph->SetSurfaceData(TubeSurface(StraightAxis(R, 20), 0.5));
+  MessageLog log;
+  log.Watch(graph);
+  graph->Update();
+  EXPECT_NE(log.Errors().find("same surface"), std::string::npos) << log.Errors();
+  EXPECT_EQ(graph->GetOutput()->GetNumberOfPoints(), 0);
 }
 
 TEST(GeodesicCenterlineGraph, EmptyImageGivesEmptyGraph)

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <random>
 #include <set>
 
 namespace testshapes
@@ -281,6 +282,25 @@ vtkSmartPointer<vtkPolyData> PointCloud(vtkPolyData* mesh)
   cloud->SetPoints(points);
   cloud->GetPointData()->SetNormals(normals);
   return cloud;
+}
+
+vtkSmartPointer<vtkPolyData> Noisy(vtkPolyData* mesh, double sigma, unsigned seed)
+{
+  std::mt19937 engine(seed);
+  std::normal_distribution<double> noise(0.0, sigma);
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(mesh);
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    out->GetPoint(i, p);
+    for (double& x : p)
+    {
+      x += noise(engine);
+    }
+    out->GetPoints()->SetPoint(i, p);
+  }
+  return out;
 }
 
 vtkSmartPointer<vtkPolyData> Merged(vtkPolyData* a, vtkPolyData* b)

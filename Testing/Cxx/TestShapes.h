@@ -55,6 +55,8 @@ vtkSmartPointer<vtkPolyData> Reversed(vtkPolyData* mesh, double share = 1.0);
 vtkSmartPointer<vtkPolyData> PointCloud(vtkPolyData* mesh);
 /** Translate the mesh by `offset`. */
 vtkSmartPointer<vtkPolyData> Translated(vtkPolyData* mesh, const Vec3& offset);
+/** The mesh with Gaussian noise of `sigma` on every vertex coordinate (seeded, repeatable). */
+vtkSmartPointer<vtkPolyData> Noisy(vtkPolyData* mesh, double sigma, unsigned seed = 1);
 /** Two meshes in one vtkPolyData. */
 vtkSmartPointer<vtkPolyData> Merged(vtkPolyData* a, vtkPolyData* b);
 

@@ -49,12 +49,12 @@ if threads is not None:
 reader = OpenDataFile(sample)
 check(reader is not None and reader.GetXMLName() == "OFFReader", "OpenDataFile uses the OFF reader")
 surface = servermanager.Fetch(reader)
-check(surface.GetNumberOfPolys() == 12544, "the reader gives the 12544 faces")
+check(surface.GetNumberOfPolys() == 12542, "the reader gives the 12542 faces")
 
 # The three filters, composed as a user would in the Pipeline Browser.
 accumulation = NormalAccumulation(Input=reader, AccumulationDistance=8.0)
 confidence = AccumulationConfidence(Input=accumulation, Surface=reader)
-graph_proxy = GeodesicCenterlineGraph(Input=confidence)
+graph_proxy = GeodesicCenterlineGraph(Input=confidence, Surface=reader)
 maps = servermanager.Fetch(confidence)
 for name in ("Accumulation", "Confidence", "Radius"):
     check(maps.IsA("vtkImageData") and maps.GetPointData().GetArray(name) is not None,

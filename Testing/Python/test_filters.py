@@ -35,6 +35,7 @@ def three_filter_pipeline(reader):
     vote.SetSurfaceConnection(reader.GetOutputPort())
     graph = cv.vtkGeodesicCenterlineGraph()
     graph.SetInputConnection(vote.GetOutputPort())
+    graph.SetSurfaceConnection(reader.GetOutputPort())
     graph.Update()
     return accumulate, vote, graph
 

@@ -24,7 +24,8 @@ set(_python_files
   centerlinevote/__init__.py
   centerlinevote/__main__.py
   centerlinevote/cli.py
-  centerlinevote/preview.py)
+  centerlinevote/preview.py
+  centerlinevote/shapes.py)
 set(_package_dir "${CMAKE_BINARY_DIR}/${CENTERLINEVOTE_PYTHON_DESTINATION}/centerlinevote")
 set(_copied)
 foreach (_file IN LISTS _python_files)

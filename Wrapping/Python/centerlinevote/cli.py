@@ -72,6 +72,11 @@ def parser():
                    help="voxel edge (default 0: accumulation distance / 8)")
     g.add_argument("--sampling-density", type=positive, default=4.0, metavar="N",
                    help="rays per voxel face area of surface (default 4; point clouds: one per point)")
+    g.add_argument("--normal-smoothing-radius", type=non_negative, default=0.0, metavar="LENGTH",
+                   help="radius over which ray normals are averaged against scan noise "
+                   "(default 0: one voxel)")
+    g.add_argument("--no-normal-smoothing", action="store_true",
+                   help="use the face (or point) normals as they are")
     g.add_argument("--orientation", choices=sorted(ORIENTATIONS), default="automatic",
                    help="which way the normals point (default automatic: decided for every ray)")
     g.add_argument("-t", "--confidence-threshold", type=unit_interval, default=0.5, metavar="T",
@@ -180,6 +185,8 @@ def main(argv=None):
     extract.SetAccumulationDistance(args.accumulation_distance)
     extract.SetVoxelSize(args.voxel_size)
     extract.SetSamplingDensity(args.sampling_density)
+    extract.SetSmoothNormals(not args.no_normal_smoothing)
+    extract.SetNormalSmoothingRadius(args.normal_smoothing_radius)
     extract.SetOrientationMode(ORIENTATIONS[args.orientation])
     extract.SetConfidenceThreshold(args.confidence_threshold)
     extract.SetDilationRadius(args.dilation_radius)
