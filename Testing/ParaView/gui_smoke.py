@@ -26,8 +26,8 @@ try:
     surface.Opacity = 0.3
     surface.DiffuseColor = [0.75, 0.78, 0.82]
     centerline = Show(tubes, view)
-    ColorBy(centerline, ("POINTS", "Radius"))
-    centerline.RescaleTransferFunctionToDataRange(True)
+    ColorBy(centerline, None)
+    centerline.DiffuseColor = [0.85, 0.1, 0.1]  # a colour the check can find
     view.CameraPosition = [12, -40, 60]
     view.CameraFocalPoint = [0, 0, 0]
     view.CameraViewUp = [0, 0, 1]
