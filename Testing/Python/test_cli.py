@@ -111,3 +111,26 @@ def test_memory_guard_is_an_error_not_a_crash(tmp_path):
     code, _, err = run(SAMPLE, "-o", str(tmp_path / "g.vtp"), "-R", "8", "--voxel-size", "0.005")
     assert code == 4
     assert "MaximumNumberOfVoxels" in err and "Raise VoxelSize" in err
+
+
+def test_progress_bar_on_a_terminal_only(tmp_path):
+    import pty
+
+    leader, follower = pty.openpty()
+    process = subprocess.Popen([sys.executable, "-m", "centerlinevote", SAMPLE, "-o", str(tmp_path / "g.vtp"),
+                                "-R", "8"], stdout=subprocess.PIPE, stderr=follower)
+    os.close(follower)
+    out, _ = process.communicate(timeout=300)
+    seen = b""
+    while True:
+        try:
+            chunk = os.read(leader, 4096)
+        except OSError:
+            break
+        if not chunk:
+            break
+        seen += chunk
+    os.close(leader)
+    assert process.returncode == 0
+    assert b"centerline [" in seen and b"100%" in seen
+    assert b"centerline [" not in out  # stdout is a pipe: no bar there

@@ -68,6 +68,29 @@ def test_filters_take_the_usual_vtk_readers(tmp_path, sample, extension):
     assert (degree == 1).sum() == 3 and (degree == 3).sum() == 1
 
 
+@pytest.mark.parametrize("extension", [".off", ".ply", ".stl", ".obj", ".vtp", ".vtk"])
+def test_read_surface_reads_every_format_the_cli_takes(tmp_path, sample, extension):
+    from vtkmodules.vtkIOGeometry import vtkOBJWriter
+    from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
+
+    from centerlinevote import shapes
+
+    path = str(tmp_path / ("sample" + extension))
+    if extension == ".off":
+        shapes.write_off(sample, path)
+    else:
+        writer = {".ply": vtkPLYWriter, ".stl": vtkSTLWriter, ".obj": vtkOBJWriter,
+                  ".vtp": vtkXMLPolyDataWriter, ".vtk": vtkPolyDataWriter}[extension]()
+        writer.SetFileName(path)
+        writer.SetInputData(sample)
+        assert writer.Write() == 1
+    surface = cv.read_surface(path)
+    assert surface.GetNumberOfPolys() == sample.GetNumberOfPolys()
+    graph, _, _ = cv.extract_centerline(surface, 8.0)
+    degree = numpy_support.vtk_to_numpy(graph.GetPointData().GetArray("Degree"))
+    assert (degree == 1).sum() == 3 and (degree == 3).sum() == 1
+
+
 def test_maps_round_trip_through_numpy(sample):
     graph, image, _ = cv.extract_centerline(sample, 8.0)
     dims = image.GetDimensions()
