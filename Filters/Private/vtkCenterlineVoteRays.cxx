@@ -137,6 +137,75 @@ inline void PointInTriangle(
   }
 }
 
+// The triangles of a surface: the cell array itself when it holds only triangles
+// (no copy), else a fan triangulation that remembers each triangle's cell.
+struct Triangles
+{
+  const vtkIdType* Ids = nullptr; // 3 per triangle
+  vtkIdType Count = 0;
+  vtkIdType FirstCell = 0; // cell id of triangle 0 when Cell is empty
+  std::vector<vtkIdType> Built;
+  std::vector<vtkIdType> Cell;
+
+  explicit Triangles(vtkPolyData* surface)
+  {
+    vtkCellArray* polys = surface->GetPolys();
+    this->FirstCell = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
+#ifdef VTK_USE_64BIT_IDS
+    if (polys->IsStorage64Bit() && polys->IsHomogeneous() == 3)
+    {
+      this->Ids = reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
+      this->Count = polys->GetNumberOfCells();
+      return;
+    }
+#endif
+    this->Built.reserve(3 * polys->GetNumberOfCells());
+    this->Cell.reserve(polys->GetNumberOfCells());
+    auto it = vtk::TakeSmartPointer(polys->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      it->GetCurrentCell(npts, pts);
+      for (vtkIdType k = 1; k + 1 < npts; ++k)
+      {
+        this->Built.insert(this->Built.end(), { pts[0], pts[k], pts[k + 1] });
+        this->Cell.push_back(this->FirstCell + it->GetCurrentCellId());
+      }
+    }
+    this->Ids = this->Built.data();
+    this->Count = static_cast<vtkIdType>(this->Cell.size());
+  }
+
+  vtkIdType CellOf(vtkIdType t) const { return this->Cell.empty() ? this->FirstCell + t : this->Cell[t]; }
+};
+
+// Twice the area and the unit normal (winding, or the cell-normals array) of a
+// triangle; false when it has no usable normal (degenerate, or a zero normal).
+bool TriangleGeometry(vtkPoints* points, vtkDataArray* cellNormals, const Triangles& tri,
+  vtkIdType t, double a[3], double b[3], double c[3], double& twiceArea, double n[3])
+{
+  points->GetPoint(tri.Ids[3 * t], a);
+  points->GetPoint(tri.Ids[3 * t + 1], b);
+  points->GetPoint(tri.Ids[3 * t + 2], c);
+  const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+  n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+  n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+  twiceArea = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(std::isfinite(twiceArea) && twiceArea > 0 && Normalize(n)))
+  {
+    return false;
+  }
+  if (cellNormals)
+  {
+    cellNormals->GetTuple(tri.CellOf(t), n);
+    return Normalize(n);
+  }
+  return true;
+}
+
 bool BuildSurfaceSamples(vtkPolyData* input, double voxelSize, double density,
   vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error)
 {
@@ -150,30 +219,8 @@ bool BuildSurfaceSamples(vtkPolyData* input, double voxelSize, double density,
     triangulate->Update();
     surface = triangulate->GetOutput();
   }
-
-  // Fan-triangulate the polygons; remember the cell each triangle comes from.
-  std::vector<vtkIdType> triangles;
-  std::vector<vtkIdType> triangleCell;
-  triangles.reserve(3 * surface->GetNumberOfPolys());
-  triangleCell.reserve(surface->GetNumberOfPolys());
-  {
-    auto it = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
-    const vtkIdType cellOffset = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      vtkIdType npts;
-      const vtkIdType* pts;
-      it->GetCurrentCell(npts, pts);
-      for (vtkIdType k = 1; k + 1 < npts; ++k)
-      {
-        triangles.push_back(pts[0]);
-        triangles.push_back(pts[k]);
-        triangles.push_back(pts[k + 1]);
-        triangleCell.push_back(cellOffset + it->GetCurrentCellId());
-      }
-    }
-  }
-  const vtkIdType nTri = static_cast<vtkIdType>(triangleCell.size());
+  const Triangles tri(surface);
+  const vtkIdType nTri = tri.Count;
   vtkPoints* points = surface->GetPoints();
   vtkDataArray* cellNormals = FindNormals(surface->GetCellData());
   if (cellNormals && cellNormals->GetNumberOfTuples() != surface->GetNumberOfCells())
@@ -181,51 +228,38 @@ bool BuildSurfaceSamples(vtkPolyData* input, double voxelSize, double density,
     cellNormals = nullptr;
   }
 
-  // Area and normal of every triangle; a triangle without a usable normal
-  // (degenerate, or a zero normal in the cell-normals array) gets no area.
-  std::vector<double> area(nTri);
-  std::vector<float> normal(3 * nTri);
-  std::vector<char> bad(nTri, 0);
-  vtkSMPTools::For(0, nTri, [&](vtkIdType begin, vtkIdType end) {
-    double a[3], b[3], c[3], n[3];
-    for (vtkIdType t = begin; t < end; ++t)
-    {
-      points->GetPoint(triangles[3 * t], a);
-      points->GetPoint(triangles[3 * t + 1], b);
-      points->GetPoint(triangles[3 * t + 2], c);
-      const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      double w[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-        e1[0] * e2[1] - e1[1] * e2[0] };
-      const double twiceArea = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-      bool ok = std::isfinite(twiceArea) && twiceArea > 0 && Normalize(w);
-      if (ok && cellNormals)
-      {
-        cellNormals->GetTuple(triangleCell[t], n);
-        ok = Normalize(n);
-        std::copy(n, n + 3, w);
-      }
-      area[t] = ok ? 0.5 * twiceArea : 0.0;
-      // A face without area has no surface to sample: not worth a warning.
-      bad[t] = !ok && std::isfinite(twiceArea) && twiceArea > 0;
-      for (int k = 0; k < 3; ++k)
-      {
-        normal[3 * t + k] = ok ? static_cast<float>(w[k]) : 0.f;
-      }
-    }
-  });
-
   // Stratified sampling along the running sum of area: sample j of N sits at
   // area (j + 1/2) A / N, so every triangle gets its share of samples however the
-  // surface is cut into triangles. Sequential sums keep it thread-count free.
-  std::vector<double> cumulative(nTri + 1, 0.0);
+  // surface is cut into triangles. The running sum is taken in fixed blocks (sums
+  // of blocks, then within blocks), so it is the same for any number of threads.
+  constexpr vtkIdType block = 4096;
+  const vtkIdType nBlocks = (nTri + block - 1) / block;
+  std::vector<double> area(nTri);
+  std::vector<double> blockArea(nBlocks + 1, 0.0);
+  std::vector<vtkIdType> blockSkipped(nBlocks, 0);
+  vtkSMPTools::For(0, nBlocks, [&](vtkIdType b0, vtkIdType b1) {
+    double a[3], b[3], c[3], n[3], twice;
+    for (vtkIdType k = b0; k < b1; ++k)
+    {
+      double sum = 0;
+      for (vtkIdType t = k * block; t < std::min(nTri, (k + 1) * block); ++t)
+      {
+        const bool ok = TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
+        // A face without area has no surface to sample: not worth a warning.
+        blockSkipped[k] += !ok && std::isfinite(twice) && twice > 0;
+        area[t] = ok ? 0.5 * twice : 0.0;
+        sum += area[t];
+      }
+      blockArea[k + 1] = sum;
+    }
+  });
   vtkIdType skipped = 0;
-  for (vtkIdType t = 0; t < nTri; ++t)
+  for (vtkIdType k = 0; k < nBlocks; ++k)
   {
-    cumulative[t + 1] = cumulative[t] + area[t];
-    skipped += bad[t];
+    blockArea[k + 1] += blockArea[k];
+    skipped += blockSkipped[k];
   }
-  const double totalArea = cumulative[nTri];
+  const double totalArea = blockArea[nBlocks];
   const double wanted = totalArea * density / (voxelSize * voxelSize);
   if (!(wanted <= static_cast<double>(maximumNumberOfSamples)))
   {
@@ -238,13 +272,10 @@ bool BuildSurfaceSamples(vtkPolyData* input, double voxelSize, double density,
     return false;
   }
   const vtkIdType total = static_cast<vtkIdType>(std::llround(wanted));
-  std::vector<vtkIdType> first(nTri + 1, 0);
   const double perArea = totalArea > 0 ? total / totalArea : 0.0;
-  for (vtkIdType t = 0; t <= nTri; ++t)
-  {
-    first[t] = std::min<vtkIdType>(total, static_cast<vtkIdType>(std::floor(cumulative[t] * perArea + 0.5)));
-  }
-  first[nTri] = total;
+  auto firstSample = [&](double cumulative) {
+    return std::min<vtkIdType>(total, static_cast<vtkIdType>(std::floor(cumulative * perArea + 0.5)));
+  };
 
   samples.FromPointCloud = false;
   samples.Skipped = skipped;
@@ -257,23 +288,31 @@ bool BuildSurfaceSamples(vtkPolyData* input, double voxelSize, double density,
   // same places (which aliases on long thin faces).
   constexpr double alpha1 = 0.7548776662466927;
   constexpr double alpha2 = 0.5698402909980532;
-  vtkSMPTools::For(0, nTri, [&](vtkIdType begin, vtkIdType end) {
-    double a[3], b[3], c[3];
-    for (vtkIdType t = begin; t < end; ++t)
+  vtkSMPTools::For(0, nBlocks, [&](vtkIdType b0, vtkIdType b1) {
+    double a[3], b[3], c[3], n[3], twice;
+    for (vtkIdType k = b0; k < b1; ++k)
     {
-      if (first[t + 1] == first[t])
+      double cumulative = blockArea[k];
+      for (vtkIdType t = k * block; t < std::min(nTri, (k + 1) * block); ++t)
       {
-        continue;
-      }
-      points->GetPoint(triangles[3 * t], a);
-      points->GetPoint(triangles[3 * t + 1], b);
-      points->GetPoint(triangles[3 * t + 2], c);
-      for (vtkIdType s = first[t]; s < first[t + 1]; ++s)
-      {
-        const double u = 0.5 + alpha1 * s;
-        const double v = 0.5 + alpha2 * s;
-        PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), &samples.Origins[3 * s]);
-        std::copy(&normal[3 * t], &normal[3 * t] + 3, &samples.Normals[3 * s]);
+        const vtkIdType first = firstSample(cumulative);
+        cumulative += area[t];
+        const vtkIdType last = t + 1 == nTri ? total : firstSample(cumulative);
+        if (last <= first)
+        {
+          continue;
+        }
+        TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
+        for (vtkIdType s = first; s < last; ++s)
+        {
+          const double u = 0.5 + alpha1 * s;
+          const double v = 0.5 + alpha2 * s;
+          PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), &samples.Origins[3 * s]);
+          for (int q = 0; q < 3; ++q)
+          {
+            samples.Normals[3 * s + q] = static_cast<float>(n[q]);
+          }
+        }
       }
     }
   });
