@@ -16,7 +16,6 @@ performance.json and performance.png (time and memory against faces).
 """
 import json
 import os
-import resource
 import statistics
 import subprocess
 import sys
@@ -29,15 +28,17 @@ DACC = 8.0
 REPEATS = 5
 
 
-def rss_kib():
+def status_kib(key):
+    """VmRSS (now) or VmHWM (peak) of this process. Not getrusage's ru_maxrss: on Linux
+    that keeps the parent's peak across fork and exec."""
     with open("/proc/self/status") as f:
         for line in f:
-            if line.startswith("VmRSS:"):
+            if line.startswith(key + ":"):
                 return int(line.split()[1])
     return 0
 
 
-def worker(path, threads):
+def worker(path, threads, dacc=DACC, voxel=0.0):
     from vtkmodules.vtkCommonCore import vtkSMPTools
 
     import centerlinevote as cv
@@ -49,10 +50,11 @@ def worker(path, threads):
     reader.Update()
     read = time.perf_counter() - t
     surface = reader.GetOutput()
-    base = rss_kib()
+    base = status_kib("VmRSS")
     accumulate = cv.vtkNormalAccumulation()
     accumulate.SetInputData(surface)
-    accumulate.SetAccumulationDistance(DACC)
+    accumulate.SetAccumulationDistance(dacc)
+    accumulate.SetVoxelSize(voxel)
     vote = cv.vtkAccumulationConfidence()
     vote.SetInputConnection(accumulate.GetOutputPort())
     vote.SetSurfaceData(surface)
@@ -72,7 +74,7 @@ def worker(path, threads):
         times["accumulation"].append(t1 - t0)
         times["confidence"].append(t2 - t1)
         times["graph"].append(t3 - t2)
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # KiB
+    peak = status_kib("VmHWM")
     dims = accumulate.GetOutput().GetDimensions()
     rays = accumulate.GetOutput().GetFieldData().GetAbstractArray("RayAlongNormal").GetNumberOfTuples()
     result = {
@@ -112,6 +114,10 @@ def make_meshes(folder):
     for levels in range(5):
         meshes.append(("tree, edge 1.0 / %d" % (2 ** levels), subdivided(coarse, levels)))
     meshes.append(("tree, edge 0.71 / 4", subdivided(shapes.tube_surface(tree, 0.71), 2)))
+    # Memory per voxel: few faces, a large grid. A pipe 400 mm long along the
+    # diagonal, radius 10 mm, voxels of 1 mm (rays of 15 mm): 17 million voxels.
+    diagonal = [((0.0, 0.0, 0.0), (231.0, 231.0, 231.0), 10.0, 10.0)]
+    meshes.append(("diagonal pipe, 1 mm voxels", shapes.tube_surface(diagonal, 2.0)))
     paths = []
     for name, mesh in meshes:
         path = os.path.join(folder, "%d.off" % mesh.GetNumberOfPolys())
@@ -165,16 +171,17 @@ def plot(rows, path):
 
 
 def main():
-    if len(sys.argv) == 4 and sys.argv[1] == "--worker":
-        worker(sys.argv[2], int(sys.argv[3]))
+    if len(sys.argv) >= 4 and sys.argv[1] == "--worker":
+        worker(sys.argv[2], int(sys.argv[3]), *[float(x) for x in sys.argv[4:6]])
         return
     os.makedirs(RESULTS, exist_ok=True)
     rows = []
     with tempfile.TemporaryDirectory() as folder:
         meshes = make_meshes(folder)
         for name, path, faces in meshes:
+            extra = ["15", "1"] if name.startswith("diagonal") else []
             for threads in (1, 2):
-                out = subprocess.run([sys.executable, __file__, "--worker", path, str(threads)],
+                out = subprocess.run([sys.executable, __file__, "--worker", path, str(threads)] + extra,
                                      check=True, capture_output=True, text=True).stdout
                 row = json.loads(out.strip().splitlines()[-1])
                 row["mesh"] = name
@@ -189,8 +196,9 @@ def main():
         json.dump({"rows": rows, "cli_465k": cli}, f, indent=1)
     lines = ["# Performance", "",
              "`bench/performance/run.py`, on %s (%d cores), VTK's %s backend. Times are medians of %d runs;"
-             " the accumulation distance is %g (voxel 1, the tree's trunk radius is 5). Peak memory is"
-             " the process's peak resident size above what it held once the mesh was read."
+             " the accumulation distance is %g (voxel 1, the tree's trunk radius is 5; the diagonal pipe:"
+             " 15 and 1). Peak memory is the process's peak resident size above what it held once the"
+             " mesh was read, so it counts the images, the rays and the graph."
              % (os.uname().nodename, os.cpu_count(), rows[0]["backend"], REPEATS, DACC), "",
              "| mesh | faces | threads | read s | accumulation s | confidence s | graph s | filters s | voxels | rays | peak MiB | bytes/voxel |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
