@@ -362,6 +362,85 @@ void RefineNodes(std::vector<NodeSums>& sums, const centerlinevote::RayCasting& 
   }
 }
 
+// A junction's band piece lies where the branches part, a little past the point
+// where their axes meet. With the branch vertices on the axes, put the junction
+// where the axes meet: the point nearest the lines through the first two vertices
+// of each branch (least squares), when the branches are straight enough near it
+// for that to be a point not far from the piece.
+void PlaceJunctions(std::vector<NodeSums>& sums, const std::vector<std::pair<int32_t, int32_t>>& edges,
+  double maximumMove)
+{
+  using Matrix = Eigen::Matrix3d;
+  using Vector = Eigen::Vector3d;
+  const size_t n = sums.size();
+  std::vector<std::vector<int32_t>> neighbours(n);
+  for (const auto& e : edges)
+  {
+    neighbours[e.first].push_back(e.second);
+    neighbours[e.second].push_back(e.first);
+  }
+  auto position = [&](int32_t v) {
+    double x[3];
+    NodePosition(sums[v], x);
+    return Vector(x[0], x[1], x[2]);
+  };
+  std::vector<std::pair<size_t, Vector>> moves;
+  for (size_t j = 0; j < n; ++j)
+  {
+    if (neighbours[j].size() < 3)
+    {
+      continue;
+    }
+    Matrix a = Matrix::Zero();
+    Vector b = Vector::Zero();
+    size_t lines = 0;
+    for (int32_t w1 : neighbours[j])
+    {
+      if (!sums[w1].Refined || neighbours[w1].size() != 2)
+      {
+        continue;
+      }
+      const int32_t w2 = neighbours[w1][0] == static_cast<int32_t>(j) ? neighbours[w1][1] : neighbours[w1][0];
+      if (!sums[w2].Refined)
+      {
+        continue;
+      }
+      const Vector p1 = position(w1);
+      const Vector d = (p1 - position(w2)).normalized();
+      if (!d.allFinite())
+      {
+        continue;
+      }
+      const Matrix q = Matrix::Identity() - d * d.transpose();
+      a += q;
+      b += q * p1;
+      ++lines;
+    }
+    if (lines < 3)
+    {
+      continue;
+    }
+    const Vector centre = position(static_cast<int32_t>(j));
+    const double pull = 1e-3 * a.trace() / 3;
+    const Vector x = (a + pull * Matrix::Identity()).ldlt().solve(b + pull * centre);
+    if (x.allFinite() && (x - centre).norm() <= maximumMove)
+    {
+      moves.emplace_back(j, x);
+    }
+  }
+  for (const auto& [j, x] : moves)
+  {
+    sums[j].Point[0] = x[0];
+    sums[j].Point[1] = x[1];
+    sums[j].Point[2] = x[2];
+    if (!sums[j].Refined)
+    {
+      sums[j].PointRadius = NodeRadius(sums[j]);
+      sums[j].Refined = true;
+    }
+  }
+}
+
 // Noise on the surface makes short side branches: chains from a free end to a
 // junction, shorter than the tube is wide there. Remove those shorter than
 // `factor` times the junction's radius, one at a time so that a junction left
@@ -801,6 +880,10 @@ int vtkGeodesicCenterlineGraph::RequestData(
 
 
   PruneSpurs(sums, edges, this->SpurLength);
+  if (surface)
+  {
+    PlaceJunctions(sums, edges, 2 * step * h);
+  }
   const vtkIdType nNodes = static_cast<vtkIdType>(sums.size());
   this->UpdateProgress(0.8);
 

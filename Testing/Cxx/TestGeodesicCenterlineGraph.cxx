@@ -166,9 +166,8 @@ TEST(GeodesicCenterlineGraph, YHasOneJunctionOfDegreeThree)
   EXPECT_EQ(s.Loops, 0);
   EXPECT_EQ(graph->GetNumberOfLines(), 3);
   EXPECT_LT(MaxDistanceToAxis(graph, axis, 0, 2), 0.5 * Voxel);
-  // The junction is the band piece where the arms part, up to a band past the
-  // point where the axes meet.
-  EXPECT_LT(MaxJunctionDistance(graph, { 0, 0, 0 }), 2.0 * Voxel);
+  // The junction where the three axes meet.
+  EXPECT_LT(MaxJunctionDistance(graph, { 0, 0, 0 }), 0.5 * Voxel);
 }
 
 TEST(GeodesicCenterlineGraph, OneSidedYHasOneJunctionOfDegreeThree)

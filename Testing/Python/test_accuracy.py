@@ -1,0 +1,29 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""A fast subset of bench/accuracy with its pass thresholds (p95 <= 0.25 radius,
+cover >= 0.95, exact components, ends and junctions, radius error <= 0.10)."""
+import importlib.util
+import os
+
+import pytest
+
+BENCH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench", "accuracy", "run.py")
+spec = importlib.util.spec_from_file_location("accuracy_bench", BENCH)
+bench = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(bench)
+
+CASES = [("Y", "arc 126"), ("Y", "30% holes"), ("Y", "20% reversed"), ("loop", "one-sided"),
+         ("straight", "decimated 5%"), ("bent", "arc 90"), ("straight", "metres")]
+
+
+@pytest.mark.parametrize("shape,variant", CASES)
+def test_case_passes(shape, variant):
+    make, view = bench.SHAPES[shape]
+    axis = make()
+    truth = bench.Truth(axis)
+    surface = bench.shapes.tube_surface(axis, min(0.8, 0.2 * min(min(s[2], s[3]) for s in axis)))
+    for name, data, scale in bench.variants(surface, truth, view):
+        if name == variant:
+            score = bench.run_case(data, truth, scale)
+            assert bench.passes(score, truth), score
+            return
+    pytest.fail("no variant " + variant)

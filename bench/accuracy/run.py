@@ -1,0 +1,337 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""Accuracy benchmark: tubular shapes with known centerlines, in the variants real
+scans come in, scored against the truth.
+
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/accuracy/run.py [--quick]
+
+Every case runs vtkCenterlineExtraction with default parameters except the
+accumulation distance (1.5 times the largest radius, what a user who knows the
+shape would set). Scores, distances in units of the local radius:
+  p95 / mean   distance from the graph vertices to the true axis;
+  cover        share of the true axis within one radius of the graph;
+  comp, ends, junc   connected components, degree-1 and degree-3+ vertices, against the truth;
+  radius       median relative error of the vertices' radius.
+A case passes when p95 <= 0.25, cover >= 0.95, comp, ends and junc are exact and the
+radius error is <= 0.10. Writes bench/results/accuracy.md and accuracy.json.
+"""
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+import centerlinevote as cv
+from centerlinevote import shapes
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+RESULTS = os.path.join(HERE, "..", "results")
+LIMITS = {"p95": 0.25, "cover": 0.95, "radius": 0.10}
+
+
+# ---------------------------------------------------------------- the shapes
+def polyline(points, radius):
+    r = radius if callable(radius) else (lambda t: radius)
+    n = len(points) - 1
+    return [(tuple(points[k]), tuple(points[k + 1]), r(k / n), r((k + 1) / n)) for k in range(n)]
+
+
+def bent(radius=5.0):
+    """A straight run, a 90-degree bend of radius 25, another straight run."""
+    pts = [(0.0, -30.0, 0.0), (0.0, 0.0, 0.0)]
+    for k in range(1, 25):
+        a = math.pi / 2 * k / 24
+        pts.append((25 - 25 * math.cos(a), 25 * math.sin(a), 0.0))
+    pts.append((55.0, 25.0, 0.0))
+    return polyline(pts, radius)
+
+
+def helix(radius=3.0):
+    pts = [(15 * math.cos(t), 15 * math.sin(t), 20 * t / (2 * math.pi))
+           for t in np.linspace(0, 4 * math.pi, 97)]
+    return polyline(pts, radius)
+
+
+def torus(radius=4.0):
+    pts = [(20 * math.cos(t), 20 * math.sin(t), 0.0) for t in np.linspace(0, 2 * math.pi, 97)]
+    return polyline(pts, radius)
+
+
+# name: (axis, view direction of the partial scans: across the tubes)
+SHAPES = {
+    "straight": (lambda: shapes.straight(5.0, 60.0), (0, 1, 0)),
+    "bent": (bent, (0, 0, 1)),
+    "helix": (helix, (1, 0, 0)),
+    "Y": (lambda: shapes.y_branch(5.0, 30.0), (0, 0, 1)),
+    "tree": (lambda: shapes.tree(5.0, 40.0, 2, taper=0.75), (0, 0, 1)),
+    "thin tree": (lambda: shapes.tree(2.5, 30.0, 3, taper=0.7), (0, 0, 1)),
+    "loop": (torus, (0, 0, 1)),
+}
+
+
+# ---------------------------------------------------------------- the truth
+class Truth:
+    def __init__(self, axis):
+        self.a = np.array([s[0] for s in axis])
+        self.b = np.array([s[1] for s in axis])
+        self.ra = np.array([s[2] for s in axis])
+        self.rb = np.array([s[3] for s in axis])
+        keys = {}
+        degree = {}
+        parent = {}
+
+        def key(p):
+            return tuple(np.round(p, 6))
+
+        def find(k):
+            while parent[k] != k:
+                k = parent[k]
+            return k
+
+        for s in axis:
+            for p in (s[0], s[1]):
+                k = key(p)
+                keys.setdefault(k, len(keys))
+                degree[k] = degree.get(k, 0) + 1
+                parent.setdefault(k, k)
+            ka, kb = find(key(s[0])), find(key(s[1]))
+            parent[ka] = kb
+        self.ends = sum(1 for d in degree.values() if d == 1)
+        self.junctions = sum(1 for d in degree.values() if d >= 3)
+        self.components = len({find(k) for k in parent})
+        self.max_radius = float(max(self.ra.max(), self.rb.max()))
+
+    def nearest(self, p):
+        """Distance from p to the axis and the radius there."""
+        d = self.b - self.a
+        t = np.clip(np.einsum("ij,ij->i", p - self.a, d) / np.einsum("ij,ij->i", d, d), 0, 1)
+        q = self.a + t[:, None] * d
+        dist = np.linalg.norm(p - q, axis=1)
+        k = int(np.argmin(dist))
+        return dist[k], self.ra[k] + t[k] * (self.rb[k] - self.ra[k])
+
+    def samples(self, step_in_radii=0.25):
+        out = []
+        for a, b, ra, rb in zip(self.a, self.b, self.ra, self.rb):
+            length = np.linalg.norm(b - a)
+            n = max(1, int(length / (step_in_radii * min(ra, rb))))
+            for t in (np.arange(n) + 0.5) / n:
+                out.append((a + t * (b - a), ra + t * (rb - ra)))
+        return out
+
+
+# ---------------------------------------------------------------- the variants
+def keep_faces(mesh, keep):
+    points, triangles = shapes.arrays(mesh)
+    triangles = triangles[keep]
+    used = np.unique(triangles)
+    remap = np.full(len(points), -1)
+    remap[used] = np.arange(len(used))
+    return shapes.polydata(points[used], remap[triangles])
+
+
+def face_normals(mesh):
+    points, triangles = shapes.arrays(mesh)
+    n = np.cross(points[triangles[:, 1]] - points[triangles[:, 0]], points[triangles[:, 2]] - points[triangles[:, 0]])
+    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300), points, triangles
+
+
+def arc(mesh, degrees, view=(0, 0, 1)):
+    """The faces whose normal is within degrees/2 of the view: an arc of the cross-section."""
+    n, _, _ = face_normals(mesh)
+    return keep_faces(mesh, n @ np.asarray(view, float) > math.cos(math.radians(degrees / 2)))
+
+
+def holes(mesh, share, truth, seed=3):
+    """Remove round holes (radius: the local tube radius) until `share` of the faces are gone."""
+    rng = np.random.default_rng(seed)
+    _, points, triangles = face_normals(mesh)
+    centres = points[triangles].mean(axis=1)
+    keep = np.ones(len(triangles), bool)
+    while 1 - keep.mean() < share:
+        c = centres[rng.integers(len(centres))]
+        _, r = truth.nearest(c[None, :])
+        keep &= np.linalg.norm(centres - c, axis=1) > r
+    return keep_faces(mesh, keep)
+
+
+def noise(mesh, share, truth, seed=5):
+    """Vertex noise of `share` times the local radius."""
+    rng = np.random.default_rng(seed)
+    points, triangles = shapes.arrays(mesh)
+    sigma = np.array([truth.nearest(p[None, :])[1] for p in points]) * share
+    return shapes.polydata(points + rng.normal(size=points.shape) * sigma[:, None], triangles)
+
+
+def reversed_faces(mesh, share, seed=7):
+    rng = np.random.default_rng(seed)
+    points, triangles = shapes.arrays(mesh)
+    flip = rng.random(len(triangles)) < share
+    triangles = triangles.copy()
+    triangles[flip] = triangles[flip][:, ::-1]
+    return shapes.polydata(points, triangles)
+
+
+def decimated(mesh, keep=0.05):
+    from vtkmodules.vtkFiltersCore import vtkQuadricDecimation
+
+    d = vtkQuadricDecimation()
+    d.SetInputData(mesh)
+    d.SetTargetReduction(1 - keep)
+    d.Update()
+    points, triangles = shapes.arrays(d.GetOutput())
+    return shapes.polydata(points, triangles)
+
+
+def point_cloud(mesh):
+    from vtkmodules.util import numpy_support
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+    n, points, triangles = face_normals(mesh)
+    cloud = vtkPolyData()
+    p = vtkPoints()
+    p.SetData(numpy_support.numpy_to_vtk(points[triangles].mean(axis=1), deep=True))
+    cloud.SetPoints(p)
+    normals = numpy_support.numpy_to_vtk(n.astype(np.float32), deep=True)
+    normals.SetName("Normals")
+    cloud.GetPointData().SetNormals(normals)
+    return cloud
+
+
+def variants(surface, truth, view):
+    """(name, input, scale): scale is the unit factor of the input (metres: 0.001)."""
+    yield "closed", surface, 1.0
+    yield "one-sided", arc(surface, 180, view), 1.0
+    yield "arc 126", arc(surface, 126, view), 1.0
+    yield "arc 90", arc(surface, 90, view), 1.0
+    yield "30% holes", holes(surface, 0.3, truth), 1.0
+    yield "noise 10%", noise(surface, 0.1, truth), 1.0
+    yield "20% reversed", reversed_faces(surface, 0.2), 1.0
+    from vtkmodules.vtkCommonTransforms import vtkTransform
+    from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+
+    t = vtkTransform()
+    t.Scale(0.001, 0.001, 0.001)
+    f = vtkTransformPolyDataFilter()
+    f.SetTransform(t)
+    f.SetInputData(surface)
+    f.SetOutputPointsPrecision(1)  # double
+    f.Update()
+    yield "metres", f.GetOutput(), 0.001
+    yield "decimated 5%", decimated(surface), 1.0
+    yield "noisy one-sided cloud", point_cloud(noise(arc(surface, 180, view), 0.1, truth)), 1.0
+
+
+# ---------------------------------------------------------------- scoring
+def graph_topology(graph):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    n = graph.GetNumberOfPoints()
+    parent = list(range(n))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    edges = set()
+    lines = graph.GetLines()
+    if lines.GetNumberOfCells():
+        off = vtk_to_numpy(lines.GetOffsetsArray())
+        con = vtk_to_numpy(lines.GetConnectivityArray())
+        for c in range(lines.GetNumberOfCells()):
+            chain = con[off[c]:off[c + 1]]
+            for a, b in zip(chain, chain[1:]):
+                edges.add((min(a, b), max(a, b)))
+    degree = np.zeros(n, int)
+    for a, b in edges:
+        degree[a] += 1
+        degree[b] += 1
+        parent[find(a)] = find(b)
+    return edges, degree, len({find(i) for i in range(n)})
+
+
+def score(graph, truth, scale):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    if graph.GetNumberOfPoints() == 0:
+        return {"p95": math.inf, "mean": math.inf, "cover": 0.0, "comp": 0, "ends": 0, "junc": 0, "radius": math.inf}
+    points = vtk_to_numpy(graph.GetPoints().GetData()) / scale
+    radius = vtk_to_numpy(graph.GetPointData().GetArray("Radius")) / scale
+    errors, radius_errors = [], []
+    for p, r in zip(points, radius):
+        d, rt = truth.nearest(p[None, :])
+        errors.append(d / rt)
+        radius_errors.append(abs(r - rt) / rt)
+    edges, degree, components = graph_topology(graph)
+    a = np.array([points[i] for i, j in edges]) if edges else points[:1]
+    b = np.array([points[j] for i, j in edges]) if edges else points[:1]
+    covered = 0
+    samples = truth.samples()
+    for q, rq in samples:
+        d = b - a
+        dd = np.maximum(np.einsum("ij,ij->i", d, d), 1e-300)
+        t = np.clip(np.einsum("ij,ij->i", q - a, d) / dd, 0, 1)
+        covered += np.min(np.linalg.norm(a + t[:, None] * d - q, axis=1)) <= rq
+    return {"p95": float(np.percentile(errors, 95)), "mean": float(np.mean(errors)),
+            "cover": covered / len(samples), "comp": components, "ends": int((degree == 1).sum()),
+            "junc": int((degree >= 3).sum()), "radius": float(np.median(radius_errors))}
+
+
+def passes(s, truth):
+    return bool(s["p95"] <= LIMITS["p95"] and s["cover"] >= LIMITS["cover"] and s["comp"] == truth.components
+            and s["ends"] == truth.ends and s["junc"] == truth.junctions and s["radius"] <= LIMITS["radius"])
+
+
+def run_case(surface, truth, scale):
+    graph, _, _ = cv.extract_centerline(surface, 1.5 * truth.max_radius * scale)
+    return score(graph, truth, scale)
+
+
+def main():
+    quick = "--quick" in sys.argv
+    os.makedirs(RESULTS, exist_ok=True)
+    rows = []
+    for name, (make, view) in SHAPES.items():
+        axis = make()
+        truth = Truth(axis)
+        edge = min(0.8, 0.2 * min(min(s[2], s[3]) for s in axis))
+        surface = shapes.tube_surface(axis, edge)
+        for variant, data, scale in variants(surface, truth, view):
+            if quick and variant not in ("closed", "one-sided"):
+                continue
+            try:
+                s = run_case(data, truth, scale)
+            except RuntimeError as error:
+                s = {"p95": math.inf, "mean": math.inf, "cover": 0.0, "comp": 0, "ends": 0, "junc": 0,
+                     "radius": math.inf, "error": str(error)}
+            s.update(shape=name, variant=variant, truth={"comp": truth.components, "ends": truth.ends,
+                                                         "junc": truth.junctions}, passed=passes(s, truth))
+            rows.append(s)
+            print("%-10s %-22s p95 %5.2f mean %5.2f cover %4.2f comp %d/%d ends %d/%d junc %d/%d radius %5.2f  %s"
+                  % (name, variant, s["p95"], s["mean"], s["cover"], s["comp"], truth.components, s["ends"],
+                     truth.ends, s["junc"], truth.junctions, s["radius"], "pass" if s["passed"] else "FAIL"),
+                  flush=True)
+    with open(os.path.join(RESULTS, "accuracy.json"), "w") as f:
+        json.dump(rows, f, indent=1)
+    passed = sum(r["passed"] for r in rows)
+    lines = ["# Accuracy", "", "`bench/accuracy/run.py`: %d cases, %d pass. Distances in local radii; "
+             "limits: p95 <= %.2f, cover >= %.2f, components, ends and junctions exact, radius error <= %.2f."
+             % (len(rows), passed, LIMITS["p95"], LIMITS["cover"], LIMITS["radius"]), "",
+             "| shape | variant | p95 | mean | cover | components | ends | junctions | radius error | result |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+    for r in rows:
+        t = r["truth"]
+        lines.append("| %s | %s | %.2f | %.2f | %.2f | %d / %d | %d / %d | %d / %d | %.2f | %s |" % (
+            r["shape"], r["variant"], r["p95"], r["mean"], r["cover"], r["comp"], t["comp"], r["ends"], t["ends"],
+            r["junc"], t["junc"], r["radius"], "pass" if r["passed"] else "**fail**"))
+    with open(os.path.join(RESULTS, "accuracy.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("%d of %d cases pass" % (passed, len(rows)))
+
+
+if __name__ == "__main__":
+    main()
