@@ -131,13 +131,7 @@ int vtkAccumulationConfidence::RequestInformation(
 int vtkAccumulationConfidence::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  // Rays cross the whole grid: always ask for all of it.
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-  {
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-  }
+  centerlinevote::RequestWholeImage(inputVector);
   return 1;
 }
 

@@ -543,12 +543,7 @@ int vtkGeodesicCenterlineGraph::FillInputPortInformation(int port, vtkInformatio
 int vtkGeodesicCenterlineGraph::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-  {
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-  }
+  centerlinevote::RequestWholeImage(inputVector);
   return 1;
 }
 

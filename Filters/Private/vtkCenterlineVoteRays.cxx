@@ -14,6 +14,9 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
 #include "vtkStaticPointLocator.h"
@@ -424,6 +427,16 @@ double PlanVoxelGrid(const double bounds[6], double spacing, double padding, Vox
     voxels *= n;
   }
   return voxels;
+}
+
+void RequestWholeImage(vtkInformationVector** inputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
 }
 
 void RayCasting::Direction(vtkIdType s, float d[3]) const

@@ -23,6 +23,7 @@
 #include <vector>
 
 class vtkBitArray;
+class vtkInformationVector;
 class vtkImageData;
 class vtkPolyData;
 
@@ -232,6 +233,12 @@ struct RayCasting
  * is not an accumulation or the surface is not the one accumulated.
  */
 bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& casting, std::string& error);
+
+/**
+ * Ask the producer of the image on port 0 for all of it: rays cross the whole grid.
+ * For RequestUpdateExtent of the filters that take an accumulation image.
+ */
+void RequestWholeImage(vtkInformationVector** inputVector);
 
 /** True when the user asked the algorithm to stop (ParaView's abort button). */
 inline bool AbortRequested(vtkAlgorithm* algorithm)

@@ -24,15 +24,10 @@ using namespace testshapes;
 TEST(CenterlineExtraction, SameGraphAsTheThreeFiltersChained)
 {
   auto surface = OneSided(TubeSurface(YAxis(5, 30), 0.5), { 0, 0, 1 });
-  vtkNew<vtkNormalAccumulation> accumulate;
-  accumulate->SetInputData(surface);
-  accumulate->SetAccumulationDistance(8);
-  vtkNew<vtkAccumulationConfidence> vote;
-  vote->SetInputConnection(accumulate->GetOutputPort());
-  vote->SetSurfaceData(surface);
-  vtkNew<vtkGeodesicCenterlineGraph> graph;
-  graph->SetInputConnection(vote->GetOutputPort());
-  graph->SetSurfaceData(surface);
+  Pipeline pipeline(surface, 8);
+  vtkNormalAccumulation* accumulate = pipeline.Accumulate;
+  vtkAccumulationConfidence* vote = pipeline.Vote;
+  vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
   graph->Update();
 
   vtkNew<vtkCenterlineExtraction> extract;

@@ -257,14 +257,10 @@ TEST(GeodesicCenterlineGraph, SpursShorterThanTwoRadiiArePruned)
   axis.push_back({ { 0, 0, 20 }, { 16, 0, 20 }, 3, 3 });
   axis.push_back({ { 0, 0, 40 }, { 0, 7.5, 40 }, 2.5, 2.5 });
   auto surface = TubeSurface(axis, 0.5);
-  vtkNew<vtkNormalAccumulation> accumulate;
-  accumulate->SetInputData(surface);
-  accumulate->SetAccumulationDistance(Dacc);
-  vtkNew<vtkAccumulationConfidence> vote;
-  vote->SetInputConnection(accumulate->GetOutputPort());
-  vote->SetSurfaceData(surface);
-  vtkNew<vtkGeodesicCenterlineGraph> graph;
-  graph->SetInputConnection(vote->GetOutputPort());
+  Pipeline pipeline(surface, Dacc, false);
+  vtkNormalAccumulation* accumulate = pipeline.Accumulate;
+  vtkAccumulationConfidence* vote = pipeline.Vote;
+  vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
   graph->SetSpurLength(0); // keep everything: the stub shows
   graph->Update();
   GraphStats all = Analyze(graph->GetOutput());
@@ -350,14 +346,10 @@ TEST(GeodesicCenterlineGraph, NoisyOneSidedScanIsNotPulledToTheScannedSide)
 TEST(GeodesicCenterlineGraph, ADifferentSurfaceForTheVerticesIsRefused)
 {
   auto surface = TubeSurface(StraightAxis(R, 40), 0.5);
-  vtkNew<vtkNormalAccumulation> accumulate;
-  accumulate->SetInputData(surface);
-  accumulate->SetAccumulationDistance(Dacc);
-  vtkNew<vtkAccumulationConfidence> vote;
-  vote->SetInputConnection(accumulate->GetOutputPort());
-  vote->SetSurfaceData(surface);
-  vtkNew<vtkGeodesicCenterlineGraph> graph;
-  graph->SetInputConnection(vote->GetOutputPort());
+  Pipeline pipeline(surface, Dacc, false);
+  vtkNormalAccumulation* accumulate = pipeline.Accumulate;
+  vtkAccumulationConfidence* vote = pipeline.Vote;
+  vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
   graph->SetSurfaceData(TubeSurface(StraightAxis(R, 20), 0.5));
   MessageLog log;
   log.Watch(graph);
@@ -395,14 +387,10 @@ TEST(GeodesicCenterlineGraph, ImageWithoutConfidenceIsRefused)
 TEST(GeodesicCenterlineGraph, SmallComponentsAreDropped)
 {
   auto surface = TubeSurface(StraightAxis(R, 40), 0.5);
-  vtkNew<vtkNormalAccumulation> accumulate;
-  accumulate->SetInputData(surface);
-  accumulate->SetAccumulationDistance(Dacc);
-  vtkNew<vtkAccumulationConfidence> vote;
-  vote->SetInputConnection(accumulate->GetOutputPort());
-  vote->SetSurfaceData(surface);
-  vtkNew<vtkGeodesicCenterlineGraph> graph;
-  graph->SetInputConnection(vote->GetOutputPort());
+  Pipeline pipeline(surface, Dacc, false);
+  vtkNormalAccumulation* accumulate = pipeline.Accumulate;
+  vtkAccumulationConfidence* vote = pipeline.Vote;
+  vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
   graph->Update();
   ASSERT_GT(graph->GetOutput()->GetNumberOfPoints(), 0);
   graph->SetMinimumComponentSize(100000); // more than the tube has

@@ -405,6 +405,25 @@ double MaxJunctionDistance(vtkPolyData* graph, const Vec3& point)
   return worst;
 }
 
+Pipeline::Pipeline(vtkPolyData* surface, double dacc, bool refine)
+{
+  this->Accumulate->SetInputData(surface);
+  this->Accumulate->SetAccumulationDistance(dacc);
+  this->Vote->SetInputConnection(this->Accumulate->GetOutputPort());
+  this->Vote->SetSurfaceData(surface);
+  this->Graph->SetInputConnection(this->Vote->GetOutputPort());
+  if (refine)
+  {
+    this->Graph->SetSurfaceData(surface);
+  }
+}
+
+vtkPolyData* Pipeline::Update()
+{
+  this->Graph->Update();
+  return this->Graph->GetOutput();
+}
+
 MessageLog::MessageLog()
 {
   vtkNew<vtkCallbackCommand> command;

@@ -6,7 +6,11 @@
 #ifndef TestShapes_h
 #define TestShapes_h
 
+#include "vtkAccumulationConfidence.h"
 #include "vtkAlgorithm.h"
+#include "vtkGeodesicCenterlineGraph.h"
+#include "vtkNew.h"
+#include "vtkNormalAccumulation.h"
 #include "vtkCommand.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -59,6 +63,20 @@ vtkSmartPointer<vtkPolyData> Translated(vtkPolyData* mesh, const Vec3& offset);
 vtkSmartPointer<vtkPolyData> Noisy(vtkPolyData* mesh, double sigma, unsigned seed = 1);
 /** Two meshes in one vtkPolyData. */
 vtkSmartPointer<vtkPolyData> Merged(vtkPolyData* a, vtkPolyData* b);
+
+/**
+ * The three filters chained on `surface`, as a user would: the accumulation with
+ * ray length `dacc`, the confidence, and the graph, which gets the surface too
+ * (for sub-voxel vertices) unless `refine` is false. Nothing runs until Update.
+ */
+struct Pipeline
+{
+  vtkNew<vtkNormalAccumulation> Accumulate;
+  vtkNew<vtkAccumulationConfidence> Vote;
+  vtkNew<vtkGeodesicCenterlineGraph> Graph;
+  Pipeline(vtkPolyData* surface, double dacc, bool refine = true);
+  vtkPolyData* Update();
+};
 
 /** Topology of a graph made by vtkGeodesicCenterlineGraph. */
 struct GraphStats

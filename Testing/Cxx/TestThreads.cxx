@@ -30,14 +30,10 @@ namespace
 // Everything the filters output, flattened: image arrays and graph points.
 std::vector<double> Outputs(vtkPolyData* surface)
 {
-  vtkNew<vtkNormalAccumulation> accumulate;
-  accumulate->SetInputData(surface);
-  accumulate->SetAccumulationDistance(8);
-  vtkNew<vtkAccumulationConfidence> vote;
-  vote->SetInputConnection(accumulate->GetOutputPort());
-  vote->SetSurfaceData(surface);
-  vtkNew<vtkGeodesicCenterlineGraph> graph;
-  graph->SetInputConnection(vote->GetOutputPort());
+  Pipeline pipeline(surface, 8, false);
+  vtkNormalAccumulation* accumulate = pipeline.Accumulate;
+  vtkAccumulationConfidence* vote = pipeline.Vote;
+  vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
   graph->Update();
   std::vector<double> all;
   vtkImageData* image = vote->GetOutput();
@@ -113,14 +109,10 @@ TEST(Threads, AbortLeavesNoPartialOutput)
   });
   for (int stage = 0; stage < 3; ++stage)
   {
-    vtkNew<vtkNormalAccumulation> accumulate;
-    accumulate->SetInputData(surface);
-    accumulate->SetAccumulationDistance(8);
-    vtkNew<vtkAccumulationConfidence> vote;
-    vote->SetInputConnection(accumulate->GetOutputPort());
-    vote->SetSurfaceData(surface);
-    vtkNew<vtkGeodesicCenterlineGraph> graph;
-    graph->SetInputConnection(vote->GetOutputPort());
+    Pipeline pipeline(surface, 8, false);
+    vtkNormalAccumulation* accumulate = pipeline.Accumulate;
+    vtkAccumulationConfidence* vote = pipeline.Vote;
+    vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
     vtkAlgorithm* aborted[3] = { accumulate, vote, graph };
     aborted[stage]->AddObserver(vtkCommand::ProgressEvent, abort);
     graph->Update();

@@ -61,6 +61,10 @@ def worker(path, threads, dacc=DACC, voxel=0.0):
     graph = cv.vtkGeodesicCenterlineGraph()
     graph.SetInputConnection(vote.GetOutputPort())
     graph.SetSurfaceData(surface)
+    # Peak memory of one pass (later passes would also count the previous pass's
+    # outputs, which the next filter still holds while the first re-executes).
+    graph.Update()
+    peak = status_kib("VmHWM")
     times = {"accumulation": [], "confidence": [], "graph": []}
     for _ in range(REPEATS):
         accumulate.Modified()
@@ -74,7 +78,6 @@ def worker(path, threads, dacc=DACC, voxel=0.0):
         times["accumulation"].append(t1 - t0)
         times["confidence"].append(t2 - t1)
         times["graph"].append(t3 - t2)
-    peak = status_kib("VmHWM")
     dims = accumulate.GetOutput().GetDimensions()
     rays = accumulate.GetOutput().GetFieldData().GetAbstractArray("RayAlongNormal").GetNumberOfTuples()
     result = {
