@@ -12,10 +12,10 @@
  * elsewhere, whether the scan is complete or one-sided.
  *
  * Inputs: port 0, the image of vtkNormalAccumulation (its `Accumulation` array and
- * the ray parameters in its field data); port 1, the surface or point cloud the
- * accumulation was computed from. The rays are rebuilt from the surface with the
- * parameters of port 0, so both must come from the same data: a surface giving a
- * different number of rays is refused.
+ * its rays in its field data); port 1, the surface or point cloud the accumulation
+ * was computed from, which must be the same data: one of another size is refused.
+ * (An image without the rays in its field data, e.g. from an older file, has them
+ * rebuilt from the surface.)
  *
  * Output: the image of port 0 with, as point data, `Accumulation` (passed),
  * `Confidence` (float, votes / accumulation, 0 where the accumulation is below

@@ -10,6 +10,8 @@
 #include "vtkBitArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -324,6 +326,26 @@ int vtkNormalAccumulation::RequestData(
     bits->SetValue(s, alongNormal[s]);
   }
   fd->AddArray(bits);
+  // The rays themselves, so that the next filters need not sample the surface
+  // again, and the size of the surface, to check they are given the same one.
+  vtkNew<vtkDoubleArray> origins;
+  origins->SetName(centerlinevote::names::RayOrigins);
+  origins->SetNumberOfComponents(3);
+  origins->SetNumberOfTuples(nRays);
+  std::copy(samples.Origins.begin(), samples.Origins.end(), origins->GetPointer(0));
+  fd->AddArray(origins);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName(centerlinevote::names::RayNormals);
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(nRays);
+  std::copy(samples.Normals.begin(), samples.Normals.end(), normals->GetPointer(0));
+  fd->AddArray(normals);
+  vtkNew<vtkIdTypeArray> size;
+  size->SetName(centerlinevote::names::AccumulatedSurface);
+  size->SetNumberOfTuples(2);
+  size->SetValue(0, input->GetNumberOfPoints());
+  size->SetValue(1, input->GetNumberOfCells());
+  fd->AddArray(size);
   return 1;
 }
 

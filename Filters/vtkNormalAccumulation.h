@@ -22,9 +22,12 @@
  * AccumulationDistance, voxels of VoxelSize (world units), with the point-data array
  * `Accumulation` (unsigned int, active scalars). Every ray is walked exactly, voxel
  * by voxel, and counts once in each voxel it crosses. The field data carries what
- * vtkAccumulationConfidence needs to cast the same rays again:
- * `AccumulationDistance`, `SamplingDensity`, `NormalSmoothingRadius` and `RayAlongNormal` (one bit per ray:
- * 1 when the ray went along the given normal, 0 when against it).
+ * vtkAccumulationConfidence and vtkGeodesicCenterlineGraph need to walk the same
+ * rays again without sampling the surface again: `AccumulationDistance`,
+ * `SamplingDensity`, `NormalSmoothingRadius`, `RayOrigins` and `RayNormals` (3
+ * components per ray), `RayAlongNormal` (one bit per ray: 1 when the ray went
+ * along its normal, 0 against it) and `AccumulatedSurface` (the numbers of points
+ * and cells of the input, to check that the next filters get the same surface).
  *
  * OrientationMode says which way the normals point. INWARD and OUTWARD trust them;
  * AUTOMATIC (the default) decides for every ray on its own: rays of a tube converge

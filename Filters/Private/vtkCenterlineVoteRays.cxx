@@ -7,6 +7,9 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -499,8 +502,30 @@ bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& ca
       " voxels, more than the 2^32 supported";
     return false;
   }
-  if (!BuildRaySamples(surface, casting.Grid.Spacing, density, smoothing, (vtkIdType(1) << 31) - 1,
-        casting.Samples, error))
+  auto* origins = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(names::RayOrigins));
+  auto* normals = vtkFloatArray::SafeDownCast(fd->GetAbstractArray(names::RayNormals));
+  auto* size = vtkIdTypeArray::SafeDownCast(fd->GetAbstractArray(names::AccumulatedSurface));
+  const vtkIdType nBits = casting.AlongNormal->GetNumberOfTuples();
+  if (origins && normals && size && size->GetNumberOfTuples() == 2 && origins->GetNumberOfComponents() == 3 &&
+    normals->GetNumberOfComponents() == 3 && origins->GetNumberOfTuples() == nBits &&
+    normals->GetNumberOfTuples() == nBits)
+  {
+    // The accumulation carries its rays: no need to sample the surface again.
+    const vtkIdType points = surface ? surface->GetNumberOfPoints() : 0;
+    const vtkIdType cells = surface ? surface->GetNumberOfCells() : 0;
+    if (points != size->GetValue(0) || cells != size->GetValue(1))
+    {
+      error = "the surface has " + std::to_string(points) + " points and " + std::to_string(cells) +
+        " cells but the accumulated one had " + std::to_string(size->GetValue(0)) + " and " +
+        std::to_string(size->GetValue(1)) + ": connect the same surface that was accumulated";
+      return false;
+    }
+    casting.Samples = RaySamples();
+    casting.Samples.Origins.assign(origins->GetPointer(0), origins->GetPointer(0) + 3 * nBits);
+    casting.Samples.Normals.assign(normals->GetPointer(0), normals->GetPointer(0) + 3 * nBits);
+  }
+  else if (!BuildRaySamples(surface, casting.Grid.Spacing, density, smoothing,
+             (vtkIdType(1) << 31) - 1, casting.Samples, error))
   {
     error = "cannot cast rays: " + error;
     return false;

@@ -261,6 +261,9 @@ constexpr const char* SamplingDensity = "SamplingDensity";
 constexpr const char* NormalSmoothingRadius = "NormalSmoothingRadius";
 constexpr const char* RayInward = "RayAlongNormal";
 constexpr const char* MinimumAccumulation = "MinimumAccumulation";
+constexpr const char* RayOrigins = "RayOrigins";
+constexpr const char* RayNormals = "RayNormals";
+constexpr const char* AccumulatedSurface = "AccumulatedSurface"; // its points and cells
 }
 
 } // namespace centerlinevote
