@@ -12,21 +12,24 @@
  * graphs): the geodesic distance inside the part is computed by fast marching from
  * its voxel of largest accumulation, and cut into bands of width GeodesicStep. Each
  * connected piece of a band is one vertex of the graph, at the barycentre of its
- * voxels weighted by their votes (a real position, not rounded to voxels); two
- * pieces of consecutive bands that touch are joined by an edge. Where a tube closes
- * a loop the bands meet and the graph closes it too. Ends that no ray voted for
- * (the dilation's tips) and side branches shorter than SpurLength radii are pruned.
+ * voxels weighted by their votes; two pieces of consecutive bands that touch are
+ * joined by an edge. Where a tube closes a loop the bands meet and the graph closes
+ * it too. Ends that no ray voted for (the dilation's tips) and side branches
+ * shorter than SpurLength radii are pruned. With the surface on port 1, vertices then
+ * move onto the rays that voted for them (sub-voxel, on the axis; ends at the centre
+ * of the end caps) and junctions to where their branches' axes meet.
  *
  * Input: the image of vtkAccumulationConfidence, with point-data `Confidence`,
- * `Accumulation` and `Radius`; optionally, on port 1, the surface it was computed
- * from, to place the vertices on the rays (see SetSurfaceConnection).
+ * `Accumulation` and `Radius` and the rays in its field data; optionally, on port 1,
+ * the surface it was computed from (see SetSurfaceConnection).
  *
  * Output: a vtkPolyData whose points are the graph vertices and whose cells are one
  * polyline per branch, from an end or a junction to the next end or junction
  * (junction points are shared, a closed loop without junction is one polyline that
  * ends where it starts; an isolated vertex is a vertex cell). Point data: `Radius`
- * (world units, vote-weighted mean of the voxels' radius), `Confidence` (vote-weighted
- * mean) and `Degree` (number of edges at the vertex: 1 at ends, 3 or more at
+ * (world units: the mean distance from the vertex to the origins of its rays, or
+ * without the surface the vote-weighted mean of the voxels' radius), `Confidence`
+ * (vote-weighted mean) and `Degree` (number of edges at the vertex: 1 at ends, 3 or more at
  * junctions). Cell data: `BranchId` (0, 1, ...) and `Length` (world units).
  *
  * @sa vtkNormalAccumulation vtkAccumulationConfidence vtkCenterlineExtraction
