@@ -4,6 +4,8 @@
 
 #include "Private/vtkCenterlineVoteErrors.h"
 #include "vtkAccumulationConfidence.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -85,9 +87,47 @@ int vtkCenterlineExtraction::FillOutputPortInformation(int port, vtkInformation*
 
 //------------------------------------------------------------------------------
 int vtkCenterlineExtraction::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  // The image's extent is only known once the surface is read: nothing to announce.
+  // Port 1's image has the grid of the accumulation: plan it the way
+  // vtkNormalAccumulation does (which brings the input up to date first), so that
+  // image views can show it.
+  if (this->GetNumberOfInputConnections(0) == 0)
+  {
+    return 1;
+  }
+  vtkAlgorithmOutput* connection = this->GetInputConnection(0, 0);
+  connection->GetProducer()->Update(connection->GetIndex());
+  auto* input =
+    vtkPolyData::SafeDownCast(connection->GetProducer()->GetOutputDataObject(connection->GetIndex()));
+  if (!input)
+  {
+    return 1;
+  }
+  vtkNew<vtkPolyData> surface;
+  surface->ShallowCopy(input);
+  vtkNew<vtkNormalAccumulation> plan;
+  plan->SetInputData(surface);
+  plan->SetAccumulationDistance(this->AccumulationDistance);
+  plan->SetVoxelSize(this->VoxelSize);
+  plan->SetMaximumNumberOfVoxels(this->MaximumNumberOfVoxels);
+  centerlinevote::InnerErrors errors; // RequestData reports them
+  errors.Watch(plan);
+  plan->UpdateInformation();
+  vtkInformation* planned = plan->GetOutputInformation(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(1);
+  for (auto* key : { vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT() })
+  {
+    if (planned->Has(key))
+    {
+      outInfo->CopyEntry(planned, key);
+    }
+  }
+  if (planned->Has(vtkDataObject::ORIGIN()))
+  {
+    outInfo->CopyEntry(planned, vtkDataObject::ORIGIN());
+    outInfo->CopyEntry(planned, vtkDataObject::SPACING());
+  }
   return 1;
 }
 

@@ -7,6 +7,7 @@
 #include "vtkAccumulationConfidence.h"
 #include "vtkDataArray.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkBitArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -152,30 +153,61 @@ int vtkNormalAccumulation::FillInputPortInformation(int, vtkInformation* info)
 int vtkNormalAccumulation::RequestInformation(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The grid follows the input's bounds. When the input is already there (its
-  // producer has run, or it was given with SetInputData) announce the grid now;
-  // otherwise RequestData sets it on the output.
+  // The grid follows the input's bounds, and the next image filters and ParaView's
+  // image views need it now: bring the input up to date first, then plan the grid.
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_INT, 1);
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  const double h = this->ResolveVoxelSize(this->AccumulationDistance);
+  if (this->GetNumberOfInputConnections(0) > 0)
+  {
+    vtkAlgorithmOutput* connection = this->GetInputConnection(0, 0);
+    connection->GetProducer()->Update(connection->GetIndex());
+    input = vtkPolyData::SafeDownCast(connection->GetProducer()->GetOutputDataObject(connection->GetIndex()));
+  }
+  std::string ignored; // RequestData reports the errors
+  if (!input || input->GetNumberOfPoints() == 0 || !centerlinevote::CheckPoints(input, ignored))
+  {
+    return 1;
+  }
+  const double dacc = this->ResolveAccumulationDistance(input, ignored);
+  const double h = this->ResolveVoxelSize(dacc);
   VoxelGrid grid;
   double bounds[6];
-  if (input && input->GetNumberOfPoints() > 0 && this->AccumulationDistance > 0 && h > 0)
+  input->GetBounds(bounds);
+  if (dacc > 0 &&
+    centerlinevote::PlanVoxelGrid(bounds, h, dacc, grid) <= static_cast<double>(this->MaximumNumberOfVoxels))
   {
-    input->GetBounds(bounds);
-    if (centerlinevote::PlanVoxelGrid(bounds, h, this->AccumulationDistance, grid) <=
-      static_cast<double>(this->MaximumNumberOfVoxels))
-    {
-      const int extent[6] = { 0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0,
-        grid.Dimensions[2] - 1 };
-      const double spacing[3] = { h, h, h };
-      outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-      outInfo->Set(vtkDataObject::ORIGIN(), grid.Origin, 3);
-      outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-    }
+    const int extent[6] = { 0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0,
+      grid.Dimensions[2] - 1 };
+    const double spacing[3] = { h, h, h };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+    outInfo->Set(vtkDataObject::ORIGIN(), grid.Origin, 3);
+    outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
   }
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_INT, 1);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+double vtkNormalAccumulation::ResolveAccumulationDistance(vtkPolyData* input, std::string& error)
+{
+  error.clear();
+  if (this->AccumulationDistance > 0)
+  {
+    return this->AccumulationDistance;
+  }
+  // The estimate is a pass of its own: keep it while neither the input nor the
+  // parameters change (RequestInformation and RequestData both need it).
+  if (input == this->EstimatedFor && this->EstimateTime > input->GetMTime() &&
+    this->EstimateTime > this->GetMTime())
+  {
+    error = this->EstimateError;
+    return this->Estimated;
+  }
+  this->Estimated = Estimate(input, this->EstimateError);
+  this->EstimatedFor = input;
+  this->EstimateTime.Modified();
+  error = this->EstimateError;
+  return this->Estimated;
 }
 
 //------------------------------------------------------------------------------
@@ -199,11 +231,10 @@ int vtkNormalAccumulation::RequestData(
     return 0;
   }
 
-  double dacc = this->AccumulationDistance;
-  if (dacc == 0)
+  std::string why;
+  const double dacc = this->ResolveAccumulationDistance(input, why);
+  if (this->AccumulationDistance == 0)
   {
-    std::string why;
-    dacc = Estimate(input, why);
     if (!why.empty())
     {
       vtkErrorMacro(<< why); // the input cannot give rays: say why, not "no estimate"

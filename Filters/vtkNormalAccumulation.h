@@ -46,6 +46,8 @@
 #include "CenterlineVoteFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
+#include "vtkTimeStamp.h" // for EstimateTime
+
 #include <string> // for Estimate
 
 class vtkPolyData;
@@ -153,11 +155,17 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double ResolveVoxelSize(double accumulationDistance) const;
+  /** AccumulationDistance, or its estimate for `input` (kept while nothing changes). */
+  double ResolveAccumulationDistance(vtkPolyData* input, std::string& error);
   /** EstimateAccumulationDistance, with the error of the input when it cannot give rays. */
   static double Estimate(vtkPolyData* surface, std::string& error);
 
   double AccumulationDistance = 0.0;
   double EffectiveAccumulationDistance = 0.0;
+  double Estimated = 0.0;
+  std::string EstimateError;
+  vtkPolyData* EstimatedFor = nullptr; // compared, never dereferenced
+  vtkTimeStamp EstimateTime;
   double VoxelSize = 0.0;
   double SamplingDensity = 4.0;
   bool SmoothNormals = true;

@@ -3,6 +3,10 @@
 #include "TestShapes.h"
 
 #include "vtkBitArray.h"
+#include "vtkCenterlineExtraction.h"
+#include "vtkInformation.h"
+#include "vtkOFFReader.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkCellData.h"
 #include "vtkCylinderSource.h"
 #include "vtkFieldData.h"
@@ -211,6 +215,38 @@ TEST(NormalAccumulation, SamplingDoesNotDependOnTheTriangulation)
   const double f = Counts(fineImage)->GetValue(fa);
   EXPECT_GT(f, 100);
   EXPECT_NEAR(c / f, 1.0, 0.05);
+}
+
+TEST(NormalAccumulation, AnnouncesItsGridBeforeExecuting)
+{
+  // Image views (ParaView's slices and volumes) and image filters read the grid
+  // from the pipeline information, before any data: it must be there and right.
+  vtkNew<vtkOFFReader> reader;
+  reader->SetFileName(CENTERLINEVOTE_DATA_DIR "/y-branch-partial.off");
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputConnection(reader->GetOutputPort()); // nothing has run yet
+  for (double dacc : { 8.0, 0.0 })                        // given, and estimated
+  {
+    accumulate->SetAccumulationDistance(dacc);
+    accumulate->UpdateInformation();
+    vtkInformation* info = accumulate->GetOutputInformation(0);
+    ASSERT_TRUE(info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT())) << dacc;
+    int announced[6];
+    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), announced);
+    accumulate->Update();
+    int extent[6];
+    accumulate->GetOutput()->GetExtent(extent);
+    for (int k = 0; k < 6; ++k)
+    {
+      EXPECT_EQ(announced[k], extent[k]) << dacc;
+    }
+    EXPECT_GT(extent[1], 0);
+  }
+  // The composite announces the grid of its image (port 1) the same way.
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputConnection(reader->GetOutputPort());
+  extract->UpdateInformation();
+  EXPECT_TRUE(extract->GetOutputInformation(1)->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
 }
 
 TEST(NormalAccumulation, EmptyInputGivesEmptyImage)

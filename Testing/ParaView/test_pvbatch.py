@@ -51,6 +51,13 @@ check(reader is not None and reader.GetXMLName() == "OFFReader", "OpenDataFile u
 surface = servermanager.Fetch(reader)
 check(surface.GetNumberOfPolys() == 12542, "the reader gives the 12542 faces")
 
+# Image views need the grid before any data: a fresh pipeline announces it.
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
+fresh = NormalAccumulation(Input=OpenDataFile(sample))
+fresh.UpdatePipelineInformation()
+info = fresh.GetClientSideObject().GetOutputInformation(0)
+check(info.Has(vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT()), "the accumulation announces its grid")
+
 # The three filters, composed as a user would in the Pipeline Browser.
 accumulation = NormalAccumulation(Input=reader, AccumulationDistance=8.0)
 confidence = AccumulationConfidence(Input=accumulation, Surface=reader)
