@@ -12,7 +12,8 @@ bench = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(bench)
 
 CASES = [("Y", "arc 126"), ("Y", "30% holes"), ("Y", "20% reversed"), ("loop", "one-sided"),
-         ("straight", "decimated 5%"), ("bent", "arc 90"), ("straight", "metres")]
+         ("straight", "decimated 5%"), ("bent", "arc 90"), ("helix", "arc 126"),
+         ("straight", "metres")]
 
 
 @pytest.mark.parametrize("shape,variant", CASES)

@@ -137,10 +137,33 @@ def face_normals(mesh):
     return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300), points, triangles
 
 
-def arc(mesh, degrees, view=(0, 0, 1)):
-    """The faces whose normal is within degrees/2 of the view: an arc of the cross-section."""
+def arc(mesh, degrees, view, truth):
+    """An arc of `degrees` of every cross-section: the faces whose normal, seen in the
+    plane across the local axis, is within degrees/2 of the view direction (turned
+    into that plane; where the axis runs along the view, another direction across it)."""
+    n, points, triangles = face_normals(mesh)
+    centres = points[triangles].mean(axis=1)
+    view = np.asarray(view, float)
+    keep = np.zeros(len(triangles), bool)
+    d = truth.b - truth.a
+    for f, (c, normal) in enumerate(zip(centres, n)):
+        t = np.clip(np.einsum("ij,ij->i", c - truth.a, d) / np.einsum("ij,ij->i", d, d), 0, 1)
+        k = int(np.argmin(np.linalg.norm(truth.a + t[:, None] * d - c, axis=1)))
+        axis = d[k] / np.linalg.norm(d[k])
+        local = view - (view @ axis) * axis
+        if np.linalg.norm(local) < 0.3:
+            local = np.cross(axis, [1.0, 0.0, 0.0] if abs(axis[0]) < 0.9 else [0.0, 1.0, 0.0])
+        local /= np.linalg.norm(local)
+        across = normal - (normal @ axis) * axis
+        norm = np.linalg.norm(across)
+        keep[f] = norm > 0 and across @ local / norm > math.cos(math.radians(degrees / 2))
+    return keep_faces(mesh, keep)
+
+
+def one_sided(mesh, view):
+    """What a scanner looking along -view sees: the faces turned towards it."""
     n, _, _ = face_normals(mesh)
-    return keep_faces(mesh, n @ np.asarray(view, float) > math.cos(math.radians(degrees / 2)))
+    return keep_faces(mesh, n @ np.asarray(view, float) > 0)
 
 
 def holes(mesh, share, truth, seed=3):
@@ -203,9 +226,9 @@ def point_cloud(mesh):
 def variants(surface, truth, view):
     """(name, input, scale): scale is the unit factor of the input (metres: 0.001)."""
     yield "closed", surface, 1.0
-    yield "one-sided", arc(surface, 180, view), 1.0
-    yield "arc 126", arc(surface, 126, view), 1.0
-    yield "arc 90", arc(surface, 90, view), 1.0
+    yield "one-sided", one_sided(surface, view), 1.0
+    yield "arc 126", arc(surface, 126, view, truth), 1.0
+    yield "arc 90", arc(surface, 90, view, truth), 1.0
     yield "30% holes", holes(surface, 0.3, truth), 1.0
     yield "noise 10%", noise(surface, 0.1, truth), 1.0
     yield "20% reversed", reversed_faces(surface, 0.2), 1.0
@@ -221,7 +244,7 @@ def variants(surface, truth, view):
     f.Update()
     yield "metres", f.GetOutput(), 0.001
     yield "decimated 5%", decimated(surface), 1.0
-    yield "noisy one-sided cloud", point_cloud(noise(arc(surface, 180, view), 0.1, truth)), 1.0
+    yield "noisy one-sided cloud", point_cloud(noise(one_sided(surface, view), 0.1, truth)), 1.0
 
 
 # ---------------------------------------------------------------- scoring
