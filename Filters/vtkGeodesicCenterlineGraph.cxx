@@ -441,6 +441,86 @@ void PlaceJunctions(std::vector<NodeSums>& sums, const std::vector<std::pair<int
   }
 }
 
+// Where branches part, the bands can cut the junction region into several pieces
+// joined by short edges (a small loop of junctions). Merge junctions joined by an
+// edge shorter than 1.5 times the widest tube around them into one vertex: what
+// was a small loop becomes a single junction (a leftover stub is then a spur).
+void MergeJunctions(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int32_t>>& edges)
+{
+  const size_t n = sums.size();
+  std::vector<size_t> degree(n, 0);
+  std::vector<double> around(n, 0.0); // the widest radius at a vertex and its neighbours
+  for (size_t v = 0; v < n; ++v)
+  {
+    around[v] = NodeRadius(sums[v]);
+  }
+  for (const auto& e : edges)
+  {
+    ++degree[e.first];
+    ++degree[e.second];
+    around[e.first] = std::max(around[e.first], NodeRadius(sums[e.second]));
+    around[e.second] = std::max(around[e.second], NodeRadius(sums[e.first]));
+  }
+  UnionFind groups(n);
+  bool merged = false;
+  for (const auto& [a, b] : edges)
+  {
+    if (degree[a] < 3 || degree[b] < 3)
+    {
+      continue;
+    }
+    double pa[3], pb[3];
+    NodePosition(sums[a], pa);
+    NodePosition(sums[b], pb);
+    if (std::sqrt(vtkMath::Distance2BetweenPoints(pa, pb)) < 1.5 * std::max(around[a], around[b]))
+    {
+      groups.Union(a, b);
+      merged = true;
+    }
+  }
+  if (!merged)
+  {
+    return;
+  }
+  // Each group becomes its first vertex, with the sums of all of them (its
+  // position the barycentre of all; PlaceJunctions may move it after).
+  std::vector<char> removed(n, 0);
+  for (size_t v = 0; v < n; ++v)
+  {
+    const int32_t root = groups.Find(static_cast<int32_t>(v));
+    if (root == static_cast<int32_t>(v))
+    {
+      continue;
+    }
+    NodeSums& r = sums[root];
+    const NodeSums& s = sums[v];
+    r.Weight += s.Weight;
+    r.Count += s.Count;
+    r.Radius += s.Radius;
+    r.Confidence += s.Confidence;
+    for (int k = 0; k < 3; ++k)
+    {
+      r.Position[k] += s.Position[k];
+      r.PlainPosition[k] += s.PlainPosition[k];
+    }
+    r.Refined = false;
+    removed[v] = 1;
+  }
+  std::vector<std::pair<int32_t, int32_t>> rewired;
+  for (const auto& [a, b] : edges)
+  {
+    const int32_t ra = groups.Find(a), rb = groups.Find(b);
+    if (ra != rb)
+    {
+      rewired.emplace_back(std::min(ra, rb), std::max(ra, rb));
+    }
+  }
+  std::sort(rewired.begin(), rewired.end());
+  rewired.erase(std::unique(rewired.begin(), rewired.end()), rewired.end());
+  edges.swap(rewired);
+  RemoveNodes(sums, edges, removed);
+}
+
 // Noise on the surface makes short side branches: chains from a free end to a
 // junction, shorter than the tube is wide there. Remove those shorter than
 // `factor` times the junction's radius, one at a time so that a junction left
@@ -874,6 +954,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
   this->UpdateProgress(0.7);
 
 
+  MergeJunctions(sums, edges);
   PruneSpurs(sums, edges, this->SpurLength);
   if (surface)
   {

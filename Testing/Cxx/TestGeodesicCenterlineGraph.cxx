@@ -12,6 +12,7 @@
 #include "vtkDataArray.h"
 #include "vtkGeodesicCenterlineGraph.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkNormalAccumulation.h"
 #include "vtkPointData.h"
@@ -247,6 +248,32 @@ TEST(GeodesicCenterlineGraph, MetresAndMillimetresGiveTheSameCenterline)
       EXPECT_NEAR(1000 * a[k], b[k], 1e-3 * Voxel * 1000);
     }
   }
+}
+
+TEST(GeodesicCenterlineGraph, OneSidedTreeHasItsEndsAndJunctions)
+{
+  // A trunk (radius 5) that forks twice, seen from one side (the accuracy
+  // benchmark's tree; its one-sided case there also checks that the pieces a wide
+  // junction is cut into become one junction).
+  std::vector<Segment> axis;
+  auto grow = [&](auto&& self, Vec3 start, double angle, double r, double length, int level) -> void {
+    const Vec3 end = { start[0] + length * std::cos(angle), start[1] + length * std::sin(angle), 0 };
+    axis.push_back({ start, end, r, level == 2 ? 0.75 * r : r });
+    if (level < 2)
+    {
+      for (int side : { -1, 1 })
+      {
+        self(self, end, angle + 0.6 * side, 0.75 * r, 0.75 * length, level + 1);
+      }
+    }
+  };
+  grow(grow, { 0, 0, 0 }, vtkMath::Pi() / 2, R, 40, 0);
+  auto graph = Centerline(OneSided(TubeSurface(axis, 0.8), { 0, 0, 1 }), 7.5);
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 5);
+  EXPECT_EQ(s.Junctions, 3);
+  EXPECT_EQ(s.Loops, 0);
 }
 
 TEST(GeodesicCenterlineGraph, SpursShorterThanTwoRadiiArePruned)

@@ -12,7 +12,7 @@ bench = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(bench)
 
 CASES = [("Y", "arc 126"), ("Y", "30% holes"), ("Y", "20% reversed"), ("loop", "one-sided"),
-         ("straight", "decimated 5%"), ("bent", "arc 90"), ("helix", "arc 126"),
+         ("straight", "decimated 5%"), ("bent", "arc 90"), ("helix", "arc 126"), ("tree", "one-sided"),
          ("straight", "metres")]
 
 
