@@ -116,15 +116,9 @@ int vtkCenterlineExtraction::RequestInformation(
   plan->UpdateInformation();
   vtkInformation* planned = plan->GetOutputInformation(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(1);
-  for (auto* key : { vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT() })
+  if (planned->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
-    if (planned->Has(key))
-    {
-      outInfo->CopyEntry(planned, key);
-    }
-  }
-  if (planned->Has(vtkDataObject::ORIGIN()))
-  {
+    outInfo->CopyEntry(planned, vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
     outInfo->CopyEntry(planned, vtkDataObject::ORIGIN());
     outInfo->CopyEntry(planned, vtkDataObject::SPACING());
   }

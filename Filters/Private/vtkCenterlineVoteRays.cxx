@@ -384,10 +384,6 @@ bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
   {
     return true; // nothing to sample: no rays, not an error
   }
-  if (!CheckPoints(input, error))
-  {
-    return false;
-  }
   const bool built = input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0
     ? BuildSurfaceSamples(input, voxelSize, density, maximumNumberOfSamples, samples, error)
     : BuildPointCloudSamples(input, samples, error);
@@ -524,8 +520,9 @@ bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& ca
     casting.Samples.Origins.assign(origins->GetPointer(0), origins->GetPointer(0) + 3 * nBits);
     casting.Samples.Normals.assign(normals->GetPointer(0), normals->GetPointer(0) + 3 * nBits);
   }
-  else if (!BuildRaySamples(surface, casting.Grid.Spacing, density, smoothing,
-             (vtkIdType(1) << 31) - 1, casting.Samples, error))
+  else if (!CheckPoints(surface, error) ||
+    !BuildRaySamples(surface, casting.Grid.Spacing, density, smoothing, (vtkIdType(1) << 31) - 1,
+      casting.Samples, error))
   {
     error = "cannot cast rays: " + error;
     return false;

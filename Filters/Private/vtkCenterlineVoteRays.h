@@ -54,8 +54,9 @@ struct RaySamples
  * `density` samples per voxel face area (`voxelSize` squared), spread evenly over
  * its area whatever its triangulation; the normal is the cell-normals array when
  * the input has one, else the face winding (v1 - v0) x (v2 - v0). Without faces,
- * every point with a valid point normal is one sample. Returns false and sets
- * `error` to a sentence for the user when the input cannot give rays.
+ * every point with a valid point normal is one sample. The points must be finite
+ * (callers check them once with CheckPoints). Returns false and sets `error` to a
+ * sentence for the user when the input cannot give rays.
  */
 bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
   double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples,

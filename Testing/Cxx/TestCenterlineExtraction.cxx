@@ -21,12 +21,26 @@
 
 using namespace testshapes;
 
+namespace
+{
+// The graph of Data/y-branch-partial.off (a one-sided noisy scan of a Y, see
+// Data/README.md) at accumulation distance 8.
+vtkSmartPointer<vtkPolyData> SampleGraph()
+{
+  vtkNew<vtkOFFReader> reader;
+  reader->SetFileName(CENTERLINEVOTE_DATA_DIR "/y-branch-partial.off");
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputConnection(reader->GetOutputPort());
+  extract->SetAccumulationDistance(8);
+  extract->Update();
+  return extract->GetOutput();
+}
+}
+
 TEST(CenterlineExtraction, SameGraphAsTheThreeFiltersChained)
 {
   auto surface = OneSided(TubeSurface(YAxis(5, 30), 0.5), { 0, 0, 1 });
   Pipeline pipeline(surface, 8);
-  vtkNormalAccumulation* accumulate = pipeline.Accumulate;
-  vtkAccumulationConfidence* vote = pipeline.Vote;
   vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
   graph->Update();
 
@@ -112,20 +126,13 @@ TEST(CenterlineExtraction, InnerErrorsAreReportedAndLeaveEmptyOutputs)
 
 TEST(CenterlineExtraction, SampleInDataLiesOnItsAxis)
 {
-  // Data/y-branch-partial.off: a one-sided scan of a Y (see Data/README.md).
-  vtkNew<vtkOFFReader> reader;
-  reader->SetFileName(CENTERLINEVOTE_DATA_DIR "/y-branch-partial.off");
-  vtkNew<vtkCenterlineExtraction> extract;
-  extract->SetInputConnection(reader->GetOutputPort());
-  extract->SetAccumulationDistance(8);
-  extract->Update();
-  const GraphStats s = Analyze(extract->GetOutput());
+  vtkSmartPointer<vtkPolyData> graph = SampleGraph();
+  const GraphStats s = Analyze(graph);
   EXPECT_EQ(s.Components, 1);
   EXPECT_EQ(s.Ends, 3);
   EXPECT_EQ(s.Junctions, 1);
   // Noisy and one-sided: every vertex within 0.4 radius of the axis, on average
   // within 0.1 radius.
-  vtkPolyData* graph = extract->GetOutput();
   const auto axis = YAxis(5, 30);
   EXPECT_LT(MaxDistanceToAxis(graph, axis), 2.0);
   double sum = 0;
@@ -143,17 +150,11 @@ TEST(CenterlineExtraction, SampleMatchesTheBaseline)
   // and Python give the same graph. After a deliberate change of the method,
   // regenerate it with:
   //   build/bin/centerlinevote Data/y-branch-partial.off -R 8 -o Testing/Data/y-branch-partial.graph.vtp
-  vtkNew<vtkOFFReader> reader;
-  reader->SetFileName(CENTERLINEVOTE_DATA_DIR "/y-branch-partial.off");
-  vtkNew<vtkCenterlineExtraction> extract;
-  extract->SetInputConnection(reader->GetOutputPort());
-  extract->SetAccumulationDistance(8);
-  extract->Update();
+  vtkSmartPointer<vtkPolyData> got = SampleGraph();
   vtkNew<vtkXMLPolyDataReader> baseline;
   baseline->SetFileName(CENTERLINEVOTE_TEST_DATA_DIR "/y-branch-partial.graph.vtp");
   baseline->Update();
   vtkPolyData* expected = baseline->GetOutput();
-  vtkPolyData* got = extract->GetOutput();
   ASSERT_GT(expected->GetNumberOfPoints(), 0);
   ASSERT_EQ(got->GetNumberOfPoints(), expected->GetNumberOfPoints());
   for (vtkIdType i = 0; i < got->GetNumberOfPoints(); ++i)

@@ -32,22 +32,10 @@ namespace
 vtkSmartPointer<vtkPolyData> Centerline(vtkPolyData* surface, double dacc,
   int orientation = vtkNormalAccumulation::AUTOMATIC, bool refine = true, bool smooth = true)
 {
-  vtkNew<vtkNormalAccumulation> accumulate;
-  accumulate->SetInputData(surface);
-  accumulate->SetAccumulationDistance(dacc);
-  accumulate->SetOrientationMode(orientation);
-  accumulate->SetSmoothNormals(smooth);
-  vtkNew<vtkAccumulationConfidence> vote;
-  vote->SetInputConnection(accumulate->GetOutputPort());
-  vote->SetSurfaceData(surface);
-  vtkNew<vtkGeodesicCenterlineGraph> graph;
-  graph->SetInputConnection(vote->GetOutputPort());
-  if (refine)
-  {
-    graph->SetSurfaceData(surface);
-  }
-  graph->Update();
-  return graph->GetOutput();
+  Pipeline pipeline(surface, dacc, refine);
+  pipeline.Accumulate->SetOrientationMode(orientation);
+  pipeline.Accumulate->SetSmoothNormals(smooth);
+  return pipeline.Update();
 }
 
 // Mean and largest distance to the axis of a tube along z, over vertices away from the ends.
@@ -285,8 +273,6 @@ TEST(GeodesicCenterlineGraph, SpursShorterThanTwoRadiiArePruned)
   axis.push_back({ { 0, 0, 40 }, { 0, 7.5, 40 }, 2.5, 2.5 });
   auto surface = TubeSurface(axis, 0.5);
   Pipeline pipeline(surface, Dacc, false);
-  vtkNormalAccumulation* accumulate = pipeline.Accumulate;
-  vtkAccumulationConfidence* vote = pipeline.Vote;
   vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
   graph->SetSpurLength(0); // keep everything: the stub shows
   graph->Update();
@@ -374,8 +360,6 @@ TEST(GeodesicCenterlineGraph, ADifferentSurfaceForTheVerticesIsRefused)
 {
   auto surface = TubeSurface(StraightAxis(R, 40), 0.5);
   Pipeline pipeline(surface, Dacc, false);
-  vtkNormalAccumulation* accumulate = pipeline.Accumulate;
-  vtkAccumulationConfidence* vote = pipeline.Vote;
   vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
   graph->SetSurfaceData(TubeSurface(StraightAxis(R, 20), 0.5));
   MessageLog log;
@@ -415,8 +399,6 @@ TEST(GeodesicCenterlineGraph, SmallComponentsAreDropped)
 {
   auto surface = TubeSurface(StraightAxis(R, 40), 0.5);
   Pipeline pipeline(surface, Dacc, false);
-  vtkNormalAccumulation* accumulate = pipeline.Accumulate;
-  vtkAccumulationConfidence* vote = pipeline.Vote;
   vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
   graph->Update();
   ASSERT_GT(graph->GetOutput()->GetNumberOfPoints(), 0);

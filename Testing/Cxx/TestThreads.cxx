@@ -31,7 +31,6 @@ namespace
 std::vector<double> Outputs(vtkPolyData* surface)
 {
   Pipeline pipeline(surface, 8, false);
-  vtkNormalAccumulation* accumulate = pipeline.Accumulate;
   vtkAccumulationConfidence* vote = pipeline.Vote;
   vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
   graph->Update();

@@ -23,8 +23,16 @@ from .CenterlineVoteFilters import (  # noqa: F401  (the public classes)
 
 __version__ = "0.1.0"
 
-#: Readers by file extension: every format the command line tool takes.
-SURFACE_FORMATS = (".off", ".ply", ".stl", ".obj", ".vtp", ".vtk")
+#: Readers by file extension (module, class): every format the command line tool takes.
+_READERS = {
+    ".off": ("centerlinevote.CenterlineVoteFilters", "vtkOFFReader"),
+    ".ply": ("vtkmodules.vtkIOPLY", "vtkPLYReader"),
+    ".stl": ("vtkmodules.vtkIOGeometry", "vtkSTLReader"),
+    ".obj": ("vtkmodules.vtkIOGeometry", "vtkOBJReader"),
+    ".vtp": ("vtkmodules.vtkIOXML", "vtkXMLPolyDataReader"),
+    ".vtk": ("vtkmodules.vtkIOLegacy", "vtkPolyDataReader"),
+}
+SURFACE_FORMATS = tuple(_READERS)
 
 
 class InputError(Exception):
@@ -32,34 +40,16 @@ class InputError(Exception):
 
 
 def _reader_for(path):
+    import importlib
     import os
 
     extension = os.path.splitext(path)[1].lower()
-    if extension == ".off":
-        return vtkOFFReader()
-    if extension == ".ply":
-        from vtkmodules.vtkIOPLY import vtkPLYReader
-
-        return vtkPLYReader()
-    if extension == ".stl":
-        from vtkmodules.vtkIOGeometry import vtkSTLReader
-
-        return vtkSTLReader()
-    if extension == ".obj":
-        from vtkmodules.vtkIOGeometry import vtkOBJReader
-
-        return vtkOBJReader()
-    if extension == ".vtp":
-        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-
-        return vtkXMLPolyDataReader()
-    if extension == ".vtk":
-        from vtkmodules.vtkIOLegacy import vtkPolyDataReader
-
-        return vtkPolyDataReader()
-    raise InputError(
-        "unknown format '%s': use one of %s" % (extension or path, ", ".join(SURFACE_FORMATS))
-    )
+    if extension not in _READERS:
+        raise InputError(
+            "unknown format '%s': use one of %s" % (extension or path, ", ".join(SURFACE_FORMATS))
+        )
+    module, name = _READERS[extension]
+    return getattr(importlib.import_module(module), name)()
 
 
 def read_surface(path):
