@@ -79,6 +79,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonDataModel
   CommonExecutionModel
   FiltersCore
+  ParallelCore
   eigen)
 
 # The library is one VTK module: Filters/vtk.module.

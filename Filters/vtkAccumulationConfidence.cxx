@@ -12,6 +12,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -23,6 +24,7 @@
 #include <limits>
 
 vtkStandardNewMacro(vtkAccumulationConfidence);
+vtkCxxSetObjectMacro(vtkAccumulationConfidence, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -107,7 +109,13 @@ struct TallyVotes
 //------------------------------------------------------------------------------
 vtkAccumulationConfidence::vtkAccumulationConfidence()
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
   this->SetNumberOfInputPorts(2);
+}
+
+vtkAccumulationConfidence::~vtkAccumulationConfidence()
+{
+  this->SetController(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -210,5 +218,6 @@ int vtkAccumulationConfidence::RequestData(
 void vtkAccumulationConfidence::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "MinimumAccumulation: " << this->MinimumAccumulation << "\n";
 }

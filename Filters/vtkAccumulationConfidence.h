@@ -33,6 +33,8 @@
 #include "CenterlineVoteFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
+class vtkMultiProcessController;
+
 class CENTERLINEVOTEFILTERS_EXPORT vtkAccumulationConfidence : public vtkImageAlgorithm
 {
 public:
@@ -53,9 +55,21 @@ public:
   vtkGetMacro(MinimumAccumulation, int);
   ///@}
 
+  ///@{
+  /**
+   * The processes that run the pipeline together, each with a piece of the surface
+   * (ParaView's parallel server, or a VTK script under MPI): they agree on the grid
+   * and add up their counts and votes, so that the pieces give the same result as
+   * the whole surface on one process. Defaults to the global controller; null, or
+   * one process: this process alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkAccumulationConfidence();
-  ~vtkAccumulationConfidence() override = default;
+  ~vtkAccumulationConfidence() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -63,6 +77,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int MinimumAccumulation = 2;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkAccumulationConfidence(const vtkAccumulationConfidence&) = delete;

@@ -16,6 +16,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNormalAccumulation.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -28,6 +29,7 @@
 #include <string>
 
 vtkStandardNewMacro(vtkCenterlineExtraction);
+vtkCxxSetObjectMacro(vtkCenterlineExtraction, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -60,10 +62,14 @@ struct StageProgress
 //------------------------------------------------------------------------------
 vtkCenterlineExtraction::vtkCenterlineExtraction()
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
   this->SetNumberOfOutputPorts(2);
 }
 
-vtkCenterlineExtraction::~vtkCenterlineExtraction() = default;
+vtkCenterlineExtraction::~vtkCenterlineExtraction()
+{
+  this->SetController(nullptr);
+}
 
 //------------------------------------------------------------------------------
 vtkImageData* vtkCenterlineExtraction::GetConfidenceImage()
@@ -204,6 +210,7 @@ int vtkCenterlineExtraction::RequestData(
 void vtkCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "AccumulationDistance: " << this->AccumulationDistance << "\n";
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
   os << indent << "SamplingDensity: " << this->SamplingDensity << "\n";

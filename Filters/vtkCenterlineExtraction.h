@@ -30,6 +30,8 @@ class vtkNormalAccumulation;
 class vtkAccumulationConfidence;
 class vtkGeodesicCenterlineGraph;
 
+class vtkMultiProcessController;
+
 class CENTERLINEVOTEFILTERS_EXPORT vtkCenterlineExtraction : public vtkPolyDataAlgorithm
 {
 public:
@@ -111,6 +113,18 @@ public:
   /** The confidence image of the last run (output port 1). */
   vtkImageData* GetConfidenceImage();
 
+  ///@{
+  /**
+   * The processes that run the pipeline together, each with a piece of the surface
+   * (ParaView's parallel server, or a VTK script under MPI): they agree on the grid
+   * and add up their counts and votes, so that the pieces give the same result as
+   * the whole surface on one process. Defaults to the global controller; null, or
+   * one process: this process alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkCenterlineExtraction();
   ~vtkCenterlineExtraction() override;
@@ -134,6 +148,8 @@ protected:
   int MinimumComponentSize = 8;
   double SpurLength = 2.0;
   double EffectiveAccumulationDistance = 0.0;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkCenterlineExtraction(const vtkCenterlineExtraction&) = delete;

@@ -17,6 +17,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -37,6 +38,7 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkGeodesicCenterlineGraph);
+vtkCxxSetObjectMacro(vtkGeodesicCenterlineGraph, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -603,7 +605,13 @@ void PruneSpurs(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int3
 //------------------------------------------------------------------------------
 vtkGeodesicCenterlineGraph::vtkGeodesicCenterlineGraph()
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
   this->SetNumberOfInputPorts(2);
+}
+
+vtkGeodesicCenterlineGraph::~vtkGeodesicCenterlineGraph()
+{
+  this->SetController(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -1091,6 +1099,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
 void vtkGeodesicCenterlineGraph::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "ConfidenceThreshold: " << this->ConfidenceThreshold << "\n";
   os << indent << "DilationRadius: " << this->DilationRadius << "\n";
   os << indent << "GeodesicStep: " << this->GeodesicStep << "\n";

@@ -40,6 +40,8 @@
 #include "CenterlineVoteFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkMultiProcessController;
+
 class CENTERLINEVOTEFILTERS_EXPORT vtkGeodesicCenterlineGraph : public vtkPolyDataAlgorithm
 {
 public:
@@ -95,9 +97,21 @@ public:
   vtkGetMacro(SpurLength, double);
   ///@}
 
+  ///@{
+  /**
+   * The processes that run the pipeline together, each with a piece of the surface
+   * (ParaView's parallel server, or a VTK script under MPI): they agree on the grid
+   * and add up their counts and votes, so that the pieces give the same result as
+   * the whole surface on one process. Defaults to the global controller; null, or
+   * one process: this process alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkGeodesicCenterlineGraph();
-  ~vtkGeodesicCenterlineGraph() override = default;
+  ~vtkGeodesicCenterlineGraph() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -108,6 +122,8 @@ protected:
   double GeodesicStep = 0.0;
   int MinimumComponentSize = 8;
   double SpurLength = 2.0;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkGeodesicCenterlineGraph(const vtkGeodesicCenterlineGraph&) = delete;

@@ -16,6 +16,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -30,6 +31,7 @@
 #include <sstream>
 
 vtkStandardNewMacro(vtkNormalAccumulation);
+vtkCxxSetObjectMacro(vtkNormalAccumulation, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -120,7 +122,15 @@ void AddFieldValue(vtkFieldData* fd, const char* name, double value)
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkNormalAccumulation::vtkNormalAccumulation() = default;
+vtkNormalAccumulation::vtkNormalAccumulation()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+vtkNormalAccumulation::~vtkNormalAccumulation()
+{
+  this->SetController(nullptr);
+}
 
 //------------------------------------------------------------------------------
 double vtkNormalAccumulation::ResolveVoxelSize(double accumulationDistance) const
@@ -281,7 +291,7 @@ int vtkNormalAccumulation::RequestData(
     ? (this->NormalSmoothingRadius > 0 ? this->NormalSmoothingRadius : h)
     : 0.0;
   if (!centerlinevote::BuildRaySamples(
-        input, h, this->SamplingDensity, smoothing, maximumRays, samples, error))
+        input, grid, this->SamplingDensity, smoothing, maximumRays, samples, error))
   {
     vtkErrorMacro(<< "Cannot cast rays: " << error << ".");
     return 0;
@@ -455,6 +465,7 @@ double vtkNormalAccumulation::Estimate(vtkPolyData* surface, std::string& error)
 void vtkNormalAccumulation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "AccumulationDistance: " << this->AccumulationDistance << "\n";
   os << indent << "VoxelSize: " << this->VoxelSize << "\n";
   os << indent << "EffectiveAccumulationDistance: " << this->EffectiveAccumulationDistance << "\n";

@@ -52,6 +52,8 @@
 
 class vtkPolyData;
 
+class vtkMultiProcessController;
+
 class CENTERLINEVOTEFILTERS_EXPORT vtkNormalAccumulation : public vtkImageAlgorithm
 {
 public:
@@ -146,9 +148,21 @@ public:
   vtkGetMacro(MaximumNumberOfVoxels, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * The processes that run the pipeline together, each with a piece of the surface
+   * (ParaView's parallel server, or a VTK script under MPI): they agree on the grid
+   * and add up their counts and votes, so that the pieces give the same result as
+   * the whole surface on one process. Defaults to the global controller; null, or
+   * one process: this process alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkNormalAccumulation();
-  ~vtkNormalAccumulation() override = default;
+  ~vtkNormalAccumulation() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -172,6 +186,8 @@ protected:
   double NormalSmoothingRadius = 0.0;
   int OrientationMode = AUTOMATIC;
   vtkIdType MaximumNumberOfVoxels = vtkIdType(1) << 28;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkNormalAccumulation(const vtkNormalAccumulation&) = delete;

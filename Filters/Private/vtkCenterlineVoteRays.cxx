@@ -20,6 +20,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
 #include "vtkStaticPointLocator.h"
@@ -29,6 +30,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <sstream>
 
 namespace centerlinevote
@@ -127,22 +129,6 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
   return true;
 }
 
-// A point of the triangle from a point of the unit square, folded so that the
-// square's uniform measure maps to the triangle's.
-inline void PointInTriangle(
-  const double a[3], const double b[3], const double c[3], double u, double v, double out[3])
-{
-  if (u + v > 1)
-  {
-    u = 1 - u;
-    v = 1 - v;
-  }
-  for (int k = 0; k < 3; ++k)
-  {
-    out[k] = a[k] + u * (b[k] - a[k]) + v * (c[k] - a[k]);
-  }
-}
-
 // The triangles of a surface: the cell array itself when it holds only triangles
 // (no copy), else a fan triangulation that remembers each triangle's cell.
 struct Triangles
@@ -212,7 +198,77 @@ bool TriangleGeometry(vtkPoints* points, vtkDataArray* cellNormals, const Triang
   return true;
 }
 
-bool BuildSurfaceSamples(vtkPolyData* input, double voxelSize, double density,
+// A point of the triangle from a point of the unit square, folded so that the
+// square's uniform measure maps to the triangle's.
+inline void PointInTriangle(
+  const double a[3], const double b[3], const double c[3], double u, double v, double out[3])
+{
+  if (u + v > 1)
+  {
+    u = 1 - u;
+    v = 1 - v;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = a[k] + u * (b[k] - a[k]) + v * (c[k] - a[k]);
+  }
+}
+
+// A face's own numbers, from where it is only: the same whatever the face's
+// place in the cell array, its first vertex, the process holding it, or the
+// units (positions are taken in voxels from the grid's corner). Puts the
+// vertices in a canonical order, in which the samples are then placed.
+//
+// The dither that rounds the face's expected number of samples is the cell of
+// the face's centre (1/32 voxel) in the R3 sequence (Roberts 2018) used as a
+// threshold pattern: nearby cells get thresholds spread evenly over [0, 1), so
+// that a patch of faces smaller than a voxel gets close to as many samples as
+// its area asks. The samples' places in the face come from a hash of the cell.
+struct FaceHash
+{
+  double Dither;    // in [0, 1)
+  double Offset[2]; // in [0, 1)
+
+  FaceHash(double a[3], double b[3], double c[3], const double corner[3], double cellsPerUnit)
+  {
+    auto less = [](const double* p, const double* q) { return std::lexicographical_compare(p, p + 3, q, q + 3); };
+    double* v[3] = { a, b, c };
+    std::sort(v, v + 3, less);
+    double sorted[9];
+    for (int k = 0; k < 3; ++k)
+    {
+      std::copy(v[k], v[k] + 3, sorted + 3 * k);
+    }
+    std::copy(sorted, sorted + 3, a);
+    std::copy(sorted + 3, sorted + 6, b);
+    std::copy(sorted + 6, sorted + 9, c);
+    constexpr double g[3] = { 0.8191725133961648, 0.6710436067037898, 0.5497004779019711 };
+    double dither = 0.5;
+    vtkTypeUInt64 h = 0x9E3779B97F4A7C15ull;
+    for (int q = 0; q < 3; ++q)
+    {
+      const double centre = (a[q] + b[q] + c[q]) / 3;
+      const auto cell = static_cast<vtkTypeInt64>(std::floor((centre - corner[q]) * cellsPerUnit));
+      dither += g[q] * static_cast<double>(cell % (vtkTypeInt64(1) << 24));
+      h = Mix(h ^ static_cast<vtkTypeUInt64>(cell));
+    }
+    this->Dither = dither - std::floor(dither);
+    this->Offset[0] = Unit(h);
+    this->Offset[1] = Unit(Mix(h));
+  }
+
+  // SplitMix64's finaliser (Steele, Lea and Flood 2014).
+  static vtkTypeUInt64 Mix(vtkTypeUInt64 z)
+  {
+    z += 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  static double Unit(vtkTypeUInt64 h) { return static_cast<double>(h >> 11) * 0x1.0p-53; }
+};
+
+bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error)
 {
   vtkSmartPointer<vtkPolyData> surface = input;
@@ -234,94 +290,86 @@ bool BuildSurfaceSamples(vtkPolyData* input, double voxelSize, double density,
     cellNormals = nullptr;
   }
 
-  // Stratified sampling along the running sum of area: sample j of N sits at
-  // area (j + 1/2) A / N, so every triangle gets its share of samples however the
-  // surface is cut into triangles. The running sum is taken in fixed blocks (sums
-  // of blocks, then within blocks), so it is the same for any number of threads.
-  constexpr vtkIdType block = 4096;
-  const vtkIdType nBlocks = (nTri + block - 1) / block;
-  std::vector<double> area(nTri);
-  std::vector<double> blockArea(nBlocks + 1, 0.0);
-  std::vector<vtkIdType> blockSkipped(nBlocks, 0);
-  vtkSMPTools::For(0, nBlocks, [&](vtkIdType b0, vtkIdType b1) {
+  // Each face is sampled from its own geometry alone, so that the rays do not
+  // depend on the order of the faces, on their first vertex, or on how the
+  // surface is split among processes. Face t expects m = area x density / voxel
+  // area samples and gets floor(m + dither) (see FaceHash): m on average, to
+  // within one on every face. They sit at the points of an R2 low-discrepancy
+  // sequence (Roberts 2018) started at the face's offset.
+  const double perArea = density / (grid.Spacing * grid.Spacing);
+  const double cellsPerUnit = 32 / grid.Spacing;
+  std::vector<vtkIdType> first(nTri + 1, 0);
+  std::atomic<vtkIdType> skipped(0);
+  vtkSMPTools::For(0, nTri, [&](vtkIdType t0, vtkIdType t1) {
     double a[3], b[3], c[3], n[3], twice;
-    for (vtkIdType k = b0; k < b1; ++k)
+    vtkIdType localSkipped = 0;
+    for (vtkIdType t = t0; t < t1; ++t)
     {
-      double sum = 0;
-      for (vtkIdType t = k * block; t < std::min(nTri, (k + 1) * block); ++t)
-      {
-        const bool ok = TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
-        // A face without area has no surface to sample: not worth a warning.
-        blockSkipped[k] += !ok && std::isfinite(twice) && twice > 0;
-        area[t] = ok ? 0.5 * twice : 0.0;
-        sum += area[t];
-      }
-      blockArea[k + 1] = sum;
+      const bool ok = TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
+      // A face without area has no surface to sample: not worth a warning.
+      localSkipped += !ok && std::isfinite(twice) && twice > 0;
+      const double wanted = ok ? 0.5 * twice * perArea : 0.0;
+      first[t + 1] = wanted < 1e15
+        ? static_cast<vtkIdType>(std::floor(wanted + FaceHash(a, b, c, grid.Origin, cellsPerUnit).Dither))
+        : vtkIdType(1) << 50; // refused below
     }
+    skipped += localSkipped;
   });
-  vtkIdType skipped = 0;
-  for (vtkIdType k = 0; k < nBlocks; ++k)
+  for (vtkIdType t = 0; t < nTri; ++t) // integers: the same sums in any order
   {
-    blockArea[k + 1] += blockArea[k];
-    skipped += blockSkipped[k];
+    first[t + 1] = std::min<vtkIdType>(first[t] + first[t + 1], vtkIdType(1) << 50);
   }
-  const double totalArea = blockArea[nBlocks];
-  const double wanted = totalArea * density / (voxelSize * voxelSize);
-  if (!(wanted <= static_cast<double>(maximumNumberOfSamples)))
+  const vtkIdType total = first[nTri];
+  if (total > maximumNumberOfSamples)
   {
     std::ostringstream msg;
-    msg << "the surface (area " << totalArea << ") would need " << wanted
-        << " rays at SamplingDensity " << density << " and VoxelSize " << voxelSize
+    msg << "the surface would need " << (total < (vtkIdType(1) << 50) ? std::to_string(total) : "too many")
+        << " rays at SamplingDensity " << density << " and VoxelSize " << grid.Spacing
         << ", more than the " << maximumNumberOfSamples
         << " allowed: raise VoxelSize or lower SamplingDensity";
     error = msg.str();
     return false;
   }
-  const vtkIdType total = static_cast<vtkIdType>(std::llround(wanted));
-  const double perArea = totalArea > 0 ? total / totalArea : 0.0;
-  auto firstSample = [&](double cumulative) {
-    return std::min<vtkIdType>(total, static_cast<vtkIdType>(std::floor(cumulative * perArea + 0.5)));
-  };
 
   samples.FromPointCloud = false;
-  samples.Skipped = skipped;
-  samples.SurfaceArea = totalArea;
+  samples.Skipped = skipped.load();
   samples.Origins.resize(3 * total);
   samples.Normals.resize(3 * total);
-  // Sample s sits at point s of the R2 low-discrepancy sequence (Roberts 2018) of
-  // its triangle. The sequence runs on across triangles rather than restarting in
-  // each, so that triangles of the same shape do not all put their samples at the
-  // same places (which aliases on long thin faces).
   constexpr double alpha1 = 0.7548776662466927;
   constexpr double alpha2 = 0.5698402909980532;
-  vtkSMPTools::For(0, nBlocks, [&](vtkIdType b0, vtkIdType b1) {
+  vtkSMPThreadLocal<double> localArea;
+  vtkSMPTools::For(0, nTri, [&](vtkIdType t0, vtkIdType t1) {
     double a[3], b[3], c[3], n[3], twice;
-    for (vtkIdType k = b0; k < b1; ++k)
+    double& area = localArea.Local();
+    for (vtkIdType t = t0; t < t1; ++t)
     {
-      double cumulative = blockArea[k];
-      for (vtkIdType t = k * block; t < std::min(nTri, (k + 1) * block); ++t)
+      if (!TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n))
       {
-        const vtkIdType first = firstSample(cumulative);
-        cumulative += area[t];
-        const vtkIdType last = t + 1 == nTri ? total : firstSample(cumulative);
-        if (last <= first)
+        continue;
+      }
+      area += 0.5 * twice;
+      if (first[t + 1] == first[t])
+      {
+        continue;
+      }
+      const FaceHash hash(a, b, c, grid.Origin, cellsPerUnit); // a, b, c in canonical order
+      for (vtkIdType s = first[t], j = 0; s < first[t + 1]; ++s, ++j)
+      {
+        const double u = hash.Offset[0] + alpha1 * j;
+        const double v = hash.Offset[1] + alpha2 * j;
+        PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), &samples.Origins[3 * s]);
+        for (int q = 0; q < 3; ++q)
         {
-          continue;
-        }
-        TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
-        for (vtkIdType s = first; s < last; ++s)
-        {
-          const double u = 0.5 + alpha1 * s;
-          const double v = 0.5 + alpha2 * s;
-          PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), &samples.Origins[3 * s]);
-          for (int q = 0; q < 3; ++q)
-          {
-            samples.Normals[3 * s + q] = static_cast<float>(n[q]);
-          }
+          samples.Normals[3 * s + q] = static_cast<float>(n[q]);
         }
       }
     }
   });
+  samples.SurfaceArea = 0;
+  for (double area : localArea)
+  {
+    samples.SurfaceArea += area;
+  }
   return true;
 }
 
@@ -375,7 +423,7 @@ void SmoothNormals(RaySamples& samples, double radius)
   samples.Normals.swap(smoothed);
 }
 
-bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
+bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples,
   std::string& error)
 {
@@ -385,7 +433,7 @@ bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
     return true; // nothing to sample: no rays, not an error
   }
   const bool built = input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0
-    ? BuildSurfaceSamples(input, voxelSize, density, maximumNumberOfSamples, samples, error)
+    ? BuildSurfaceSamples(input, grid, density, maximumNumberOfSamples, samples, error)
     : BuildPointCloudSamples(input, samples, error);
   if (built)
   {
@@ -521,7 +569,7 @@ bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& ca
     casting.Samples.Normals.assign(normals->GetPointer(0), normals->GetPointer(0) + 3 * nBits);
   }
   else if (!CheckPoints(surface, error) ||
-    !BuildRaySamples(surface, casting.Grid.Spacing, density, smoothing, (vtkIdType(1) << 31) - 1,
+    !BuildRaySamples(surface, casting.Grid, density, smoothing, (vtkIdType(1) << 31) - 1,
       casting.Samples, error))
   {
     error = "cannot cast rays: " + error;

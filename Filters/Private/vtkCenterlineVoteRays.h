@@ -30,6 +30,20 @@ class vtkPolyData;
 namespace centerlinevote
 {
 
+/** An axis-aligned voxel grid: voxel (i, j, k) is centred on Origin + (i, j, k) Spacing. */
+struct VoxelGrid
+{
+  double Origin[3] = { 0, 0, 0 };
+  double Spacing = 1;
+  int Dimensions[3] = { 0, 0, 0 };
+
+  vtkIdType GetNumberOfVoxels() const
+  {
+    return static_cast<vtkIdType>(this->Dimensions[0]) * this->Dimensions[1] *
+      this->Dimensions[2];
+  }
+};
+
 /** Where rays start and the normal they were given there (unit, not yet oriented). */
 struct RaySamples
 {
@@ -51,14 +65,16 @@ struct RaySamples
 /**
  * Build the ray samples of `input`, their normals smoothed over `smoothingRadius`
  * (0: not smoothed; see SmoothNormals). A surface (polygons or strips) is sampled with
- * `density` samples per voxel face area (`voxelSize` squared), spread evenly over
- * its area whatever its triangulation; the normal is the cell-normals array when
+ * `density` samples per voxel face area (`grid.Spacing` squared), spread evenly over
+ * its area whatever its triangulation, each face from its own geometry (in voxels
+ * from `grid.Origin`) so that the samples do not depend on the order of the faces or
+ * on how the surface is split among processes; the normal is the cell-normals array when
  * the input has one, else the face winding (v1 - v0) x (v2 - v0). Without faces,
  * every point with a valid point normal is one sample. The points must be finite
  * (callers check them once with CheckPoints). Returns false and sets `error` to a
  * sentence for the user when the input cannot give rays.
  */
-bool BuildRaySamples(vtkPolyData* input, double voxelSize, double density,
+bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples,
   std::string& error);
 
@@ -76,20 +92,6 @@ void SmoothNormals(RaySamples& samples, double radius);
  * (NaN or infinity): no bounds, grid or ray can be made from them.
  */
 bool CheckPoints(vtkPolyData* input, std::string& error);
-
-/** An axis-aligned voxel grid: voxel (i, j, k) is centred on Origin + (i, j, k) Spacing. */
-struct VoxelGrid
-{
-  double Origin[3] = { 0, 0, 0 };
-  double Spacing = 1;
-  int Dimensions[3] = { 0, 0, 0 };
-
-  vtkIdType GetNumberOfVoxels() const
-  {
-    return static_cast<vtkIdType>(this->Dimensions[0]) * this->Dimensions[1] *
-      this->Dimensions[2];
-  }
-};
 
 /**
  * The grid over `bounds` padded by `padding` on every side (rays of that length

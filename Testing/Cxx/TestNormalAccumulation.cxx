@@ -7,6 +7,9 @@
 #include "vtkInformation.h"
 #include "vtkOFFReader.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdList.h"
 #include "vtkCellData.h"
 #include "vtkCylinderSource.h"
 #include "vtkFieldData.h"
@@ -22,7 +25,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 using namespace testshapes;
@@ -389,4 +395,80 @@ TEST(NormalAccumulation, ZeroCellNormalsAreSkippedWithAWarning)
   accumulate->Update();
   EXPECT_TRUE(log.Errors().empty()) << log.Errors();
   EXPECT_NE(log.Warnings().find("1 faces were skipped"), std::string::npos) << log.Warnings();
+}
+
+namespace
+{
+// The faces of `mesh` for which keep(face) is true, in reverse order and each
+// with its vertex list rotated by one (same face, same winding): a piece of the
+// surface as a partitioner could hand it to one rank.
+vtkSmartPointer<vtkPolyData> Piece(vtkPolyData* mesh, const std::function<bool(vtkIdType)>& keep)
+{
+  auto piece = vtkSmartPointer<vtkPolyData>::New();
+  piece->SetPoints(mesh->GetPoints());
+  vtkNew<vtkCellArray> polys;
+  for (vtkIdType c = mesh->GetNumberOfCells() - 1; c >= 0; --c)
+  {
+    if (!keep(c))
+    {
+      continue;
+    }
+    vtkNew<vtkIdList> ids;
+    mesh->GetCellPoints(c, ids);
+    const vtkIdType n = ids->GetNumberOfIds();
+    std::vector<vtkIdType> rotated(n);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      rotated[k] = ids->GetId((k + 1) % n);
+    }
+    polys->InsertNextCell(n, rotated.data());
+  }
+  piece->SetPolys(polys);
+  return piece;
+}
+
+// The rays of an accumulation as sorted (origin, normal) tuples.
+std::vector<std::array<double, 6>> SortedRays(vtkImageData* image)
+{
+  auto* origins = vtkDoubleArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayOrigins"));
+  auto* normals = vtkFloatArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayNormals"));
+  std::vector<std::array<double, 6>> rays;
+  for (vtkIdType s = 0; origins && normals && s < origins->GetNumberOfTuples(); ++s)
+  {
+    std::array<double, 6> r;
+    origins->GetTuple(s, r.data());
+    normals->GetTuple(s, r.data() + 3);
+    rays.push_back(r);
+  }
+  std::sort(rays.begin(), rays.end());
+  return rays;
+}
+}
+
+TEST(NormalAccumulation, RaysDoNotDependOnTheOrderOrSplitOfTheFaces)
+{
+  // A surface split among ranks, or its faces listed in another order, must give
+  // the same rays: each face is sampled from its own geometry only.
+  auto surface = TubeSurface(YAxis(5, 25), 0.5);
+  auto rays = [](vtkPolyData* mesh) {
+    vtkNew<vtkNormalAccumulation> accumulate;
+    accumulate->SetInputData(mesh);
+    accumulate->SetAccumulationDistance(8);
+    accumulate->SetVoxelSize(1);
+    accumulate->SmoothNormalsOff(); // smoothing looks across the cut (ghosts: see MPI tests)
+    accumulate->Update();
+    return SortedRays(accumulate->GetOutput());
+  };
+  const auto whole = rays(surface);
+  ASSERT_GT(whole.size(), 1000u);
+  // Cut unevenly: about 70% of the faces, interleaved, against the rest.
+  auto first = [](vtkIdType c) { return (c * 2654435761u) % 100 < 70; };
+  auto a = rays(Piece(surface, first));
+  auto b = rays(Piece(surface, [&](vtkIdType c) { return !first(c); }));
+  EXPECT_GT(a.size(), 2 * b.size());
+  a.insert(a.end(), b.begin(), b.end());
+  std::sort(a.begin(), a.end());
+  ASSERT_EQ(a.size(), whole.size());
+  EXPECT_TRUE(a == whole);
+  EXPECT_TRUE(rays(Piece(surface, [](vtkIdType) { return true; })) == whole);
 }

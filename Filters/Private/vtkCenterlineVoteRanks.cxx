@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+#include "vtkCenterlineVoteRanks.h"
+
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace centerlinevote
+{
+namespace
+{
+// Reductions go in slices, so that the receiving buffer stays small next to a
+// whole image of counts.
+constexpr vtkIdType Slice = vtkIdType(1) << 22;
+}
+
+Ranks::Ranks(vtkMultiProcessController* controller)
+{
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    this->Controller = controller;
+    this->Id = controller->GetLocalProcessId();
+    this->Size = controller->GetNumberOfProcesses();
+  }
+}
+
+void Ranks::Sum(vtkTypeUInt32* values, vtkIdType n) const
+{
+  if (!this->Parallel())
+  {
+    return;
+  }
+  std::vector<unsigned int> sum(static_cast<size_t>(std::min(n, Slice)));
+  for (vtkIdType begin = 0; begin < n; begin += Slice)
+  {
+    const vtkIdType length = std::min(Slice, n - begin);
+    this->Controller->AllReduce(
+      reinterpret_cast<unsigned int*>(values + begin), sum.data(), length, vtkCommunicator::SUM_OP);
+    std::copy(sum.begin(), sum.begin() + length, values + begin);
+  }
+}
+
+void Ranks::Sum(double* values, vtkIdType n) const
+{
+  if (!this->Parallel())
+  {
+    return;
+  }
+  std::vector<double> sum(static_cast<size_t>(std::min(n, Slice)));
+  for (vtkIdType begin = 0; begin < n; begin += Slice)
+  {
+    const vtkIdType length = std::min(Slice, n - begin);
+    this->Controller->AllReduce(values + begin, sum.data(), length, vtkCommunicator::SUM_OP);
+    std::copy(sum.begin(), sum.begin() + length, values + begin);
+  }
+}
+
+vtkIdType Ranks::Sum(vtkIdType value) const
+{
+  if (!this->Parallel())
+  {
+    return value;
+  }
+  vtkIdType sum = 0;
+  this->Controller->AllReduce(&value, &sum, 1, vtkCommunicator::SUM_OP);
+  return sum;
+}
+
+double Ranks::Sum(double value) const
+{
+  this->Sum(&value, 1);
+  return value;
+}
+
+bool Ranks::Any(bool value) const
+{
+  return this->Sum(static_cast<vtkIdType>(value)) > 0;
+}
+
+std::string Ranks::FirstError(const std::string& mine) const
+{
+  if (!this->Parallel())
+  {
+    return mine;
+  }
+  std::vector<double> lengths(this->Size, 0.0);
+  lengths[this->Id] = static_cast<double>(mine.size());
+  this->Sum(lengths.data(), this->Size);
+  const auto first = std::find_if(lengths.begin(), lengths.end(), [](double l) { return l > 0; });
+  if (first == lengths.end())
+  {
+    return std::string();
+  }
+  const int owner = static_cast<int>(first - lengths.begin());
+  std::vector<char> text(static_cast<size_t>(*first));
+  if (owner == this->Id)
+  {
+    std::copy(mine.begin(), mine.end(), text.begin());
+  }
+  this->Controller->Broadcast(text.data(), static_cast<vtkIdType>(text.size()), owner);
+  return std::string(text.begin(), text.end());
+}
+
+void Ranks::Bounds(vtkPolyData* piece, double bounds[6]) const
+{
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double lo[3] = { inf, inf, inf }, hi[3] = { -inf, -inf, -inf };
+  if (piece && piece->GetNumberOfPoints() > 0)
+  {
+    double b[6];
+    piece->GetBounds(b);
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = b[2 * a];
+      hi[a] = b[2 * a + 1];
+    }
+  }
+  if (this->Parallel())
+  {
+    double l[3], h[3];
+    this->Controller->AllReduce(lo, l, 3, vtkCommunicator::MIN_OP);
+    this->Controller->AllReduce(hi, h, 3, vtkCommunicator::MAX_OP);
+    std::copy(l, l + 3, lo);
+    std::copy(h, h + 3, hi);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    bounds[2 * a] = lo[a];
+    bounds[2 * a + 1] = hi[a];
+  }
+}
+
+std::vector<double> Ranks::Gather(const std::vector<double>& mine) const
+{
+  if (!this->Parallel())
+  {
+    return mine;
+  }
+  vtkIdType length = static_cast<vtkIdType>(mine.size());
+  std::vector<vtkIdType> lengths(this->Size), offsets(this->Size, 0);
+  this->Controller->AllGather(&length, lengths.data(), 1);
+  for (int r = 1; r < this->Size; ++r)
+  {
+    offsets[r] = offsets[r - 1] + lengths[r - 1];
+  }
+  std::vector<double> all(static_cast<size_t>(offsets.back() + lengths.back()));
+  this->Controller->AllGatherV(
+    mine.data(), all.data(), length, lengths.data(), offsets.data());
+  return all;
+}
+
+} // namespace centerlinevote

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * Internal to CenterlineVote::Filters (not installed, not wrapped).
+ *
+ * The processes that run one pipeline together (ParaView's pvbatch or pvserver
+ * under MPI, or a VTK script with a vtkMPIController), each with a piece of the
+ * surface: what the filters agree on across them. Without a controller, or with
+ * one process, every call is a no-op on this process's data.
+ *
+ * Every call is collective: all processes make the same calls in the same order
+ * (so a filter never returns early on one process on its local data alone: it
+ * first agrees with the others, with Any, Sum or FirstError).
+ */
+#ifndef vtkCenterlineVoteRanks_h
+#define vtkCenterlineVoteRanks_h
+
+#include "vtkType.h"
+
+#include <string>
+#include <vector>
+
+class vtkMultiProcessController;
+class vtkPolyData;
+
+namespace centerlinevote
+{
+
+class Ranks
+{
+public:
+  explicit Ranks(vtkMultiProcessController* controller);
+
+  bool Parallel() const { return this->Size > 1; }
+  int Rank() const { return this->Id; }
+  int Count() const { return this->Size; }
+
+  /** Element-wise sums over the processes, in place (integer sums are exact). */
+  void Sum(vtkTypeUInt32* values, vtkIdType n) const;
+  void Sum(double* values, vtkIdType n) const;
+  vtkIdType Sum(vtkIdType value) const;
+  double Sum(double value) const;
+  /** True on every process when `value` is true on some process. */
+  bool Any(bool value) const;
+  /** The first non-empty message of the processes (in rank order), on every process. */
+  std::string FirstError(const std::string& mine) const;
+  /** The bounds of all the pieces' points (min > max when no process has any). */
+  void Bounds(vtkPolyData* piece, double bounds[6]) const;
+  /** Every process's values, concatenated in rank order, on every process. */
+  std::vector<double> Gather(const std::vector<double>& mine) const;
+
+private:
+  vtkMultiProcessController* Controller = nullptr;
+  int Id = 0;
+  int Size = 1;
+};
+
+} // namespace centerlinevote
+
+#endif
