@@ -2,6 +2,7 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkAccumulationConfidence.h"
 
+#include "Private/vtkCenterlineVoteRanks.h"
 #include "Private/vtkCenterlineVoteRays.h"
 
 #include "vtkBitArray.h"
@@ -20,6 +21,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedIntArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -35,10 +37,7 @@ namespace names = centerlinevote::names;
 
 constexpr vtkTypeUInt64 NoVote = std::numeric_limits<vtkTypeUInt64>::max();
 
-// Each ray finds the voxel of largest accumulation on it (the first on a tie) and
-// writes its vote as a key (voxel << 32 | ray): no shared writes, and sorting the
-// keys groups the votes of a voxel in an order that does not depend on threads.
-// Each ray writes its vote as a key (voxel << 32 | ray): no shared writes, and
+// Each ray finds the voxel of largest accumulation on it and writes its vote as a key (voxel << 32 | ray): no shared writes, and
 // sorting the keys groups the votes of a voxel in an order that does not depend
 // on the number of threads.
 struct FindVotes
@@ -59,50 +58,89 @@ struct FindVotes
   }
 };
 
-// Turns each run of keys of one voxel into its confidence and mean voter distance.
-struct TallyVotes
+// The votes of one voxel: how many, and the sum of the voters' distances.
+struct Tally
 {
-  const VoxelGrid& Grid;
-  const RaySamples& Samples;
-  const vtkTypeUInt32* Counts;
-  const std::vector<vtkTypeUInt64>& Keys;
-  float* Confidence;
-  float* Radius;
+  vtkIdType Voxel;
+  vtkIdType Votes;
+  double Distance;
+};
 
-  void operator()(vtkIdType begin, vtkIdType end) const
+// Turns each run of keys of one voxel (sorted keys: runs start where the voxel
+// changes) into its tally; sums run over the voters in ray order.
+std::vector<Tally> TallyVotes(const VoxelGrid& grid, const RaySamples& samples,
+  const std::vector<vtkTypeUInt64>& keys)
+{
+  const vtkIdType n = static_cast<vtkIdType>(
+    std::lower_bound(keys.begin(), keys.end(), NoVote) - keys.begin());
+  std::vector<vtkIdType> starts;
+  for (vtkIdType i = 0; i < n; ++i)
   {
-    const vtkIdType n = static_cast<vtkIdType>(this->Keys.size());
-    const vtkIdType nx = this->Grid.Dimensions[0];
-    const vtkIdType nxy = nx * this->Grid.Dimensions[1];
-    for (vtkIdType i = begin; i < end; ++i)
+    if (i == 0 || (keys[i - 1] >> 32) != (keys[i] >> 32))
     {
-      const vtkTypeUInt64 key = this->Keys[i];
-      if (key == NoVote)
-      {
-        return; // sorted last
-      }
-      const vtkTypeUInt64 voxel = key >> 32;
-      if (i > 0 && (this->Keys[i - 1] >> 32) == voxel)
-      {
-        continue; // not the start of a run: the thread owning the start tallies it
-      }
-      const vtkIdType v = static_cast<vtkIdType>(voxel);
-      const double c[3] = { this->Grid.Origin[0] + this->Grid.Spacing * (v % nx),
-        this->Grid.Origin[1] + this->Grid.Spacing * ((v / nx) % this->Grid.Dimensions[1]),
-        this->Grid.Origin[2] + this->Grid.Spacing * (v / nxy) };
+      starts.push_back(i);
+    }
+  }
+  starts.push_back(n);
+  std::vector<Tally> tallies(starts.size() - 1);
+  const vtkIdType nx = grid.Dimensions[0];
+  const vtkIdType nxy = nx * grid.Dimensions[1];
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tallies.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType r = begin; r < end; ++r)
+    {
+      const vtkIdType v = static_cast<vtkIdType>(keys[starts[r]] >> 32);
+      const double c[3] = { grid.Origin[0] + grid.Spacing * (v % nx),
+        grid.Origin[1] + grid.Spacing * ((v / nx) % grid.Dimensions[1]),
+        grid.Origin[2] + grid.Spacing * (v / nxy) };
       double sum = 0;
-      vtkIdType votes = 0;
-      for (vtkIdType j = i; j < n && (this->Keys[j] >> 32) == voxel; ++j, ++votes)
+      for (vtkIdType j = starts[r]; j < starts[r + 1]; ++j)
       {
-        const double* o = &this->Samples.Origins[3 * (this->Keys[j] & 0xffffffffu)];
+        const double* o = &samples.Origins[3 * (keys[j] & 0xffffffffu)];
         sum += std::sqrt((c[0] - o[0]) * (c[0] - o[0]) + (c[1] - o[1]) * (c[1] - o[1]) +
           (c[2] - o[2]) * (c[2] - o[2]));
       }
-      this->Confidence[v] = static_cast<float>(static_cast<double>(votes) / this->Counts[v]);
-      this->Radius[v] = static_cast<float>(sum / votes);
+      tallies[r] = { v, starts[r + 1] - starts[r], sum };
+    }
+  });
+  return tallies;
+}
+
+// The tallies of all processes (each voted with its own rays) added up, voxel
+// by voxel, in rank order.
+std::vector<Tally> MergeTallies(const std::vector<Tally>& mine, const centerlinevote::Ranks& ranks)
+{
+  if (!ranks.Parallel())
+  {
+    return mine;
+  }
+  std::vector<double> flat;
+  flat.reserve(3 * mine.size());
+  for (const Tally& t : mine)
+  {
+    flat.insert(flat.end(), { static_cast<double>(t.Voxel), static_cast<double>(t.Votes), t.Distance });
+  }
+  const std::vector<double> all = ranks.Gather(flat);
+  std::vector<Tally> tallies(all.size() / 3);
+  for (size_t k = 0; k < tallies.size(); ++k)
+  {
+    tallies[k] = { static_cast<vtkIdType>(all[3 * k]), static_cast<vtkIdType>(all[3 * k + 1]), all[3 * k + 2] };
+  }
+  std::stable_sort(tallies.begin(), tallies.end(), [](const Tally& a, const Tally& b) { return a.Voxel < b.Voxel; });
+  std::vector<Tally> merged;
+  for (const Tally& t : tallies)
+  {
+    if (!merged.empty() && merged.back().Voxel == t.Voxel)
+    {
+      merged.back().Votes += t.Votes;
+      merged.back().Distance += t.Distance;
+    }
+    else
+    {
+      merged.push_back(t);
     }
   }
-};
+  return merged;
+}
 
 } // namespace
 
@@ -140,6 +178,7 @@ int vtkAccumulationConfidence::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   centerlinevote::RequestWholeImage(inputVector);
+  centerlinevote::Ranks(this->Controller).RequestPiece(inputVector[1]->GetInformationObject(0));
   return 1;
 }
 
@@ -162,9 +201,12 @@ int vtkAccumulationConfidence::RequestData(
     return 0;
   }
 
+  const centerlinevote::Ranks ranks(this->Controller);
   centerlinevote::RayCasting casting;
   std::string error;
-  if (!centerlinevote::PrepareRayCasting(image, surface, casting, error))
+  centerlinevote::PrepareRayCasting(image, surface, casting, error, ranks);
+  error = ranks.FirstError(error);
+  if (!error.empty())
   {
     vtkErrorMacro(<< "Cannot vote: " << error << ".");
     return 0;
@@ -180,11 +222,13 @@ int vtkAccumulationConfidence::RequestData(
   std::vector<vtkTypeUInt64> keys(nRays);
   vtkSMPTools::For(0, nRays, FindVotes{ casting, keys });
   this->UpdateProgress(0.5);
-  if (centerlinevote::AbortRequested(this))
+  if (ranks.Any(centerlinevote::AbortRequested(this)))
   {
     return 1;
   }
   vtkSMPTools::Sort(keys.begin(), keys.end());
+  const std::vector<Tally> tallies = MergeTallies(TallyVotes(grid, samples, keys), ranks);
+  std::vector<vtkTypeUInt64>().swap(keys);
   this->UpdateProgress(0.7);
 
   vtkNew<vtkFloatArray> confidence;
@@ -195,8 +239,16 @@ int vtkAccumulationConfidence::RequestData(
   radius->SetName(names::Radius);
   radius->SetNumberOfTuples(nVoxels);
   radius->FillValue(0.f);
-  vtkSMPTools::For(0, nRays,
-    TallyVotes{ grid, samples, counts, keys, confidence->GetPointer(0), radius->GetPointer(0) });
+  float* c = confidence->GetPointer(0);
+  float* r = radius->GetPointer(0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tallies.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType k = begin; k < end; ++k)
+    {
+      const Tally& t = tallies[k];
+      c[t.Voxel] = static_cast<float>(static_cast<double>(t.Votes) / counts[t.Voxel]);
+      r[t.Voxel] = static_cast<float>(t.Distance / t.Votes);
+    }
+  });
 
   output->CopyStructure(image);
   output->GetPointData()->PassData(image->GetPointData());

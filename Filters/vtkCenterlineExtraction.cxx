@@ -3,6 +3,7 @@
 #include "vtkCenterlineExtraction.h"
 
 #include "Private/vtkCenterlineVoteErrors.h"
+#include "Private/vtkCenterlineVoteRanks.h"
 #include "vtkAccumulationConfidence.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -102,17 +103,14 @@ int vtkCenterlineExtraction::RequestInformation(
   {
     return 1;
   }
-  vtkAlgorithmOutput* connection = this->GetInputConnection(0, 0);
-  connection->GetProducer()->Update(connection->GetIndex());
-  auto* input =
-    vtkPolyData::SafeDownCast(connection->GetProducer()->GetOutputDataObject(connection->GetIndex()));
-  if (!input)
-  {
-    return 1;
-  }
+  auto* input = vtkPolyData::SafeDownCast(centerlinevote::Ranks(this->Controller).UpdateInput(this, 0));
   vtkNew<vtkPolyData> surface;
-  surface->ShallowCopy(input);
+  if (input)
+  {
+    surface->ShallowCopy(input);
+  }
   vtkNew<vtkNormalAccumulation> plan;
+  plan->SetController(this->Controller);
   plan->SetInputData(surface);
   plan->SetAccumulationDistance(this->AccumulationDistance);
   plan->SetVoxelSize(this->VoxelSize);
@@ -132,6 +130,14 @@ int vtkCenterlineExtraction::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
+int vtkCenterlineExtraction::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  centerlinevote::Ranks(this->Controller).RequestPiece(inputVector[0]->GetInformationObject(0));
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkCenterlineExtraction::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -140,20 +146,17 @@ int vtkCenterlineExtraction::RequestData(
   vtkImageData* image = vtkImageData::GetData(outputVector, 1);
   graph->Initialize();
   image->Initialize();
-  if (!input)
-  {
-    return 1;
-  }
-
   // The inner pipeline runs on a shallow copy so that it never reaches upstream.
+  // (No early return on an empty piece: with several processes the inner filters
+  // decide together; on one, they give an empty output for an empty input.)
   vtkNew<vtkPolyData> surface;
-  surface->ShallowCopy(input);
-  if (surface->GetNumberOfPoints() == 0)
+  if (input)
   {
-    return 1;
+    surface->ShallowCopy(input);
   }
 
   vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetController(this->Controller);
   accumulate->SetInputData(surface);
   accumulate->SetAccumulationDistance(this->AccumulationDistance);
   accumulate->SetVoxelSize(this->VoxelSize);
@@ -164,11 +167,13 @@ int vtkCenterlineExtraction::RequestData(
   accumulate->SetMaximumNumberOfVoxels(this->MaximumNumberOfVoxels);
 
   vtkNew<vtkAccumulationConfidence> vote;
+  vote->SetController(this->Controller);
   vote->SetInputConnection(accumulate->GetOutputPort());
   vote->SetSurfaceData(surface);
   vote->SetMinimumAccumulation(this->MinimumAccumulation);
 
   vtkNew<vtkGeodesicCenterlineGraph> extract;
+  extract->SetController(this->Controller);
   extract->SetInputConnection(vote->GetOutputPort());
   extract->SetSurfaceData(surface);
   extract->SetConfidenceThreshold(this->ConfidenceThreshold);

@@ -5,6 +5,7 @@
 #include "vtk_eigen.h"
 #include VTK_EIGEN(Dense)
 
+#include "Private/vtkCenterlineVoteRanks.h"
 #include "Private/vtkCenterlineVoteRays.h"
 
 #include "vtkCellArray.h"
@@ -301,9 +302,11 @@ double NodeRadius(const NodeSums& s)
 // it. The radius becomes the mean distance from that point to the rays' origins.
 // Junctions are left at their barycentre: there the rays of several tubes meet on
 // several axes, not at one point. Sums run over rays in order, so the result does
-// not depend on the threads.
+// not depend on the threads; with several processes, each sums its own rays and
+// the sums are added up.
 void RefineNodes(std::vector<NodeSums>& sums, const centerlinevote::RayCasting& casting,
-  const std::vector<int32_t>& rayNode, const std::vector<char>& refinable, double maximumMove)
+  const std::vector<int32_t>& rayNode, const std::vector<char>& refinable, double maximumMove,
+  const centerlinevote::Ranks& ranks)
 {
   using Matrix = Eigen::Matrix3d;
   using Vector = Eigen::Vector3d;
@@ -328,6 +331,23 @@ void RefineNodes(std::vector<NodeSums>& sums, const centerlinevote::RayCasting& 
     a[k] += p;
     b[k] += p * o;
     ++voters[k];
+  }
+  if (ranks.Parallel())
+  {
+    std::vector<double> flat(13 * n);
+    for (size_t k = 0; k < n; ++k)
+    {
+      std::copy(a[k].data(), a[k].data() + 9, &flat[13 * k]);
+      std::copy(b[k].data(), b[k].data() + 3, &flat[13 * k + 9]);
+      flat[13 * k + 12] = static_cast<double>(voters[k]);
+    }
+    ranks.Sum(flat.data(), static_cast<vtkIdType>(flat.size()));
+    for (size_t k = 0; k < n; ++k)
+    {
+      std::copy(&flat[13 * k], &flat[13 * k] + 9, a[k].data());
+      std::copy(&flat[13 * k + 9], &flat[13 * k] + 12, b[k].data());
+      voters[k] = static_cast<vtkIdType>(flat[13 * k + 12]);
+    }
   }
   for (size_t k = 0; k < n; ++k)
   {
@@ -355,6 +375,7 @@ void RefineNodes(std::vector<NodeSums>& sums, const centerlinevote::RayCasting& 
       distance[k] += std::sqrt(vtkMath::Distance2BetweenPoints(&casting.Samples.Origins[3 * s], sums[k].Point));
     }
   }
+  ranks.Sum(distance.data(), static_cast<vtkIdType>(n));
   for (size_t k = 0; k < n; ++k)
   {
     if (sums[k].Refined)
@@ -632,6 +653,7 @@ int vtkGeodesicCenterlineGraph::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   centerlinevote::RequestWholeImage(inputVector);
+  centerlinevote::Ranks(this->Controller).RequestPiece(inputVector[1]->GetInformationObject(0));
   return 1;
 }
 
@@ -642,6 +664,10 @@ int vtkGeodesicCenterlineGraph::RequestData(
   vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
+  // With several processes, each holds the whole image (the accumulation adds
+  // up all pieces' counts), so all make the same graph; they add up the sums
+  // of their own rays to place its vertices, and process 0 hands it out.
+  const centerlinevote::Ranks ranks(this->Controller);
   if (!image || image->GetNumberOfPoints() == 0)
   {
     return 1;
@@ -836,7 +862,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
   // 4. Geodesic distance and bands.
   const std::vector<double> distance = FastMarching(set, seeds);
   this->UpdateProgress(0.6);
-  if (centerlinevote::AbortRequested(this))
+  if (ranks.Any(centerlinevote::AbortRequested(this)))
   {
     return 1;
   }
@@ -927,7 +953,9 @@ int vtkGeodesicCenterlineGraph::RequestData(
   {
     centerlinevote::RayCasting casting;
     std::string error;
-    if (!centerlinevote::PrepareRayCasting(image, surface, casting, error))
+    centerlinevote::PrepareRayCasting(image, surface, casting, error, ranks);
+    error = ranks.FirstError(error);
+    if (!error.empty())
     {
       vtkErrorMacro(<< "Cannot place the vertices on the rays (Surface input): " << error << ".");
       return 0;
@@ -957,7 +985,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
     {
       refinable[k] = degree[k] <= 2;
     }
-    RefineNodes(sums, casting, rayNode, refinable, step * h);
+    RefineNodes(sums, casting, rayNode, refinable, step * h, ranks);
   }
   this->UpdateProgress(0.7);
 
@@ -1030,7 +1058,11 @@ int vtkGeodesicCenterlineGraph::RequestData(
     }
   }
 
-  // 9. The output.
+  // 9. The output, from process 0 (one graph, not one per process).
+  if (ranks.Rank() != 0)
+  {
+    return 1;
+  }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(nNodes);

@@ -3,6 +3,7 @@
 #include "vtkNormalAccumulation.h"
 
 #include "Private/vtkCenterlineVoteErrors.h"
+#include "Private/vtkCenterlineVoteRanks.h"
 #include "Private/vtkCenterlineVoteRays.h"
 #include "vtkAccumulationConfidence.h"
 #include "vtkDataArray.h"
@@ -167,15 +168,16 @@ int vtkNormalAccumulation::RequestInformation(
   // image views need it now: bring the input up to date first, then plan the grid.
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_INT, 1);
+  const centerlinevote::Ranks ranks(this->Controller);
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   if (this->GetNumberOfInputConnections(0) > 0)
   {
-    vtkAlgorithmOutput* connection = this->GetInputConnection(0, 0);
-    connection->GetProducer()->Update(connection->GetIndex());
-    input = vtkPolyData::SafeDownCast(connection->GetProducer()->GetOutputDataObject(connection->GetIndex()));
+    input = vtkPolyData::SafeDownCast(ranks.UpdateInput(this, 0));
   }
   std::string ignored; // RequestData reports the errors
-  if (!input || input->GetNumberOfPoints() == 0 || !centerlinevote::CheckPoints(input, ignored))
+  // Decided together: the processes below all take part in the same steps.
+  const bool bad = ranks.Any(!centerlinevote::CheckPoints(input, ignored));
+  if (bad || ranks.Sum(input ? input->GetNumberOfPoints() : vtkIdType(0)) == 0)
   {
     return 1;
   }
@@ -183,7 +185,7 @@ int vtkNormalAccumulation::RequestInformation(
   const double h = this->ResolveVoxelSize(dacc);
   VoxelGrid grid;
   double bounds[6];
-  input->GetBounds(bounds);
+  ranks.Bounds(input, bounds);
   if (dacc > 0 &&
     centerlinevote::PlanVoxelGrid(bounds, h, dacc, grid) <= static_cast<double>(this->MaximumNumberOfVoxels))
   {
@@ -198,6 +200,14 @@ int vtkNormalAccumulation::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
+int vtkNormalAccumulation::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  centerlinevote::Ranks(this->Controller).RequestPiece(inputVector[0]->GetInformationObject(0));
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 double vtkNormalAccumulation::ResolveAccumulationDistance(vtkPolyData* input, std::string& error)
 {
   error.clear();
@@ -207,13 +217,14 @@ double vtkNormalAccumulation::ResolveAccumulationDistance(vtkPolyData* input, st
   }
   // The estimate is a pass of its own: keep it while neither the input nor the
   // parameters change (RequestInformation and RequestData both need it).
-  if (input == this->EstimatedFor && this->EstimateTime > input->GetMTime() &&
-    this->EstimateTime > this->GetMTime())
+  const bool kept = input == this->EstimatedFor && input && this->EstimateTime > input->GetMTime() &&
+    this->EstimateTime > this->GetMTime();
+  if (!centerlinevote::Ranks(this->Controller).Any(!kept)) // the estimate is collective
   {
     error = this->EstimateError;
     return this->Estimated;
   }
-  this->Estimated = Estimate(input, this->EstimateError);
+  this->Estimated = Estimate(input, this->EstimateError, this->Controller);
   this->EstimatedFor = input;
   this->EstimateTime.Modified();
   error = this->EstimateError;
@@ -228,21 +239,27 @@ int vtkNormalAccumulation::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->Initialize();
   this->EffectiveAccumulationDistance = 0;
-  if (!input || input->GetNumberOfPoints() == 0)
+  // Every decision below is taken together by the processes (each with a
+  // piece of the surface), so that they all go through the same steps.
+  const centerlinevote::Ranks ranks(this->Controller);
+  if (ranks.Sum(input ? input->GetNumberOfPoints() : vtkIdType(0)) == 0)
   {
     return 1; // an empty input gives an empty image
   }
 
   // Points first: bounds, grid and estimate all need finite coordinates.
   std::string invalid;
-  if (!centerlinevote::CheckPoints(input, invalid))
+  centerlinevote::CheckPoints(input, invalid);
+  invalid = ranks.FirstError(invalid);
+  if (!invalid.empty())
   {
     vtkErrorMacro(<< "Cannot cast rays: " << invalid << ".");
     return 0;
   }
 
   std::string why;
-  const double dacc = this->ResolveAccumulationDistance(input, why);
+  double dacc = this->ResolveAccumulationDistance(input, why);
+  why = ranks.FirstError(why);
   if (this->AccumulationDistance == 0)
   {
     if (!why.empty())
@@ -260,16 +277,17 @@ int vtkNormalAccumulation::RequestData(
   }
   this->EffectiveAccumulationDistance = dacc;
   const double h = this->ResolveVoxelSize(dacc);
-  const double diagonal = input->GetLength();
-  if (diagonal > 0 && dacc > 2 * diagonal)
+  double bounds[6];
+  ranks.Bounds(input, bounds);
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  if (diagonal > 0 && dacc > 2 * diagonal && ranks.Rank() == 0)
   {
     vtkWarningMacro("AccumulationDistance (" << dacc << ") is more than twice the size of the whole "
       "input (bounding-box diagonal " << diagonal << "): is it in the input's units?");
   }
 
   // Plan the grid first so that one too large is refused before anything is built.
-  double bounds[6];
-  input->GetBounds(bounds);
   VoxelGrid grid;
   const double voxels = centerlinevote::PlanVoxelGrid(bounds, h, dacc, grid);
   if (!std::isfinite(voxels) || voxels > static_cast<double>(this->MaximumNumberOfVoxels))
@@ -290,35 +308,42 @@ int vtkNormalAccumulation::RequestData(
   const double smoothing = this->SmoothNormals
     ? (this->NormalSmoothingRadius > 0 ? this->NormalSmoothingRadius : h)
     : 0.0;
-  if (!centerlinevote::BuildRaySamples(
-        input, grid, this->SamplingDensity, smoothing, maximumRays, samples, error))
+  centerlinevote::BuildRaySamples(
+    input, grid, this->SamplingDensity, smoothing, maximumRays, samples, error, ranks);
+  error = ranks.FirstError(error);
+  if (!error.empty())
   {
     vtkErrorMacro(<< "Cannot cast rays: " << error << ".");
     return 0;
   }
-  if (samples.GetNumberOfSamples() == 0)
+  if (ranks.Sum(samples.GetNumberOfSamples()) == 0)
   {
-    if (samples.FromPointCloud)
+    // Said by a process that has points (the others have nothing to say).
+    std::ostringstream why;
+    const vtkIdType points = input ? input->GetNumberOfPoints() : 0;
+    if (points > 0 && samples.FromPointCloud)
     {
-      vtkErrorMacro("Cannot cast rays: none of the " << input->GetNumberOfPoints()
-                      << " points has a usable (non-zero, finite) normal.");
+      why << "Cannot cast rays: none of the " << points
+          << " points has a usable (non-zero, finite) normal.";
     }
-    else if (samples.SurfaceArea > 0)
+    else if (points > 0 && samples.SurfaceArea > 0)
     {
-      vtkErrorMacro("Cannot cast rays: the surface (area " << samples.SurfaceArea
-        << ") is too small for voxels of " << h << " (no ray at SamplingDensity "
-        << this->SamplingDensity << "): lower VoxelSize or AccumulationDistance.");
+      why << "Cannot cast rays: the surface (area " << samples.SurfaceArea
+          << ") is too small for voxels of " << h << " (no ray at SamplingDensity "
+          << this->SamplingDensity << "): lower VoxelSize or AccumulationDistance.";
     }
-    else
+    else if (points > 0)
     {
-      vtkErrorMacro("Cannot cast rays: the input's faces have no area (degenerate faces, or all "
-                    "points at one place).");
+      why << "Cannot cast rays: the input's faces have no area (degenerate faces, or all "
+             "points at one place).";
     }
+    vtkErrorMacro(<< ranks.FirstError(why.str()));
     return 0;
   }
-  if (samples.Skipped > 0)
+  const vtkIdType skipped = ranks.Sum(samples.Skipped);
+  if (skipped > 0 && ranks.Rank() == 0)
   {
-    vtkWarningMacro(<< samples.Skipped << (samples.FromPointCloud ? " points" : " faces")
+    vtkWarningMacro(<< skipped << (samples.FromPointCloud ? " points" : " faces")
                     << " were skipped for a zero or non-finite normal.");
   }
   this->UpdateProgress(0.1);
@@ -336,8 +361,9 @@ int vtkNormalAccumulation::RequestData(
   {
     vtkSMPTools::For(0, nRays,
       AccumulateRays{ grid, samples, dacc, nullptr, atomicCounts });
+    ranks.Sum(counts->GetPointer(0), nVoxels);
     this->UpdateProgress(0.4);
-    if (centerlinevote::AbortRequested(this))
+    if (ranks.Any(centerlinevote::AbortRequested(this)))
     {
       return 1; // aborted: the output stays empty
     }
@@ -348,6 +374,7 @@ int vtkNormalAccumulation::RequestData(
   }
   vtkSMPTools::For(0, nRays,
     AccumulateRays{ grid, samples, dacc, &alongNormal, atomicCounts });
+  ranks.Sum(counts->GetPointer(0), nVoxels); // every process holds the whole image
   this->UpdateProgress(0.95);
 
   output->SetExtent(0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0, grid.Dimensions[2] - 1);
@@ -384,8 +411,8 @@ int vtkNormalAccumulation::RequestData(
   vtkNew<vtkIdTypeArray> size;
   size->SetName(centerlinevote::names::AccumulatedSurface);
   size->SetNumberOfTuples(2);
-  size->SetValue(0, input->GetNumberOfPoints());
-  size->SetValue(1, input->GetNumberOfCells());
+  size->SetValue(0, input ? input->GetNumberOfPoints() : 0);
+  size->SetValue(1, input ? input->GetNumberOfCells() : 0);
   fd->AddArray(size);
   return 1;
 }
@@ -394,29 +421,39 @@ int vtkNormalAccumulation::RequestData(
 double vtkNormalAccumulation::EstimateAccumulationDistance(vtkPolyData* surface)
 {
   std::string ignored;
-  return Estimate(surface, ignored);
+  return Estimate(surface, ignored, vtkMultiProcessController::GetGlobalController());
 }
 
 //------------------------------------------------------------------------------
-double vtkNormalAccumulation::Estimate(vtkPolyData* surface, std::string& error)
+double vtkNormalAccumulation::Estimate(
+  vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller)
 {
-  if (!surface || surface->GetNumberOfPoints() == 0)
+  const centerlinevote::Ranks ranks(controller);
+  if (ranks.Sum(surface ? surface->GetNumberOfPoints() : vtkIdType(0)) == 0)
   {
     return 0;
   }
-  const double diagonal = surface->GetLength();
+  double b[6];
+  ranks.Bounds(surface, b);
+  const double diagonal =
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   if (!(diagonal > 0) || !std::isfinite(diagonal))
   {
     error = "Cannot cast rays: the input's faces have no area (all points at one place).";
     return 0;
   }
   vtkNew<vtkPolyData> copy;
-  copy->ShallowCopy(surface);
+  if (surface)
+  {
+    copy->ShallowCopy(surface);
+  }
   vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetController(controller);
   accumulate->SetInputData(copy);
   accumulate->SetAccumulationDistance(diagonal / 4);
   accumulate->SetVoxelSize(diagonal / 128);
   vtkNew<vtkAccumulationConfidence> vote;
+  vote->SetController(controller);
   vote->SetInputConnection(accumulate->GetOutputPort());
   vote->SetSurfaceData(copy);
   centerlinevote::InnerErrors errors;

@@ -165,6 +165,7 @@ protected:
   ~vtkNormalAccumulation() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -172,7 +173,7 @@ protected:
   /** AccumulationDistance, or its estimate for `input` (kept while nothing changes). */
   double ResolveAccumulationDistance(vtkPolyData* input, std::string& error);
   /** EstimateAccumulationDistance, with the error of the input when it cannot give rays. */
-  static double Estimate(vtkPolyData* surface, std::string& error);
+  static double Estimate(vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller);
 
   double AccumulationDistance = 0.0;
   double EffectiveAccumulationDistance = 0.0;

@@ -2,7 +2,13 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkCenterlineVoteRanks.h"
 
+#include "vtkAlgorithm.h"
+#include "vtkAlgorithmOutput.h"
 #include "vtkCommunicator.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkMultiProcessController.h"
 #include "vtkPolyData.h"
 
@@ -151,6 +157,41 @@ std::vector<double> Ranks::Gather(const std::vector<double>& mine) const
   this->Controller->AllGatherV(
     mine.data(), all.data(), length, lengths.data(), offsets.data());
   return all;
+}
+
+void Ranks::RequestPiece(vtkInformation* inputInfo) const
+{
+  if (this->Parallel() && inputInfo)
+  {
+    using SDDP = vtkStreamingDemandDrivenPipeline;
+    inputInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), this->Id);
+    inputInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), this->Size);
+    inputInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+}
+
+vtkDataObject* Ranks::UpdateInput(vtkAlgorithm* consumer, int port) const
+{
+  if (consumer->GetNumberOfInputConnections(port) == 0)
+  {
+    return nullptr;
+  }
+  vtkAlgorithmOutput* connection = consumer->GetInputConnection(port, 0);
+  vtkAlgorithm* producer = connection->GetProducer();
+  const int index = connection->GetIndex();
+  auto* executive = vtkStreamingDemandDrivenPipeline::SafeDownCast(producer->GetExecutive());
+  if (this->Parallel() && executive)
+  {
+    vtkNew<vtkInformationVector> requests;
+    requests->SetNumberOfInformationObjects(producer->GetNumberOfOutputPorts());
+    this->RequestPiece(requests->GetInformationObject(index));
+    executive->Update(index, requests);
+  }
+  else
+  {
+    producer->Update(index);
+  }
+  return producer->GetOutputDataObject(index);
 }
 
 } // namespace centerlinevote

@@ -20,6 +20,9 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
+class vtkDataObject;
+class vtkInformation;
 class vtkMultiProcessController;
 class vtkPolyData;
 
@@ -48,6 +51,17 @@ public:
   void Bounds(vtkPolyData* piece, double bounds[6]) const;
   /** Every process's values, concatenated in rank order, on every process. */
   std::vector<double> Gather(const std::vector<double>& mine) const;
+
+  /**
+   * For RequestUpdateExtent: ask the input for this process's piece (with
+   * several processes; otherwise the request is left as the pipeline made it).
+   */
+  void RequestPiece(vtkInformation* inputInfo) const;
+  /**
+   * Bring input `port` of `consumer` up to date (this process's piece) and return
+   * its data, for RequestInformation; null when nothing is connected.
+   */
+  vtkDataObject* UpdateInput(vtkAlgorithm* consumer, int port) const;
 
 private:
   vtkMultiProcessController* Controller = nullptr;

@@ -2,6 +2,8 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkCenterlineVoteRays.h"
 
+#include "vtkCenterlineVoteRanks.h"
+
 #include "vtkBitArray.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -375,18 +377,87 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
 
 } // namespace
 
-void SmoothNormals(RaySamples& samples, double radius)
+namespace
 {
+// The samples of the other processes' pieces within `radius` of this one's
+// (origins and normals, 6 per sample), for smoothing across the cuts.
+std::vector<double> GhostSamples(const RaySamples& samples, double radius, const Ranks& ranks)
+{
+  constexpr double inf = std::numeric_limits<double>::infinity();
   const vtkIdType n = samples.GetNumberOfSamples();
-  if (!(radius > 0) || n < 2)
+  std::vector<double> box = { inf, -inf, inf, -inf, inf, -inf };
+  for (vtkIdType s = 0; s < n; ++s)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      box[2 * a] = std::min(box[2 * a], samples.Origins[3 * s + a] - radius);
+      box[2 * a + 1] = std::max(box[2 * a + 1], samples.Origins[3 * s + a] + radius);
+    }
+  }
+  const std::vector<double> boxes = ranks.Gather(box);
+  auto inside = [&](int rank, const double* x) {
+    const double* b = &boxes[6 * rank];
+    return b[0] <= x[0] && x[0] <= b[1] && b[2] <= x[1] && x[1] <= b[3] && b[4] <= x[2] && x[2] <= b[5];
+  };
+  std::vector<double> exported;
+  for (vtkIdType s = 0; s < n; ++s)
+  {
+    const double* x = &samples.Origins[3 * s];
+    for (int r = 0; r < ranks.Count(); ++r)
+    {
+      if (r != ranks.Rank() && inside(r, x))
+      {
+        exported.insert(exported.end(), x, x + 3);
+        exported.insert(exported.end(), &samples.Normals[3 * s], &samples.Normals[3 * s] + 3);
+        break;
+      }
+    }
+  }
+  const std::vector<double> sizes = ranks.Gather({ static_cast<double>(exported.size()) });
+  const std::vector<double> all = ranks.Gather(exported);
+  std::vector<double> ghosts;
+  size_t begin = 0;
+  for (int r = 0; r < ranks.Count(); ++r)
+  {
+    const size_t end = begin + static_cast<size_t>(sizes[r]);
+    for (size_t k = begin; r != ranks.Rank() && k < end; k += 6)
+    {
+      if (inside(ranks.Rank(), &all[k]))
+      {
+        ghosts.insert(ghosts.end(), &all[k], &all[k] + 6);
+      }
+    }
+    begin = end;
+  }
+  return ghosts;
+}
+}
+
+void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks)
+{
+  if (!(radius > 0))
+  {
+    return;
+  }
+  const std::vector<double> ghosts =
+    ranks.Parallel() ? GhostSamples(samples, radius, ranks) : std::vector<double>();
+  const vtkIdType n = samples.GetNumberOfSamples();
+  const vtkIdType nGhosts = static_cast<vtkIdType>(ghosts.size() / 6);
+  if (n == 0 || n + nGhosts < 2)
   {
     return;
   }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  std::copy(samples.Origins.begin(), samples.Origins.end(),
-    static_cast<double*>(points->GetVoidPointer(0)));
+  points->SetNumberOfPoints(n + nGhosts);
+  auto* xyz = static_cast<double*>(points->GetVoidPointer(0));
+  std::copy(samples.Origins.begin(), samples.Origins.end(), xyz);
+  std::vector<float> normals(samples.Normals);
+  for (vtkIdType g = 0; g < nGhosts; ++g)
+  {
+    std::copy(&ghosts[6 * g], &ghosts[6 * g] + 3, xyz + 3 * (n + g));
+    normals.insert(normals.end(), &ghosts[6 * g + 3], &ghosts[6 * g + 3] + 3);
+  }
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(points);
   vtkNew<vtkStaticPointLocator> locator;
@@ -398,12 +469,12 @@ void SmoothNormals(RaySamples& samples, double radius)
     vtkIdList* ids = neighbours.Local();
     for (vtkIdType s = begin; s < end; ++s)
     {
-      const float* own = &samples.Normals[3 * s];
+      const float* own = &normals[3 * s];
       locator->FindPointsWithinRadius(radius, &samples.Origins[3 * s], ids);
       double sum[3] = { 0, 0, 0 };
       for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
       {
-        const float* other = &samples.Normals[3 * ids->GetId(k)];
+        const float* other = &normals[3 * ids->GetId(k)];
         const double sign = own[0] * other[0] + own[1] * other[1] + own[2] * other[2] < 0 ? -1 : 1;
         for (int a = 0; a < 3; ++a)
         {
@@ -425,21 +496,23 @@ void SmoothNormals(RaySamples& samples, double radius)
 
 bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples,
-  std::string& error)
+  std::string& error, const Ranks& ranks)
 {
   samples = RaySamples();
-  if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
+  bool built = true;
+  if (input && input->GetPoints() && input->GetNumberOfPoints() > 0)
   {
-    return true; // nothing to sample: no rays, not an error
+    built = input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0
+      ? BuildSurfaceSamples(input, grid, density, maximumNumberOfSamples, samples, error)
+      : BuildPointCloudSamples(input, samples, error);
   }
-  const bool built = input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0
-    ? BuildSurfaceSamples(input, grid, density, maximumNumberOfSamples, samples, error)
-    : BuildPointCloudSamples(input, samples, error);
-  if (built)
+  // (Nothing to sample: no rays, not an error.)
+  if (ranks.Any(!built))
   {
-    SmoothNormals(samples, smoothingRadius);
+    return false;
   }
-  return built;
+  SmoothNormals(samples, smoothingRadius, ranks);
+  return true;
 }
 
 bool CheckPoints(vtkPolyData* input, std::string& error)
@@ -504,7 +577,8 @@ double FieldValue(vtkFieldData* fd, const char* name, double otherwise)
 }
 }
 
-bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& casting, std::string& error)
+bool PrepareRayCasting(
+  vtkImageData* image, vtkPolyData* surface, RayCasting& casting, std::string& error, const Ranks& ranks)
 {
   vtkDataArray* accumulation = image->GetPointData()->GetArray(names::Accumulation);
   vtkFieldData* fd = image->GetFieldData();
@@ -568,9 +642,16 @@ bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& ca
     casting.Samples.Origins.assign(origins->GetPointer(0), origins->GetPointer(0) + 3 * nBits);
     casting.Samples.Normals.assign(normals->GetPointer(0), normals->GetPointer(0) + 3 * nBits);
   }
+  else if (ranks.Parallel())
+  {
+    error = std::string("the image has no '") + names::RayOrigins + "' and '" + names::RayNormals +
+      "' field data: with several processes the rays must come with the image from "
+      "vtkNormalAccumulation";
+    return false;
+  }
   else if (!CheckPoints(surface, error) ||
     !BuildRaySamples(surface, casting.Grid, density, smoothing, (vtkIdType(1) << 31) - 1,
-      casting.Samples, error))
+      casting.Samples, error, ranks))
   {
     error = "cannot cast rays: " + error;
     return false;

@@ -29,6 +29,7 @@ class vtkPolyData;
 
 namespace centerlinevote
 {
+class Ranks;
 
 /** An axis-aligned voxel grid: voxel (i, j, k) is centred on Origin + (i, j, k) Spacing. */
 struct VoxelGrid
@@ -72,20 +73,24 @@ struct RaySamples
  * the input has one, else the face winding (v1 - v0) x (v2 - v0). Without faces,
  * every point with a valid point normal is one sample. The points must be finite
  * (callers check them once with CheckPoints). Returns false and sets `error` to a
- * sentence for the user when the input cannot give rays.
+ * sentence for the user when the input cannot give rays. Collective over `ranks`
+ * (each with its piece of the surface): false on every process when one fails,
+ * `error` set on that one.
  */
 bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples,
-  std::string& error);
+  std::string& error, const Ranks& ranks);
 
 /**
  * Average every sample's normal with those of the samples within `radius` (world
  * units), each turned to agree with the sample's own so that flipped neighbours add
- * rather than cancel. Noise on a scanned surface tilts face normals by many
+ * rather than cancel; with several processes, the samples of the other pieces
+ * within `radius` of this one's are fetched first (ghosts), so that the result
+ * is the same however the surface is split. Noise on a scanned surface tilts face normals by many
  * degrees, and tilted rays meet off the axis, towards the scanned side of a
  * partial scan; the average removes most of that tilt.
  */
-void SmoothNormals(RaySamples& samples, double radius);
+void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks);
 
 /**
  * False, with `error` set, when some points of `input` have non-finite coordinates
@@ -233,9 +238,13 @@ struct RayCasting
  * Prepare `casting` from an image made by vtkNormalAccumulation (or by
  * vtkAccumulationConfidence, which keeps its arrays and field data) and the
  * surface it was made from. False, with `error` set to a sentence, when the image
- * is not an accumulation or the surface is not the one accumulated.
+ * is not an accumulation or the surface is not the one accumulated. Not
+ * collective: the caller agrees on `error` with the other processes. With
+ * several processes the image must carry its rays (the surface is not sampled
+ * again, which would be collective).
  */
-bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& casting, std::string& error);
+bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& casting,
+  std::string& error, const Ranks& ranks);
 
 /**
  * Ask the producer of the image on port 0 for all of it: rays cross the whole grid.
