@@ -1,4 +1,5 @@
-# The plugin in ParaView: pvbatch headless (one thread and two), and the GUI under Xvfb.
+# The plugin in ParaView: pvbatch headless (one thread and two, two MPI processes),
+# and the GUI under Xvfb.
 find_program(CENTERLINEVOTE_PVBATCH pvbatch HINTS "${ParaView_PREFIX_PATH}/bin" REQUIRED)
 find_program(CENTERLINEVOTE_PARAVIEW paraview HINTS "${ParaView_PREFIX_PATH}/bin")
 find_program(CENTERLINEVOTE_XVFB_RUN xvfb-run)
@@ -30,6 +31,20 @@ add_test(NAME ParaView.pvbatch.TwoThreads
           "${CMAKE_CURRENT_SOURCE_DIR}/test_pvbatch.py" "${_plugin}" "${_sample}" "${_baseline}" 2)
 set_tests_properties(ParaView.pvbatch.TwoThreads PROPERTIES
   ENVIRONMENT "${_pythonpath};VTK_SMP_BACKEND_IN_USE=STDThread;VTK_SMP_MAX_THREADS=2" TIMEOUT 300)
+
+# ParaView's parallel engine: 2 MPI processes, the surface cut unevenly among them.
+find_program(CENTERLINEVOTE_MPIEXEC NAMES mpiexec mpirun)
+if (CENTERLINEVOTE_MPIEXEC)
+  add_test(NAME ParaView.pvbatch.MPI
+    COMMAND "${CENTERLINEVOTE_MPIEXEC}" -n 2 "${CENTERLINEVOTE_PVBATCH}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_pvbatch_mpi.py" "${_plugin}" "${_sample}" "${_baseline}")
+  # OpenMPI refuses root and more processes than cores unless told (CI runs as root).
+  set_tests_properties(ParaView.pvbatch.MPI PROPERTIES
+    ENVIRONMENT "${_pythonpath};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+    TIMEOUT 300)
+else ()
+  message(WARNING "mpiexec not found: the parallel pvbatch test is skipped")
+endif ()
 
 if (CENTERLINEVOTE_PARAVIEW AND CENTERLINEVOTE_XVFB_RUN AND CENTERLINEVOTE_CHECK_PYTHON)
   set(_report "${CMAKE_CURRENT_BINARY_DIR}/gui_report.txt")
