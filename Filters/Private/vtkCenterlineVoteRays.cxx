@@ -228,10 +228,22 @@ inline void PointInTriangle(
 // its area asks. The samples' places in the face come from a hash of the cell.
 struct FaceHash
 {
-  double Dither;    // in [0, 1)
-  double Offset[2]; // in [0, 1)
+  /** The dither, from the face centre's cell (any vertex order gives the same). */
+  static double Dither(const double a[3], const double b[3], const double c[3], const double corner[3],
+    double cellsPerUnit)
+  {
+    constexpr double g[3] = { 0.8191725133961648, 0.6710436067037898, 0.5497004779019711 };
+    double dither = 0.5;
+    for (int q = 0; q < 3; ++q)
+    {
+      dither += g[q] * static_cast<double>(Cell(a, b, c, q, corner, cellsPerUnit) % (vtkTypeInt64(1) << 24));
+    }
+    return dither - std::floor(dither);
+  }
 
-  FaceHash(double a[3], double b[3], double c[3], const double corner[3], double cellsPerUnit)
+  /** The offset of the face's samples (in [0, 1)^2); sorts a, b, c into their canonical order. */
+  static void Offset(double a[3], double b[3], double c[3], const double corner[3], double cellsPerUnit,
+    double offset[2])
   {
     auto less = [](const double* p, const double* q) { return std::lexicographical_compare(p, p + 3, q, q + 3); };
     double* v[3] = { a, b, c };
@@ -244,19 +256,23 @@ struct FaceHash
     std::copy(sorted, sorted + 3, a);
     std::copy(sorted + 3, sorted + 6, b);
     std::copy(sorted + 6, sorted + 9, c);
-    constexpr double g[3] = { 0.8191725133961648, 0.6710436067037898, 0.5497004779019711 };
-    double dither = 0.5;
     vtkTypeUInt64 h = 0x9E3779B97F4A7C15ull;
     for (int q = 0; q < 3; ++q)
     {
-      const double centre = (a[q] + b[q] + c[q]) / 3;
-      const auto cell = static_cast<vtkTypeInt64>(std::floor((centre - corner[q]) * cellsPerUnit));
-      dither += g[q] * static_cast<double>(cell % (vtkTypeInt64(1) << 24));
-      h = Mix(h ^ static_cast<vtkTypeUInt64>(cell));
+      h = Mix(h ^ static_cast<vtkTypeUInt64>(Cell(a, b, c, q, corner, cellsPerUnit)));
     }
-    this->Dither = dither - std::floor(dither);
-    this->Offset[0] = Unit(h);
-    this->Offset[1] = Unit(Mix(h));
+    offset[0] = Unit(h);
+    offset[1] = Unit(Mix(h));
+  }
+
+  static vtkTypeInt64 Cell(const double a[3], const double b[3], const double c[3], int q,
+    const double corner[3], double cellsPerUnit)
+  {
+    // Summed smallest first, so that the vertex order cannot change the rounding.
+    const double lo = std::min({ a[q], b[q], c[q] }), hi = std::max({ a[q], b[q], c[q] });
+    const double mid = std::max(std::min(a[q], b[q]), std::min(std::max(a[q], b[q]), c[q]));
+    const double centre = (lo + mid + hi) / 3;
+    return static_cast<vtkTypeInt64>(std::floor((centre - corner[q]) * cellsPerUnit));
   }
 
   // SplitMix64's finaliser (Steele, Lea and Flood 2014).
@@ -302,21 +318,29 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   const double cellsPerUnit = 32 / grid.Spacing;
   std::vector<vtkIdType> first(nTri + 1, 0);
   std::atomic<vtkIdType> skipped(0);
+  vtkSMPThreadLocal<double> localArea;
   vtkSMPTools::For(0, nTri, [&](vtkIdType t0, vtkIdType t1) {
     double a[3], b[3], c[3], n[3], twice;
     vtkIdType localSkipped = 0;
+    double& area = localArea.Local();
     for (vtkIdType t = t0; t < t1; ++t)
     {
       const bool ok = TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
       // A face without area has no surface to sample: not worth a warning.
       localSkipped += !ok && std::isfinite(twice) && twice > 0;
       const double wanted = ok ? 0.5 * twice * perArea : 0.0;
-      first[t + 1] = wanted < 1e15
-        ? static_cast<vtkIdType>(std::floor(wanted + FaceHash(a, b, c, grid.Origin, cellsPerUnit).Dither))
+      area += ok ? 0.5 * twice : 0.0;
+      first[t + 1] = !ok ? 0
+        : wanted < 1e15 ? static_cast<vtkIdType>(std::floor(wanted + FaceHash::Dither(a, b, c, grid.Origin, cellsPerUnit)))
         : vtkIdType(1) << 50; // refused below
     }
     skipped += localSkipped;
   });
+  samples.SurfaceArea = 0; // for messages only
+  for (double area : localArea)
+  {
+    samples.SurfaceArea += area;
+  }
   for (vtkIdType t = 0; t < nTri; ++t) // integers: the same sums in any order
   {
     first[t + 1] = std::min<vtkIdType>(first[t] + first[t + 1], vtkIdType(1) << 50);
@@ -339,26 +363,20 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   samples.Normals.resize(3 * total);
   constexpr double alpha1 = 0.7548776662466927;
   constexpr double alpha2 = 0.5698402909980532;
-  vtkSMPThreadLocal<double> localArea;
   vtkSMPTools::For(0, nTri, [&](vtkIdType t0, vtkIdType t1) {
-    double a[3], b[3], c[3], n[3], twice;
-    double& area = localArea.Local();
+    double a[3], b[3], c[3], n[3], twice, offset[2];
     for (vtkIdType t = t0; t < t1; ++t)
     {
-      if (!TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n))
-      {
-        continue;
-      }
-      area += 0.5 * twice;
       if (first[t + 1] == first[t])
       {
         continue;
       }
-      const FaceHash hash(a, b, c, grid.Origin, cellsPerUnit); // a, b, c in canonical order
+      TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
+      FaceHash::Offset(a, b, c, grid.Origin, cellsPerUnit, offset); // a, b, c in canonical order
       for (vtkIdType s = first[t], j = 0; s < first[t + 1]; ++s, ++j)
       {
-        const double u = hash.Offset[0] + alpha1 * j;
-        const double v = hash.Offset[1] + alpha2 * j;
+        const double u = offset[0] + alpha1 * j;
+        const double v = offset[1] + alpha2 * j;
         PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), &samples.Origins[3 * s]);
         for (int q = 0; q < 3; ++q)
         {
@@ -367,11 +385,6 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
       }
     }
   });
-  samples.SurfaceArea = 0;
-  for (double area : localArea)
-  {
-    samples.SurfaceArea += area;
-  }
   return true;
 }
 
