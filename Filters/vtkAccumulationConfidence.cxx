@@ -215,7 +215,8 @@ int vtkAccumulationConfidence::RequestData(
   const VoxelGrid& grid = casting.Grid;
   const RaySamples& samples = casting.Samples;
   const vtkTypeUInt32* counts = casting.Counts;
-  const vtkIdType nVoxels = grid.GetNumberOfVoxels();
+  const centerlinevote::VoxelLayout& layout = casting.Layout;
+  const vtkIdType nValues = layout.NumberOfValues;
   const vtkIdType nRays = samples.GetNumberOfSamples();
   this->UpdateProgress(0.1);
 
@@ -233,11 +234,11 @@ int vtkAccumulationConfidence::RequestData(
 
   vtkNew<vtkFloatArray> confidence;
   confidence->SetName(names::Confidence);
-  confidence->SetNumberOfTuples(nVoxels);
+  confidence->SetNumberOfTuples(nValues);
   confidence->FillValue(0.f);
   vtkNew<vtkFloatArray> radius;
   radius->SetName(names::Radius);
-  radius->SetNumberOfTuples(nVoxels);
+  radius->SetNumberOfTuples(nValues);
   radius->FillValue(0.f);
   float* c = confidence->GetPointer(0);
   float* r = radius->GetPointer(0);
@@ -245,8 +246,9 @@ int vtkAccumulationConfidence::RequestData(
     for (vtkIdType k = begin; k < end; ++k)
     {
       const Tally& t = tallies[k];
-      c[t.Voxel] = static_cast<float>(static_cast<double>(t.Votes) / counts[t.Voxel]);
-      r[t.Voxel] = static_cast<float>(t.Distance / t.Votes);
+      const vtkIdType at = layout.Index(t.Voxel); // held: a ray voted there, it crossed it
+      c[at] = static_cast<float>(static_cast<double>(t.Votes) / counts[at]);
+      r[at] = static_cast<float>(t.Distance / t.Votes);
     }
   });
 
@@ -259,10 +261,9 @@ int vtkAccumulationConfidence::RequestData(
   minimum->SetNumberOfTuples(1);
   minimum->SetValue(0, this->MinimumAccumulation);
   output->GetFieldData()->AddArray(minimum);
-  output->GetPointData()->AddArray(radius);
-  // Add, then activate: SetScalars would replace the passed Accumulation array.
-  output->GetPointData()->AddArray(confidence);
-  output->GetPointData()->SetActiveScalars(names::Confidence);
+  // Added, then activated: SetScalars would replace the passed Accumulation array.
+  centerlinevote::AddMap(output, radius, layout, false);
+  centerlinevote::AddMap(output, confidence, layout, true);
   return 1;
 }
 

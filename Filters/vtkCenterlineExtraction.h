@@ -71,7 +71,10 @@ public:
   vtkGetMacro(OrientationMode, int);
   ///@}
   ///@{
-  /** Largest accumulation grid allowed, in voxels; default 268435456. */
+  /**
+   * The most voxels the maps hold; default 268435456. A larger grid is held in
+   * blocks where rays go (see vtkNormalAccumulation::SetMaximumNumberOfVoxels).
+   */
   vtkSetClampMacro(MaximumNumberOfVoxels, vtkIdType, 1, VTK_ID_MAX);
   vtkGetMacro(MaximumNumberOfVoxels, vtkIdType);
   ///@}

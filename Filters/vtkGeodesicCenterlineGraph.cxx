@@ -672,9 +672,17 @@ int vtkGeodesicCenterlineGraph::RequestData(
   {
     return 1;
   }
-  vtkDataArray* confidence = image->GetPointData()->GetArray(names::Confidence);
-  vtkDataArray* accumulation = image->GetPointData()->GetArray(names::Accumulation);
-  vtkDataArray* radius = image->GetPointData()->GetArray(names::Radius);
+  centerlinevote::VoxelGrid grid;
+  centerlinevote::VoxelLayout layout;
+  std::string layoutError;
+  if (!centerlinevote::ReadLayout(image, grid, layout, layoutError))
+  {
+    vtkErrorMacro(<< "Cannot make a graph: " << layoutError << ".");
+    return 0;
+  }
+  vtkDataArray* confidence = centerlinevote::FindMap(image, names::Confidence, layout);
+  vtkDataArray* accumulation = centerlinevote::FindMap(image, names::Accumulation, layout);
+  vtkDataArray* radius = centerlinevote::FindMap(image, names::Radius, layout);
   if (!confidence || !accumulation || !radius)
   {
     vtkErrorMacro("The input image needs the point-data arrays '"
@@ -682,23 +690,15 @@ int vtkGeodesicCenterlineGraph::RequestData(
       << "': connect the output of vtkAccumulationConfidence.");
     return 0;
   }
-  double spacing[3];
-  image->GetSpacing(spacing);
-  const double h = spacing[0];
-  if (!(h > 0) || std::abs(spacing[1] - h) > 1e-9 * h || std::abs(spacing[2] - h) > 1e-9 * h)
-  {
-    vtkErrorMacro("The input image must have cubic voxels.");
-    return 0;
-  }
-  int dims[3];
-  image->GetDimensions(dims);
-  int extent[6];
-  image->GetExtent(extent);
-  double origin[3];
-  image->GetOrigin(origin);
+  // A map's value at voxel v (0 where a grid held in blocks holds nothing).
+  auto value = [&](vtkDataArray* map, vtkIdType v) {
+    const vtkIdType at = layout.Index(v);
+    return at < 0 ? 0.0 : map->GetComponent(at, 0);
+  };
+  const double h = grid.Spacing;
+  const int* dims = grid.Dimensions;
   const vtkIdType nx = dims[0];
   const vtkIdType nxy = nx * dims[1];
-  const vtkIdType nVoxels = nxy * dims[2];
   auto ijk = [&](vtkIdType v, int c[3]) {
     c[0] = static_cast<int>(v % nx);
     c[1] = static_cast<int>((v / nx) % dims[1]);
@@ -709,21 +709,21 @@ int vtkGeodesicCenterlineGraph::RequestData(
     ijk(v, c);
     for (int a = 0; a < 3; ++a)
     {
-      x[a] = origin[a] + (extent[2 * a] + c[a]) * h;
+      x[a] = grid.Origin[a] + c[a] * h;
     }
   };
 
   // 1. The confident voxels.
   const double threshold = this->ConfidenceThreshold;
   vtkSMPThreadLocal<std::vector<vtkIdType>> localConfident;
-  vtkSMPTools::For(0, nVoxels, [&](vtkIdType b, vtkIdType e) {
+  vtkSMPTools::For(0, layout.NumberOfValues, [&](vtkIdType b, vtkIdType e) {
     auto& mine = localConfident.Local();
-    for (vtkIdType v = b; v < e; ++v)
+    for (vtkIdType at = b; at < e; ++at)
     {
-      const double c = confidence->GetComponent(v, 0);
+      const double c = confidence->GetComponent(at, 0);
       if (c > 0 && c >= threshold)
       {
-        mine.push_back(v);
+        mine.push_back(layout.VoxelAt(at)); // a voted voxel: inside the grid
       }
     }
   });
@@ -838,7 +838,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
       }
       int32_t& s = seedOfPart[part[i]];
       if (s < 0 ||
-        accumulation->GetComponent(set.Voxels[i], 0) > accumulation->GetComponent(set.Voxels[s], 0))
+        value(accumulation, set.Voxels[i]) > value(accumulation, set.Voxels[s]))
       {
         s = static_cast<int32_t>(i);
       }
@@ -911,8 +911,8 @@ int vtkGeodesicCenterlineGraph::RequestData(
     node[i] = nodeOfRoot[root];
     NodeSums& s = sums[node[i]];
     const vtkIdType v = set.Voxels[i];
-    const double conf = confidence->GetComponent(v, 0);
-    const double votes = std::round(conf * accumulation->GetComponent(v, 0));
+    const double conf = value(confidence, v);
+    const double votes = std::round(conf * value(accumulation, v));
     double x[3];
     centre(v, x);
     for (int a = 0; a < 3; ++a)
@@ -922,7 +922,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
     }
     s.Weight += votes;
     s.Count += 1;
-    s.Radius += votes * radius->GetComponent(v, 0);
+    s.Radius += votes * value(radius, v);
     s.Confidence += votes * conf;
   }
 

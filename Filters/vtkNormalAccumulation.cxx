@@ -38,6 +38,7 @@ namespace
 {
 using centerlinevote::RaySamples;
 using centerlinevote::VoxelGrid;
+using centerlinevote::VoxelLayout;
 using centerlinevote::WalkRay;
 
 static_assert(sizeof(std::atomic<vtkTypeUInt32>) == sizeof(vtkTypeUInt32) &&
@@ -49,6 +50,7 @@ static_assert(sizeof(std::atomic<vtkTypeUInt32>) == sizeof(vtkTypeUInt32) &&
 struct AccumulateRays
 {
   const VoxelGrid& Grid;
+  const VoxelLayout& Layout;
   const RaySamples& Samples;
   const double Length;
   // Per sample, 1 when the ray goes along the normal, 0 against it; null: both.
@@ -62,8 +64,12 @@ struct AccumulateRays
       const float* n = &this->Samples.Normals[3 * s];
       const float along[3] = { n[0], n[1], n[2] };
       const float against[3] = { -n[0], -n[1], -n[2] };
-      auto count = [this](vtkIdType v, int, int, int) {
-        this->Counts[v].fetch_add(1, std::memory_order_relaxed);
+      auto count = [this](vtkIdType v, int i, int j, int k) {
+        const vtkIdType at = this->Layout.Index(v, i, j, k);
+        if (at >= 0) // always, once the blocks rays cross are held
+        {
+          this->Counts[at].fetch_add(1, std::memory_order_relaxed);
+        }
         return true;
       };
       const double* o = &this->Samples.Origins[3 * s];
@@ -84,6 +90,7 @@ struct AccumulateRays
 struct ChooseDirection
 {
   const VoxelGrid& Grid;
+  const VoxelLayout& Layout;
   const RaySamples& Samples;
   const double Length;
   const std::atomic<vtkTypeUInt32>* Counts;
@@ -92,8 +99,9 @@ struct ChooseDirection
   vtkTypeUInt32 MaximumOnRay(const double* o, const float* d) const
   {
     vtkTypeUInt32 best = 0;
-    WalkRay(this->Grid, o, d, this->Length, [&](vtkIdType v, int, int, int) {
-      best = std::max(best, this->Counts[v].load(std::memory_order_relaxed));
+    WalkRay(this->Grid, o, d, this->Length, [&](vtkIdType v, int i, int j, int k) {
+      const vtkIdType at = this->Layout.Index(v, i, j, k);
+      best = std::max(best, at < 0 ? 0u : this->Counts[at].load(std::memory_order_relaxed));
       return true;
     });
     return best;
@@ -108,6 +116,47 @@ struct ChooseDirection
       const double* o = &this->Samples.Origins[3 * s];
       // A tie keeps the usual convention of meshes: normals point outward.
       this->AlongNormal[s] = this->MaximumOnRay(o, n) > this->MaximumOnRay(o, against);
+    }
+  }
+};
+
+// For a grid held in blocks: marks the blocks the rays cross (both ways unless
+// the orientation is given). Stores of 1 commute: the same for any threads.
+struct MarkBlocks
+{
+  const VoxelGrid& Grid;
+  const VoxelLayout& Layout; // its block dimensions
+  const RaySamples& Samples;
+  const double Length;
+  const std::vector<char>* AlongNormal; // null: both ways
+  std::atomic<vtkTypeUInt32>* Touched;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    for (vtkIdType s = begin; s < end; ++s)
+    {
+      const float* n = &this->Samples.Normals[3 * s];
+      const float along[3] = { n[0], n[1], n[2] };
+      const float against[3] = { -n[0], -n[1], -n[2] };
+      vtkIdType last = -1;
+      auto mark = [&](vtkIdType, int i, int j, int k) {
+        const vtkIdType b = this->Layout.BlockOf(i, j, k);
+        if (b != last)
+        {
+          this->Touched[b].store(1, std::memory_order_relaxed);
+          last = b;
+        }
+        return true;
+      };
+      const double* o = &this->Samples.Origins[3 * s];
+      if (!this->AlongNormal || (*this->AlongNormal)[s])
+      {
+        WalkRay(this->Grid, o, along, this->Length, mark);
+      }
+      if (!this->AlongNormal || !(*this->AlongNormal)[s])
+      {
+        WalkRay(this->Grid, o, against, this->Length, mark);
+      }
     }
   }
 };
@@ -186,8 +235,10 @@ int vtkNormalAccumulation::RequestInformation(
   VoxelGrid grid;
   double bounds[6];
   ranks.Bounds(input, bounds);
-  if (dacc > 0 &&
-    centerlinevote::PlanVoxelGrid(bounds, h, dacc, grid) <= static_cast<double>(this->MaximumNumberOfVoxels))
+  const double voxels = dacc > 0 ? centerlinevote::PlanVoxelGrid(bounds, h, dacc, grid) : 0.0;
+  const double limit = static_cast<double>(this->MaximumNumberOfVoxels);
+  // The grids RequestData accepts: whole, or in blocks (see there).
+  if (dacc > 0 && voxels < 4294967296.0 && (voxels <= limit || VoxelLayout::CountBlocks(grid) <= limit / 64))
   {
     const int extent[6] = { 0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0,
       grid.Dimensions[2] - 1 };
@@ -288,15 +339,20 @@ int vtkNormalAccumulation::RequestData(
   }
 
   // Plan the grid first so that one too large is refused before anything is built.
+  // A grid within MaximumNumberOfVoxels is held whole; a larger one in blocks,
+  // where rays go, as long as its list of blocks stays small (1/64 of the limit).
   VoxelGrid grid;
   const double voxels = centerlinevote::PlanVoxelGrid(bounds, h, dacc, grid);
-  if (!std::isfinite(voxels) || voxels > static_cast<double>(this->MaximumNumberOfVoxels))
+  const double limit = static_cast<double>(this->MaximumNumberOfVoxels);
+  const bool inBlocks = voxels > limit;
+  if (!std::isfinite(voxels) || voxels >= 4294967296.0 ||
+    (inBlocks && VoxelLayout::CountBlocks(grid) > limit / 64))
   {
     std::ostringstream msg;
     msg << "The accumulation grid would be " << grid.Dimensions[0] << " x " << grid.Dimensions[1]
-        << " x " << grid.Dimensions[2] << " = " << voxels << " voxels (" << voxels * 4 / (1 << 20)
-        << " MiB) at VoxelSize " << h << ", more than MaximumNumberOfVoxels ("
-        << this->MaximumNumberOfVoxels << "). Raise VoxelSize or MaximumNumberOfVoxels.";
+        << " x " << grid.Dimensions[2] << " = " << voxels << " voxels at VoxelSize " << h
+        << ", more than can be held in blocks under MaximumNumberOfVoxels ("
+        << this->MaximumNumberOfVoxels << ") or indexed (2^32). Raise VoxelSize or MaximumNumberOfVoxels.";
     vtkErrorMacro(<< msg.str());
     return 0;
   }
@@ -348,41 +404,74 @@ int vtkNormalAccumulation::RequestData(
   }
   this->UpdateProgress(0.1);
 
-  const vtkIdType nVoxels = grid.GetNumberOfVoxels();
+  const vtkIdType nRays = samples.GetNumberOfSamples();
+  std::vector<char> alongNormal(nRays, this->OrientationMode == INWARD ? 1 : 0);
+  VoxelLayout layout;
+  if (!inBlocks)
+  {
+    layout.Whole(grid);
+  }
+  else
+  {
+    layout.Blocks(grid, std::vector<vtkTypeUInt32>()); // for its block dimensions
+    std::vector<vtkTypeUInt32> touched(static_cast<size_t>(VoxelLayout::CountBlocks(grid)), 0);
+    vtkSMPTools::For(0, nRays,
+      MarkBlocks{ grid, layout, samples, dacc,
+        this->OrientationMode == AUTOMATIC ? nullptr : &alongNormal,
+        reinterpret_cast<std::atomic<vtkTypeUInt32>*>(touched.data()) });
+    ranks.Sum(touched.data(), static_cast<vtkIdType>(touched.size())); // blocks any process needs
+    layout.Blocks(grid, touched);
+    if (layout.NumberOfValues > this->MaximumNumberOfVoxels)
+    {
+      vtkErrorMacro("The accumulation grid (" << grid.Dimensions[0] << " x " << grid.Dimensions[1]
+        << " x " << grid.Dimensions[2] << " voxels at VoxelSize " << h << ") is held in blocks "
+        << "where rays go, but they hold " << layout.NumberOfValues << " voxels, more than "
+        << "MaximumNumberOfVoxels (" << this->MaximumNumberOfVoxels
+        << "). Raise VoxelSize or MaximumNumberOfVoxels.");
+      return 0;
+    }
+  }
+  const vtkIdType nValues = layout.NumberOfValues;
   vtkNew<vtkUnsignedIntArray> counts;
   counts->SetName(centerlinevote::names::Accumulation);
-  counts->SetNumberOfTuples(nVoxels);
+  counts->SetNumberOfTuples(nValues);
   counts->FillValue(0);
   auto* atomicCounts = reinterpret_cast<std::atomic<vtkTypeUInt32>*>(counts->GetPointer(0));
 
-  const vtkIdType nRays = samples.GetNumberOfSamples();
-  std::vector<char> alongNormal(nRays, this->OrientationMode == INWARD ? 1 : 0);
   if (this->OrientationMode == AUTOMATIC)
   {
     vtkSMPTools::For(0, nRays,
-      AccumulateRays{ grid, samples, dacc, nullptr, atomicCounts });
-    ranks.Sum(counts->GetPointer(0), nVoxels);
+      AccumulateRays{ grid, layout, samples, dacc, nullptr, atomicCounts });
+    ranks.Sum(counts->GetPointer(0), nValues);
     this->UpdateProgress(0.4);
     if (ranks.Any(centerlinevote::AbortRequested(this)))
     {
       return 1; // aborted: the output stays empty
     }
     vtkSMPTools::For(0, nRays,
-      ChooseDirection{ grid, samples, dacc, atomicCounts, alongNormal });
+      ChooseDirection{ grid, layout, samples, dacc, atomicCounts, alongNormal });
     counts->FillValue(0);
     this->UpdateProgress(0.6);
   }
   vtkSMPTools::For(0, nRays,
-    AccumulateRays{ grid, samples, dacc, &alongNormal, atomicCounts });
-  ranks.Sum(counts->GetPointer(0), nVoxels); // every process holds the whole image
+    AccumulateRays{ grid, layout, samples, dacc, &alongNormal, atomicCounts });
+  ranks.Sum(counts->GetPointer(0), nValues); // every process holds the whole image
   this->UpdateProgress(0.95);
 
   output->SetExtent(0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0, grid.Dimensions[2] - 1);
   output->SetOrigin(grid.Origin);
   output->SetSpacing(h, h, h);
-  output->GetPointData()->SetScalars(counts);
-
   vtkFieldData* fd = output->GetFieldData();
+  if (layout.InBlocks)
+  {
+    vtkNew<vtkIdTypeArray> blocks;
+    blocks->SetName(centerlinevote::names::Blocks);
+    blocks->SetNumberOfTuples(static_cast<vtkIdType>(layout.BlockOfSlot.size()));
+    std::copy(layout.BlockOfSlot.begin(), layout.BlockOfSlot.end(), blocks->GetPointer(0));
+    fd->AddArray(blocks);
+  }
+  centerlinevote::AddMap(output, counts, layout, true);
+
   AddFieldValue(fd, centerlinevote::names::AccumulationDistance, dacc);
   AddFieldValue(fd, centerlinevote::names::SamplingDensity, this->SamplingDensity);
   AddFieldValue(fd, centerlinevote::names::NormalSmoothingRadius, smoothing);
@@ -462,16 +551,24 @@ double vtkNormalAccumulation::Estimate(
   vote->Update();
   error = errors.Messages;
   vtkImageData* image = vote->GetOutput();
-  vtkDataArray* confidence = image->GetPointData()->GetArray("Confidence");
-  vtkDataArray* counts = image->GetPointData()->GetArray("Accumulation");
-  vtkDataArray* radius = image->GetPointData()->GetArray("Radius");
+  VoxelGrid grid;
+  VoxelLayout layout;
+  std::string ignored;
+  if (image->GetNumberOfPoints() == 0 || !centerlinevote::ReadLayout(image, grid, layout, ignored))
+  {
+    return 0;
+  }
+  namespace names = centerlinevote::names;
+  vtkDataArray* confidence = centerlinevote::FindMap(image, names::Confidence, layout);
+  vtkDataArray* counts = centerlinevote::FindMap(image, names::Accumulation, layout);
+  vtkDataArray* radius = centerlinevote::FindMap(image, names::Radius, layout);
   if (!confidence || !counts || !radius)
   {
     return 0;
   }
   std::vector<std::pair<double, double>> votes; // (radius, votes)
   double total = 0;
-  for (vtkIdType v = 0; v < image->GetNumberOfPoints(); ++v)
+  for (vtkIdType v = 0; v < layout.NumberOfValues; ++v) // held values: 0 elsewhere
   {
     const double c = confidence->GetComponent(v, 0);
     if (c >= 0.5)

@@ -140,9 +140,15 @@ public:
 
   ///@{
   /**
-   * Memory guard: the largest grid, in voxels, the filter will allocate (default
-   * 268435456, i.e. 1 GiB of accumulation). A larger grid is refused with an error
-   * naming its size; raise VoxelSize or this limit.
+   * Memory guard: the most voxels the maps hold (default 268435456, i.e. 1 GiB of
+   * counts). A grid within it is held whole: the images have point-data arrays.
+   * A larger grid is held in blocks of 16^3 voxels, only those some ray crosses
+   * (a tube network touches a small share of its bounding box): the images then
+   * keep their grid but no point-data arrays, and carry the maps in field data
+   * (with names::Blocks, the list of blocks), which the next filters read. A
+   * grid whose blocks hold more than this, or that has more than 64 times this
+   * many blocks, or more than 2^32 voxels, is refused with an error naming its
+   * size; raise VoxelSize or this limit.
    */
   vtkSetClampMacro(MaximumNumberOfVoxels, vtkIdType, 1, VTK_ID_MAX);
   vtkGetMacro(MaximumNumberOfVoxels, vtkIdType);

@@ -590,49 +590,170 @@ double FieldValue(vtkFieldData* fd, const char* name, double otherwise)
 }
 }
 
-bool PrepareRayCasting(
-  vtkImageData* image, vtkPolyData* surface, RayCasting& casting, std::string& error, const Ranks& ranks)
+void VoxelLayout::Whole(const VoxelGrid& grid)
 {
-  vtkDataArray* accumulation = image->GetPointData()->GetArray(names::Accumulation);
-  vtkFieldData* fd = image->GetFieldData();
-  casting.Length = FieldValue(fd, names::AccumulationDistance, 0);
-  const double density = FieldValue(fd, names::SamplingDensity, 0);
-  const double smoothing = FieldValue(fd, names::NormalSmoothingRadius, 0);
-  casting.MinimumCount = static_cast<vtkTypeUInt32>(FieldValue(fd, names::MinimumAccumulation, 1));
-  casting.AlongNormal = vtkBitArray::SafeDownCast(fd ? fd->GetAbstractArray(names::RayInward) : nullptr);
-  if (!accumulation || accumulation->GetNumberOfComponents() != 1 || !(casting.Length > 0) ||
-    !(density > 0) || !casting.AlongNormal)
+  *this = VoxelLayout();
+  std::copy(grid.Dimensions, grid.Dimensions + 3, this->Dimensions);
+  this->NumberOfValues = grid.GetNumberOfVoxels();
+}
+
+double VoxelLayout::CountBlocks(const VoxelGrid& grid)
+{
+  double blocks = 1;
+  for (int a = 0; a < 3; ++a)
   {
-    error = std::string("the image is not an accumulation image: it needs the point-data array '") +
-      names::Accumulation + "' and the field data '" + names::AccumulationDistance + "', '" +
-      names::SamplingDensity + "' and '" + names::RayInward + "' that vtkNormalAccumulation writes";
-    return false;
+    blocks *= std::ceil(grid.Dimensions[a] / static_cast<double>(1 << Shift));
   }
+  return blocks;
+}
+
+void VoxelLayout::Blocks(const VoxelGrid& grid, const std::vector<vtkTypeUInt32>& touched)
+{
+  std::vector<vtkIdType> list;
+  for (size_t b = 0; b < touched.size(); ++b)
+  {
+    if (touched[b])
+    {
+      list.push_back(static_cast<vtkIdType>(b));
+    }
+  }
+  this->Blocks(grid, list.data(), static_cast<vtkIdType>(list.size()));
+}
+
+bool VoxelLayout::Blocks(const VoxelGrid& grid, const vtkIdType* blockOfSlot, vtkIdType slots)
+{
+  *this = VoxelLayout();
+  this->InBlocks = true;
+  std::copy(grid.Dimensions, grid.Dimensions + 3, this->Dimensions);
+  for (int a = 0; a < 3; ++a)
+  {
+    this->BlockDimensions[a] = (grid.Dimensions[a] + (1 << Shift) - 1) >> Shift;
+  }
+  const vtkIdType blocks = static_cast<vtkIdType>(CountBlocks(grid));
+  this->Slot.assign(blocks, -1);
+  this->BlockOfSlot.assign(blockOfSlot, blockOfSlot + slots);
+  for (vtkIdType s = 0; s < slots; ++s)
+  {
+    const vtkIdType b = blockOfSlot[s];
+    if (b < 0 || b >= blocks || (s > 0 && b <= blockOfSlot[s - 1]) ||
+      s >= std::numeric_limits<vtkTypeInt32>::max())
+    {
+      return false;
+    }
+    this->Slot[b] = static_cast<vtkTypeInt32>(s);
+  }
+  this->NumberOfValues = slots * BlockVoxels;
+  return true;
+}
+
+vtkIdType VoxelLayout::VoxelAt(vtkIdType index) const
+{
+  if (!this->InBlocks)
+  {
+    return index;
+  }
+  const vtkIdType block = this->BlockOfSlot[index >> (3 * Shift)];
+  constexpr int m = (1 << Shift) - 1;
+  const vtkIdType bx = block % this->BlockDimensions[0];
+  const vtkIdType by = (block / this->BlockDimensions[0]) % this->BlockDimensions[1];
+  const vtkIdType bz = block / (static_cast<vtkIdType>(this->BlockDimensions[0]) * this->BlockDimensions[1]);
+  const vtkIdType i = (bx << Shift) + (index & m);
+  const vtkIdType j = (by << Shift) + ((index >> Shift) & m);
+  const vtkIdType k = (bz << Shift) + ((index >> (2 * Shift)) & m);
+  if (i >= this->Dimensions[0] || j >= this->Dimensions[1] || k >= this->Dimensions[2])
+  {
+    return -1;
+  }
+  return i + this->Dimensions[0] * (j + static_cast<vtkIdType>(this->Dimensions[1]) * k);
+}
+
+vtkDataArray* FindMap(vtkImageData* image, const char* name, const VoxelLayout& layout)
+{
+  vtkDataArray* map = layout.InBlocks
+    ? vtkDataArray::SafeDownCast(image->GetFieldData()->GetAbstractArray(name))
+    : image->GetPointData()->GetArray(name);
+  return (map && map->GetNumberOfComponents() == 1 && map->GetNumberOfTuples() == layout.NumberOfValues)
+    ? map
+    : nullptr;
+}
+
+bool ReadLayout(vtkImageData* image, VoxelGrid& grid, VoxelLayout& layout, std::string& error)
+{
   double spacing[3];
   image->GetSpacing(spacing);
   if (std::abs(spacing[1] - spacing[0]) > 1e-9 * spacing[0] ||
     std::abs(spacing[2] - spacing[0]) > 1e-9 * spacing[0] || !(spacing[0] > 0))
   {
-    error = "the accumulation image must have cubic voxels";
+    error = "the image must have cubic voxels";
     return false;
   }
   int extent[6];
   image->GetExtent(extent);
   double origin[3];
   image->GetOrigin(origin);
-  casting.Grid.Spacing = spacing[0];
+  grid.Spacing = spacing[0];
   for (int a = 0; a < 3; ++a)
   {
-    casting.Grid.Origin[a] = origin[a] + extent[2 * a] * spacing[0];
-    casting.Grid.Dimensions[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+    grid.Origin[a] = origin[a] + extent[2 * a] * spacing[0];
+    grid.Dimensions[a] = std::max(0, extent[2 * a + 1] - extent[2 * a] + 1);
   }
-  const vtkIdType nVoxels = casting.Grid.GetNumberOfVoxels();
+  const vtkIdType nVoxels = grid.GetNumberOfVoxels();
   if (nVoxels >= (vtkIdType(1) << 32))
   {
-    error = "the accumulation image has " + std::to_string(nVoxels) +
-      " voxels, more than the 2^32 supported";
+    error = "the image has " + std::to_string(nVoxels) + " voxels, more than the 2^32 supported";
     return false;
   }
+  auto* blocks = vtkIdTypeArray::SafeDownCast(image->GetFieldData()->GetAbstractArray(names::Blocks));
+  if (!blocks)
+  {
+    layout.Whole(grid);
+    return true;
+  }
+  if (blocks->GetNumberOfComponents() != 1 ||
+    !layout.Blocks(grid, blocks->GetPointer(0), blocks->GetNumberOfTuples()))
+  {
+    error = std::string("the image's '") + names::Blocks + "' list is not a list of its blocks";
+    return false;
+  }
+  return true;
+}
+
+void AddMap(vtkImageData* image, vtkDataArray* map, const VoxelLayout& layout, bool active)
+{
+  if (layout.InBlocks)
+  {
+    image->GetFieldData()->AddArray(map);
+    return;
+  }
+  image->GetPointData()->AddArray(map);
+  if (active)
+  {
+    image->GetPointData()->SetActiveScalars(map->GetName());
+  }
+}
+
+bool PrepareRayCasting(
+  vtkImageData* image, vtkPolyData* surface, RayCasting& casting, std::string& error, const Ranks& ranks)
+{
+  if (!ReadLayout(image, casting.Grid, casting.Layout, error))
+  {
+    return false;
+  }
+  vtkDataArray* accumulation = FindMap(image, names::Accumulation, casting.Layout);
+  vtkFieldData* fd = image->GetFieldData();
+  casting.Length = FieldValue(fd, names::AccumulationDistance, 0);
+  const double density = FieldValue(fd, names::SamplingDensity, 0);
+  const double smoothing = FieldValue(fd, names::NormalSmoothingRadius, 0);
+  casting.MinimumCount = static_cast<vtkTypeUInt32>(FieldValue(fd, names::MinimumAccumulation, 1));
+  casting.AlongNormal = vtkBitArray::SafeDownCast(fd ? fd->GetAbstractArray(names::RayInward) : nullptr);
+  if (!accumulation || !(casting.Length > 0) || !(density > 0) || !casting.AlongNormal)
+  {
+    error = std::string("the image is not an accumulation image: it needs the point-data array '") +
+      names::Accumulation + "' and the field data '" + names::AccumulationDistance + "', '" +
+      names::SamplingDensity + "' and '" + names::RayInward + "' that vtkNormalAccumulation writes";
+    return false;
+  }
+  const vtkIdType nValues = casting.Layout.NumberOfValues;
   auto* origins = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(names::RayOrigins));
   auto* normals = vtkFloatArray::SafeDownCast(fd->GetAbstractArray(names::RayNormals));
   auto* size = vtkIdTypeArray::SafeDownCast(fd->GetAbstractArray(names::AccumulatedSurface));
@@ -684,8 +805,8 @@ bool PrepareRayCasting(
   }
   else
   {
-    casting.CountsCopy.resize(nVoxels);
-    vtkSMPTools::For(0, nVoxels, [&](vtkIdType b, vtkIdType e) {
+    casting.CountsCopy.resize(nValues);
+    vtkSMPTools::For(0, nValues, [&](vtkIdType b, vtkIdType e) {
       for (vtkIdType v = b; v < e; ++v)
       {
         const double x = accumulation->GetComponent(v, 0);

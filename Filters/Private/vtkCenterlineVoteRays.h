@@ -23,6 +23,7 @@
 #include <vector>
 
 class vtkBitArray;
+class vtkDataArray;
 class vtkInformationVector;
 class vtkImageData;
 class vtkPolyData;
@@ -97,6 +98,60 @@ void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks);
  * (NaN or infinity): no bounds, grid or ray can be made from them.
  */
 bool CheckPoints(vtkPolyData* input, std::string& error);
+
+/**
+ * Where the maps of a grid (counts, confidence, radius) keep the value of voxel v:
+ * at v, for a grid held whole; or, for a grid too large for that, in blocks of
+ * 16^3 voxels, only those some ray crosses (a tube network touches a small share
+ * of its bounding box), at slot * 4096 + the voxel's place in its block.
+ */
+struct VoxelLayout
+{
+  static constexpr int Shift = 4; // blocks of 2^4 = 16 voxels a side
+  static constexpr vtkIdType BlockVoxels = vtkIdType(1) << (3 * Shift);
+
+  bool InBlocks = false;
+  int Dimensions[3] = { 0, 0, 0 };      // the grid's
+  int BlockDimensions[3] = { 0, 0, 0 }; // blocks a side
+  std::vector<vtkTypeInt32> Slot;       // per block: its slot, -1 when no ray crosses it
+  std::vector<vtkIdType> BlockOfSlot;   // per slot: its block, in increasing order
+  vtkIdType NumberOfValues = 0;         // held: voxels (whole) or slots x 4096
+
+  /** The whole grid. */
+  void Whole(const VoxelGrid& grid);
+  /** The number of blocks that cover `grid` (as a double: it may be huge). */
+  static double CountBlocks(const VoxelGrid& grid);
+  /** Blocks of `grid`: the blocks whose `touched` entry is not 0 get slots, in order. */
+  void Blocks(const VoxelGrid& grid, const std::vector<vtkTypeUInt32>& touched);
+  /** Blocks listed by `blockOfSlot` (as stored in an image's field data). */
+  bool Blocks(const VoxelGrid& grid, const vtkIdType* blockOfSlot, vtkIdType slots);
+
+  vtkIdType BlockOf(int i, int j, int k) const
+  {
+    return (i >> Shift) +
+      this->BlockDimensions[0] * ((j >> Shift) + static_cast<vtkIdType>(this->BlockDimensions[1]) * (k >> Shift));
+  }
+  /** Where voxel v = (i, j, k) is held, or -1 (not held: its value is 0). */
+  vtkIdType Index(vtkIdType v, int i, int j, int k) const
+  {
+    if (!this->InBlocks)
+    {
+      return v;
+    }
+    const vtkTypeInt32 slot = this->Slot[this->BlockOf(i, j, k)];
+    constexpr int m = (1 << Shift) - 1;
+    return slot < 0 ? -1
+                    : (static_cast<vtkIdType>(slot) << (3 * Shift)) + (i & m) + ((j & m) << Shift) +
+        ((k & m) << (2 * Shift));
+  }
+  vtkIdType Index(vtkIdType v) const
+  {
+    const vtkIdType nx = this->Dimensions[0], ny = this->Dimensions[1];
+    return this->Index(v, static_cast<int>(v % nx), static_cast<int>((v / nx) % ny), static_cast<int>(v / (nx * ny)));
+  }
+  /** The voxel held at `index`, or -1 when that place of a block is outside the grid. */
+  vtkIdType VoxelAt(vtkIdType index) const;
+};
 
 /**
  * The grid over `bounds` padded by `padding` on every side (rays of that length
@@ -174,9 +229,9 @@ inline void WalkRay(const VoxelGrid& grid, const double origin[3], const float d
  * The voxel the ray votes for: the one of largest count along it, the middle one
  * of the first run of equal largest counts (a flat peak must not pull votes
  * towards the scanned side); -1 when the largest count is below `minimumCount`.
- * `visited` is scratch space.
+ * `counts` are held as `layout` says. `visited` is scratch space.
  */
-inline vtkIdType FindVote(const VoxelGrid& grid, const vtkTypeUInt32* counts,
+inline vtkIdType FindVote(const VoxelGrid& grid, const VoxelLayout& layout, const vtkTypeUInt32* counts,
   vtkTypeUInt32 minimumCount, const double origin[3], const float dir[3], double length,
   std::vector<vtkIdType>& visited)
 {
@@ -184,9 +239,10 @@ inline vtkIdType FindVote(const VoxelGrid& grid, const vtkTypeUInt32* counts,
   vtkIdType runStart = -1, runLength = 0, step = 0;
   bool inRun = false;
   visited.clear();
-  WalkRay(grid, origin, dir, length, [&](vtkIdType v, int, int, int) {
+  WalkRay(grid, origin, dir, length, [&](vtkIdType v, int i, int j, int k) {
     visited.push_back(v);
-    const vtkTypeUInt32 c = counts[v];
+    const vtkIdType at = layout.Index(v, i, j, k);
+    const vtkTypeUInt32 c = at < 0 ? 0 : counts[at];
     if (c > best)
     {
       best = c;
@@ -215,6 +271,7 @@ inline vtkIdType FindVote(const VoxelGrid& grid, const vtkTypeUInt32* counts,
 struct RayCasting
 {
   VoxelGrid Grid;
+  VoxelLayout Layout;
   RaySamples Samples;
   vtkBitArray* AlongNormal = nullptr;
   double Length = 0;
@@ -229,7 +286,7 @@ struct RayCasting
   {
     float d[3];
     this->Direction(s, d);
-    return FindVote(this->Grid, this->Counts, this->MinimumCount, &this->Samples.Origins[3 * s], d,
+    return FindVote(this->Grid, this->Layout, this->Counts, this->MinimumCount, &this->Samples.Origins[3 * s], d,
       this->Length, visited);
   }
 };
@@ -262,6 +319,25 @@ inline bool AbortRequested(vtkAlgorithm* algorithm)
 #endif
 }
 
+/**
+ * The map `name` of an image made by these filters: a point-data array when the
+ * grid is held whole, else a field-data array of Layout.NumberOfValues values.
+ * Null when there is none, or it has not one component and as many values as held.
+ */
+vtkDataArray* FindMap(vtkImageData* image, const char* name, const VoxelLayout& layout);
+
+/**
+ * The layout of an image made by these filters (blocks when its field data has
+ * names::Blocks, else whole). False, with `error` set, when that list is wrong.
+ */
+bool ReadLayout(vtkImageData* image, VoxelGrid& grid, VoxelLayout& layout, std::string& error);
+
+/**
+ * Put `map` in `image` where FindMap finds it; `active` makes it the active
+ * scalars of a whole grid.
+ */
+void AddMap(vtkImageData* image, vtkDataArray* map, const VoxelLayout& layout, bool active);
+
 /** Names shared by the filters: arrays of the images and the ray parameters in field data. */
 namespace names
 {
@@ -276,6 +352,7 @@ constexpr const char* MinimumAccumulation = "MinimumAccumulation";
 constexpr const char* RayOrigins = "RayOrigins";
 constexpr const char* RayNormals = "RayNormals";
 constexpr const char* AccumulatedSurface = "AccumulatedSurface"; // its points and cells
+constexpr const char* Blocks = "AccumulationBlocks"; // per slot its block, when held in blocks
 }
 
 } // namespace centerlinevote

@@ -10,6 +10,7 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkGeodesicCenterlineGraph.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
@@ -405,4 +406,46 @@ TEST(GeodesicCenterlineGraph, SmallComponentsAreDropped)
   graph->SetMinimumComponentSize(100000); // more than the tube has
   graph->Update();
   EXPECT_EQ(graph->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(GeodesicCenterlineGraph, AGridOverTheLimitIsHeldInBlocksWithTheSameGraph)
+{
+  // A thin pipe along the diagonal of its bounding box: most of the grid is far
+  // from any ray. Over MaximumNumberOfVoxels the maps are held in blocks where
+  // rays go, and the graph must be the one of the whole grid, bit for bit.
+  const std::vector<Segment> axis = { { { 0, 0, 0 }, { 80, 80, 80 }, 3, 3 } };
+  auto surface = OneSided(TubeSurface(axis, 0.6), { 1, -1, 0 });
+  Pipeline whole(surface, 5);
+  vtkSmartPointer<vtkPolyData> expected = vtkSmartPointer<vtkPolyData>::New();
+  expected->DeepCopy(whole.Update());
+  const vtkIdType voxels = whole.Accumulate->GetOutput()->GetNumberOfPoints();
+  ASSERT_GT(voxels, 1500000);
+  ASSERT_NE(whole.Accumulate->GetOutput()->GetPointData()->GetArray("Accumulation"), nullptr);
+
+  Pipeline blocks(surface, 5);
+  blocks.Accumulate->SetMaximumNumberOfVoxels(voxels / 4);
+  MessageLog log;
+  log.Watch(blocks.Accumulate);
+  log.Watch(blocks.Vote);
+  log.Watch(blocks.Graph);
+  vtkPolyData* graph = blocks.Update();
+  EXPECT_TRUE(log.Errors().empty()) << log.Errors();
+  vtkImageData* image = blocks.Vote->GetOutput();
+  EXPECT_EQ(image->GetNumberOfPoints(), voxels) << "the image keeps its grid";
+  EXPECT_EQ(image->GetPointData()->GetArray("Accumulation"), nullptr) << "no whole-grid arrays";
+  vtkDataArray* held = vtkDataArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("Confidence"));
+  ASSERT_NE(held, nullptr);
+  EXPECT_LT(held->GetNumberOfTuples(), voxels / 4) << "blocks hold a small share of the grid";
+
+  ASSERT_EQ(graph->GetNumberOfPoints(), expected->GetNumberOfPoints());
+  ASSERT_GT(graph->GetNumberOfPoints(), 30);
+  for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    graph->GetPoint(i, a);
+    expected->GetPoint(i, b);
+    ASSERT_EQ(vtkMath::Distance2BetweenPoints(a, b), 0.0) << "vertex " << i;
+  }
+  EXPECT_EQ(graph->GetNumberOfLines(), expected->GetNumberOfLines());
+  EXPECT_LT(MaxDistanceToAxis(graph, axis), 0.25 * 3);
 }

@@ -6,8 +6,8 @@
 Every process builds the same branching, partial sample (a one-sided scan of a
 7-branch tree, so that the accumulation distance estimate and every stage run),
 takes its piece of it (several uneven ways of cutting it, one leaving a process
-empty) and runs the composite filter and the three filters chained, with the
-global controller. Process 0 compares with the whole surface run alone
+empty) and runs the composite filter (also with its maps held in blocks) and the
+three filters chained, with the global controller. Process 0 compares with the whole surface run alone
 (controller None): same vertices (to rounding), same edges. A process with a
 NaN point must make every process fail with the same message, not hang.
 Exits non-zero on any difference.
@@ -51,12 +51,15 @@ def piece(keep):
     return shapes.polydata(points[used], remap[mine])
 
 
-def composite(mesh, controller):
+def composite(mesh, controller, maximum_voxels=None):
     f = cv.vtkCenterlineExtraction()
     f.SetController(controller)
     f.SetInputData(mesh)
+    if maximum_voxels:
+        f.SetMaximumNumberOfVoxels(maximum_voxels)
     log = cv._ErrorLog(f)
     f.Update()
+    composite.image_points = f.GetConfidenceImage().GetNumberOfPoints()
     return f.GetOutput(), log
 
 
@@ -105,6 +108,7 @@ def same_graph(name, got, want, voxel):
 
 # The whole surface, on this process alone.
 alone, _ = composite(surface, None)
+grid_voxels = composite.image_points
 check(alone.GetNumberOfPoints() > 20, "the whole surface gives a graph")
 voxel = 7.5 / 8  # the estimate on this sample is about 7.5; differences are tiny anyway
 rng = np.random.default_rng(7)
@@ -122,6 +126,14 @@ for name, keep in cuts.items():
         same_graph(name, graph, alone, voxel)
     else:
         check(graph.GetNumberOfPoints() == 0, f"{name}: process {rank} hands out no graph")
+
+# The grid held in blocks (a limit just under its size: this compact tree touches
+# most of its blocks): the blocks any process needs
+# are held by all, and the graph is still the whole surface's.
+graph, log = composite(piece(cuts["interleaved 70/30"]), controller, grid_voxels - 1)
+check(not log.messages, f"blocks: errors {log.messages}")
+if rank == 0:
+    same_graph("interleaved 70/30, maps in blocks", graph, alone, voxel)
 
 # The three filters chained, with the global controller they take by default.
 mine = three_filters(piece(cuts["interleaved 70/30"]), vtkMultiProcessController.GetGlobalController())

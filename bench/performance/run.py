@@ -79,13 +79,17 @@ def worker(path, threads, dacc=DACC, voxel=0.0):
         times["confidence"].append(t2 - t1)
         times["graph"].append(t3 - t2)
     dims = accumulate.GetOutput().GetDimensions()
-    rays = accumulate.GetOutput().GetFieldData().GetAbstractArray("RayAlongNormal").GetNumberOfTuples()
+    fd = accumulate.GetOutput().GetFieldData()
+    rays = fd.GetAbstractArray("RayAlongNormal").GetNumberOfTuples()
+    blocks = fd.GetAbstractArray("AccumulationBlocks")  # a grid too large to hold whole
     result = {
         "faces": surface.GetNumberOfPolys(),
         "threads": vtkSMPTools.GetEstimatedNumberOfThreads(),
         "backend": vtkSMPTools.GetBackend(),
         "read": read,
         "voxels": dims[0] * dims[1] * dims[2],
+        "held_voxels": blocks.GetNumberOfTuples() * 4096 if blocks else dims[0] * dims[1] * dims[2],
+        "peak_mib": peak / 1024.0,
         "rays": rays,
         "graph_vertices": graph.GetOutput().GetNumberOfPoints(),
         "peak_mib_above_input": (peak - base) / 1024.0,
@@ -94,6 +98,29 @@ def worker(path, threads, dacc=DACC, voxel=0.0):
         result[stage] = statistics.median(values)
     result["total"] = result["accumulation"] + result["confidence"] + result["graph"]
     print(json.dumps(result))
+
+
+def open_pipe(length, radius, around, along):
+    """An open cylinder along the diagonal (1, 1, 1) from the origin: 2 x around x along faces."""
+    import numpy as np
+
+    from centerlinevote import shapes
+
+    d = np.ones(3) / np.sqrt(3)
+    u = np.array([1.0, -1.0, 0.0]) / np.sqrt(2)
+    v = np.cross(d, u)
+    t = np.linspace(0, length, along + 1)
+    a = np.linspace(0, 2 * np.pi, around, endpoint=False)
+    ring = radius * (np.cos(a)[:, None] * u + np.sin(a)[:, None] * v)
+    points = (t[:, None, None] * d + ring[None, :, :]).reshape(-1, 3)
+    i, j = np.meshgrid(np.arange(along), np.arange(around), indexing="ij")
+    p00 = i * around + j
+    p01 = i * around + (j + 1) % around
+    p10 = p00 + around
+    p11 = p01 + around
+    triangles = np.concatenate([np.stack([p00, p01, p11], -1).reshape(-1, 3),
+                                np.stack([p00, p11, p10], -1).reshape(-1, 3)])
+    return shapes.polydata(points, triangles)
 
 
 def make_meshes(folder):
@@ -118,9 +145,12 @@ def make_meshes(folder):
         meshes.append(("tree, edge 1.0 / %d" % (2 ** levels), subdivided(coarse, levels)))
     meshes.append(("tree, edge 0.71 / 4", subdivided(shapes.tube_surface(tree, 0.71), 2)))
     # Memory per voxel: few faces, a large grid. A pipe 400 mm long along the
-    # diagonal, radius 10 mm, voxels of 1 mm (rays of 15 mm): 17 million voxels.
+    # diagonal, radius 10 mm, voxels of 1 mm (rays of 15 mm): 22 million voxels.
     diagonal = [((0.0, 0.0, 0.0), (231.0, 231.0, 231.0), 10.0, 10.0)]
     meshes.append(("diagonal pipe, 1 mm voxels", shapes.tube_surface(diagonal, 2.0)))
+    # A grid that does not fit: the same pipe 2 m long, 2 million faces, 1.7
+    # billion voxels (6.2 GiB of counts alone): held in blocks where rays go.
+    meshes.append(("diagonal pipe 2 m, 1 mm voxels", open_pipe(2000.0, 10.0, 160, 6250)))
     paths = []
     for name, mesh in meshes:
         path = os.path.join(folder, "%d.off" % mesh.GetNumberOfPolys())
@@ -183,6 +213,8 @@ def main():
         meshes = make_meshes(folder)
         for name, path, faces in meshes:
             extra = ["15", "1"] if name.startswith("diagonal") else []
+            if name.startswith("diagonal pipe 2 m") and threads == 2:
+                continue  # one run: it is there for its memory
             for threads in (1, 2):
                 out = subprocess.run([sys.executable, __file__, "--worker", path, str(threads)] + extra,
                                      check=True, capture_output=True, text=True).stdout
@@ -201,21 +233,24 @@ def main():
              "`bench/performance/run.py`, on %s (%d cores), VTK's %s backend. Times are medians of %d runs;"
              " the accumulation distance is %g (voxel 1, the tree's trunk radius is 5; the diagonal pipe:"
              " 15 and 1). Peak memory is the process's peak resident size above what it held once the"
-             " mesh was read, so it counts the images, the rays and the graph."
+             " mesh was read, so it counts the images, the rays and the graph; 'held' is the voxels"
+             " the maps hold (all of the grid, or the blocks where rays go when it is over"
+             " MaximumNumberOfVoxels)."
              % (os.uname().nodename, os.cpu_count(), rows[0]["backend"], REPEATS, DACC), "",
-             "| mesh | faces | threads | read s | accumulation s | confidence s | graph s | filters s | voxels | rays | peak MiB | bytes/voxel |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "| mesh | faces | threads | read s | accumulation s | confidence s | graph s | filters s | voxels | held | rays | peak MiB | bytes/held voxel | process peak MiB |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
-        lines.append("| %s | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %d | %d | %.0f | %.1f |" % (
+        lines.append("| %s | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %d | %d | %d | %.0f | %.1f | %.0f |" % (
             r["mesh"], r["faces"], r["threads"], r["read"], r["accumulation"], r["confidence"], r["graph"],
-            r["total"], r["voxels"], r["rays"], r["peak_mib_above_input"],
-            r["peak_mib_above_input"] * 2 ** 20 / r["voxels"]))
+            r["total"], r["voxels"], r["held_voxels"], r["rays"], r["peak_mib_above_input"],
+            r["peak_mib_above_input"] * 2 ** 20 / r["held_voxels"], r["peak_mib"]))
     lines += ["", "Command line tool on the 465 000-face tree, Python start, reading and writing included: "
               "%.2f s (median of 3)." % cli]
     speedups = []
     for r1 in rows:
-        if r1["threads"] == 1:
-            r2 = [r for r in rows if r["mesh"] == r1["mesh"] and r["threads"] == 2][0]
+        both = [r for r in rows if r["mesh"] == r1["mesh"] and r["threads"] == 2]
+        if r1["threads"] == 1 and both:
+            r2 = both[0]
             speedups.append("%s: accumulation %.2fx, confidence %.2fx" % (
                 r1["mesh"], r1["accumulation"] / r2["accumulation"], r1["confidence"] / r2["confidence"]))
     lines += ["", "Speed-up on 2 threads:", ""] + ["- " + s for s in speedups]

@@ -88,7 +88,8 @@ def parser():
     g.add_argument("--minimum-component-size", type=int, default=8, metavar="N",
                    help="drop parts with fewer confident voxels (default 8)")
     g.add_argument("--max-voxels", type=int, default=1 << 28, metavar="N",
-                   help="memory guard: largest grid allowed, in voxels (default 268435456, 1 GiB)")
+                   help="memory guard: the most voxels the maps hold (default 268435456, 1 GiB); "
+                        "a larger grid is held in blocks where rays go")
     o = p.add_argument_group("more outputs")
     o.add_argument("--json", metavar="FILE", help="the graph as JSON: nodes, edges, branches, radii")
     o.add_argument("--maps", metavar="FILE.vti", help="the accumulation, confidence and radius images")
