@@ -213,9 +213,9 @@ def main():
         meshes = make_meshes(folder)
         for name, path, faces in meshes:
             extra = ["15", "1"] if name.startswith("diagonal") else []
-            if name.startswith("diagonal pipe 2 m") and threads == 2:
-                continue  # one run: it is there for its memory
             for threads in (1, 2):
+                if name.startswith("diagonal pipe 2 m") and threads == 2:
+                    continue  # one run: it is there for its memory
                 out = subprocess.run([sys.executable, __file__, "--worker", path, str(threads)] + extra,
                                      check=True, capture_output=True, text=True).stdout
                 row = json.loads(out.strip().splitlines()[-1])
