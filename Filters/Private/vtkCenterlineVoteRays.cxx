@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstring>
+#include <memory>
 #include <sstream>
 
 namespace centerlinevote
@@ -53,16 +54,39 @@ vtkDataArray* FindNormals(vtkDataSetAttributes* attributes)
 vtkIdType CountNonFinitePoints(vtkPoints* points)
 {
   std::atomic<vtkIdType> bad(0);
-  vtkSMPTools::For(0, points->GetNumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType local = 0;
-    double p[3];
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      points->GetPoint(i, p);
-      local += !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]));
-    }
-    bad += local;
-  });
+  vtkDataArray* data = points->GetData();
+  auto count = [&](auto* values) {
+    vtkSMPTools::For(0, points->GetNumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType local = 0;
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const auto* x = values + 3 * i;
+        local += !(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]));
+      }
+      bad += local;
+    });
+  };
+  if (auto* f = vtkFloatArray::FastDownCast(data))
+  {
+    count(f->GetPointer(0));
+  }
+  else if (auto* d = vtkDoubleArray::FastDownCast(data))
+  {
+    count(d->GetPointer(0));
+  }
+  else
+  {
+    vtkSMPTools::For(0, points->GetNumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType local = 0;
+      double p[3];
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        points->GetPoint(i, p);
+        local += !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]));
+      }
+      bad += local;
+    });
+  }
   return bad.load();
 }
 
@@ -174,14 +198,51 @@ struct Triangles
   vtkIdType CellOf(vtkIdType t) const { return this->Cell.empty() ? this->FirstCell + t : this->Cell[t]; }
 };
 
+// Reads points straight from float or double arrays (most meshes), through the
+// virtual vtkPoints::GetPoint otherwise: the per-face passes are dominated by it.
+struct PointReader
+{
+  const float* Floats = nullptr;
+  const double* Doubles = nullptr;
+  vtkPoints* Points;
+
+  explicit PointReader(vtkPoints* points)
+    : Points(points)
+  {
+    if (auto* f = vtkFloatArray::FastDownCast(points->GetData()))
+    {
+      this->Floats = f->GetPointer(0);
+    }
+    else if (auto* d = vtkDoubleArray::FastDownCast(points->GetData()))
+    {
+      this->Doubles = d->GetPointer(0);
+    }
+  }
+  void Get(vtkIdType id, double x[3]) const
+  {
+    if (this->Floats)
+    {
+      std::copy(this->Floats + 3 * id, this->Floats + 3 * id + 3, x);
+    }
+    else if (this->Doubles)
+    {
+      std::copy(this->Doubles + 3 * id, this->Doubles + 3 * id + 3, x);
+    }
+    else
+    {
+      this->Points->GetPoint(id, x);
+    }
+  }
+};
+
 // Twice the area and the unit normal (winding, or the cell-normals array) of a
 // triangle; false when it has no usable normal (degenerate, or a zero normal).
-bool TriangleGeometry(vtkPoints* points, vtkDataArray* cellNormals, const Triangles& tri,
+bool TriangleGeometry(const PointReader& points, vtkDataArray* cellNormals, const Triangles& tri,
   vtkIdType t, double a[3], double b[3], double c[3], double& twiceArea, double n[3])
 {
-  points->GetPoint(tri.Ids[3 * t], a);
-  points->GetPoint(tri.Ids[3 * t + 1], b);
-  points->GetPoint(tri.Ids[3 * t + 2], c);
+  points.Get(tri.Ids[3 * t], a);
+  points.Get(tri.Ids[3 * t + 1], b);
+  points.Get(tri.Ids[3 * t + 2], c);
   const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
   const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
   n[0] = e1[1] * e2[2] - e1[2] * e2[1];
@@ -301,7 +362,7 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   }
   const Triangles tri(surface);
   const vtkIdType nTri = tri.Count;
-  vtkPoints* points = surface->GetPoints();
+  const PointReader points(surface->GetPoints());
   vtkDataArray* cellNormals = FindNormals(surface->GetCellData());
   if (cellNormals && cellNormals->GetNumberOfTuples() != surface->GetNumberOfCells())
   {
@@ -316,23 +377,35 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   // sequence (Roberts 2018) started at the face's offset.
   const double perArea = density / (grid.Spacing * grid.Spacing);
   const double cellsPerUnit = 32 / grid.Spacing;
-  std::vector<vtkIdType> first(nTri + 1, 0);
+  // Counts per face, then their sums per block of faces and the blocks' offsets:
+  // integers, so the same sums whatever the threads; all passes parallel.
+  constexpr vtkIdType block = 4096;
+  constexpr vtkTypeUInt32 tooMany = std::numeric_limits<vtkTypeUInt32>::max();
+  const vtkIdType nBlocks = (nTri + block - 1) / block;
+  std::unique_ptr<vtkTypeUInt32[]> count(new vtkTypeUInt32[nTri]); // every entry written below
+  std::vector<vtkIdType> first(nBlocks + 1, 0);
   std::atomic<vtkIdType> skipped(0);
   vtkSMPThreadLocal<double> localArea;
-  vtkSMPTools::For(0, nTri, [&](vtkIdType t0, vtkIdType t1) {
+  vtkSMPTools::For(0, nBlocks, [&](vtkIdType b0, vtkIdType b1) {
     double a[3], b[3], c[3], n[3], twice;
     vtkIdType localSkipped = 0;
     double& area = localArea.Local();
-    for (vtkIdType t = t0; t < t1; ++t)
+    for (vtkIdType k = b0; k < b1; ++k)
     {
-      const bool ok = TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
-      // A face without area has no surface to sample: not worth a warning.
-      localSkipped += !ok && std::isfinite(twice) && twice > 0;
-      const double wanted = ok ? 0.5 * twice * perArea : 0.0;
-      area += ok ? 0.5 * twice : 0.0;
-      first[t + 1] = !ok ? 0
-        : wanted < 1e15 ? static_cast<vtkIdType>(std::floor(wanted + FaceHash::Dither(a, b, c, grid.Origin, cellsPerUnit)))
-        : vtkIdType(1) << 50; // refused below
+      vtkIdType sum = 0;
+      for (vtkIdType t = k * block; t < std::min(nTri, (k + 1) * block); ++t)
+      {
+        const bool ok = TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
+        // A face without area has no surface to sample: not worth a warning.
+        localSkipped += !ok && std::isfinite(twice) && twice > 0;
+        const double wanted = ok ? 0.5 * twice * perArea : 0.0;
+        area += ok ? 0.5 * twice : 0.0;
+        count[t] = !ok ? 0
+          : wanted < 1e9 ? static_cast<vtkTypeUInt32>(std::floor(wanted + FaceHash::Dither(a, b, c, grid.Origin, cellsPerUnit)))
+          : tooMany; // refused below
+        sum += count[t];
+      }
+      first[k + 1] = sum;
     }
     skipped += localSkipped;
   });
@@ -341,11 +414,11 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   {
     samples.SurfaceArea += area;
   }
-  for (vtkIdType t = 0; t < nTri; ++t) // integers: the same sums in any order
+  for (vtkIdType k = 0; k < nBlocks; ++k)
   {
-    first[t + 1] = std::min<vtkIdType>(first[t] + first[t + 1], vtkIdType(1) << 50);
+    first[k + 1] = std::min<vtkIdType>(first[k] + first[k + 1], vtkIdType(1) << 50);
   }
-  const vtkIdType total = first[nTri];
+  const vtkIdType total = first[nBlocks];
   if (total > maximumNumberOfSamples)
   {
     std::ostringstream msg;
@@ -363,24 +436,28 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   samples.Normals.resize(3 * total);
   constexpr double alpha1 = 0.7548776662466927;
   constexpr double alpha2 = 0.5698402909980532;
-  vtkSMPTools::For(0, nTri, [&](vtkIdType t0, vtkIdType t1) {
+  vtkSMPTools::For(0, nBlocks, [&](vtkIdType b0, vtkIdType b1) {
     double a[3], b[3], c[3], n[3], twice, offset[2];
-    for (vtkIdType t = t0; t < t1; ++t)
+    for (vtkIdType k = b0; k < b1; ++k)
     {
-      if (first[t + 1] == first[t])
+      vtkIdType s = first[k];
+      for (vtkIdType t = k * block; t < std::min(nTri, (k + 1) * block); ++t)
       {
-        continue;
-      }
-      TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
-      FaceHash::Offset(a, b, c, grid.Origin, cellsPerUnit, offset); // a, b, c in canonical order
-      for (vtkIdType s = first[t], j = 0; s < first[t + 1]; ++s, ++j)
-      {
-        const double u = offset[0] + alpha1 * j;
-        const double v = offset[1] + alpha2 * j;
-        PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), &samples.Origins[3 * s]);
-        for (int q = 0; q < 3; ++q)
+        if (count[t] == 0)
         {
-          samples.Normals[3 * s + q] = static_cast<float>(n[q]);
+          continue;
+        }
+        TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
+        FaceHash::Offset(a, b, c, grid.Origin, cellsPerUnit, offset); // a, b, c in canonical order
+        for (vtkTypeUInt32 j = 0; j < count[t]; ++j, ++s)
+        {
+          const double u = offset[0] + alpha1 * j;
+          const double v = offset[1] + alpha2 * j;
+          PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), &samples.Origins[3 * s]);
+          for (int q = 0; q < 3; ++q)
+          {
+            samples.Normals[3 * s + q] = static_cast<float>(n[q]);
+          }
         }
       }
     }
