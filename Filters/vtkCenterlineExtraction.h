@@ -58,7 +58,10 @@ public:
   vtkGetMacro(SamplingDensity, double);
   ///@}
   ///@{
-  /** Smooth the ray normals over NormalSmoothingRadius (0 = 1 voxel); on by default. */
+  /**
+   * Re-estimate the ray normals from the ray origins within NormalSmoothingRadius
+   * (0 = 0.18 x the accumulation distance); on by default.
+   */
   vtkSetMacro(SmoothNormals, bool);
   vtkGetMacro(SmoothNormals, bool);
   vtkBooleanMacro(SmoothNormals, bool);

@@ -116,10 +116,11 @@ public:
 
   ///@{
   /**
-   * Average each ray's normal with those of the rays starting within
-   * NormalSmoothingRadius (world units; 0, the default, means one voxel), flipped
-   * neighbours turned to agree first. On by default: the noise of a scan tilts face
-   * normals, and tilted rays meet off the axis, towards the scanned side.
+   * Re-estimate each ray's normal as the normal of the plane through the ray
+   * origins within NormalSmoothingRadius (world units; 0, the default, means 0.18
+   * times the accumulation distance, about a quarter of the widest tube's radius),
+   * turned to agree with the ray's own. On by default: the noise of a scan tilts
+   * face normals, and tilted rays meet off the axis, towards the scanned side.
    */
   vtkSetMacro(SmoothNormals, bool);
   vtkGetMacro(SmoothNormals, bool);

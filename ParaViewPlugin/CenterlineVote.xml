@@ -70,12 +70,12 @@
       <IntVectorProperty name="SmoothNormals" command="SetSmoothNormals" number_of_elements="1"
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
-        <Documentation>Average each ray's normal with its neighbours' within Normal Smoothing Radius (flipped ones turned first). On by default: scan noise tilts face normals, and tilted rays meet off the axis, towards the scanned side.</Documentation>
+        <Documentation>Re-estimate each ray's normal as the normal of the plane through the ray origins within Normal Smoothing Radius, turned to agree with its own. On by default: scan noise tilts face normals, and tilted rays meet off the axis, towards the scanned side.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="NormalSmoothingRadius" command="SetNormalSmoothingRadius"
                             number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
-        <Documentation>Radius of the normal smoothing, in the units of the input; 0 (default) is one voxel.</Documentation>
+        <Documentation>Radius of the normal smoothing, in the units of the input; 0 (default) is 0.18 times the accumulation distance (about a quarter of the widest tube's radius).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SamplingDensity" command="SetSamplingDensity" number_of_elements="1"
                             default_values="4" panel_visibility="advanced">

@@ -29,6 +29,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedIntArray.h"
+#include "vtk_eigen.h"
+#include VTK_EIGEN(Eigenvalues)
 
 #include <algorithm>
 #include <atomic>
@@ -562,13 +564,39 @@ void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks)
       const float* own = &normals[3 * s];
       locator->FindPointsWithinRadius(radius, &samples.Origins[3 * s], ids);
       double sum[3] = { 0, 0, 0 };
-      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      const vtkIdType m = ids->GetNumberOfIds();
+      if (m >= 8) // the plane of the neighbours: the direction of least spread
       {
-        const float* other = &normals[3 * ids->GetId(k)];
-        const double sign = own[0] * other[0] + own[1] * other[1] + own[2] * other[2] < 0 ? -1 : 1;
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (vtkIdType k = 0; k < m; ++k)
+        {
+          mean += Eigen::Map<const Eigen::Vector3d>(xyz + 3 * ids->GetId(k));
+        }
+        mean /= static_cast<double>(m);
+        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+        for (vtkIdType k = 0; k < m; ++k)
+        {
+          const Eigen::Vector3d d = Eigen::Map<const Eigen::Vector3d>(xyz + 3 * ids->GetId(k)) - mean;
+          cov += d * d.transpose();
+        }
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+        Eigen::Vector3d nrm = eig.eigenvectors().col(0);
+        const double sign = own[0] * nrm[0] + own[1] * nrm[1] + own[2] * nrm[2] < 0 ? -1 : 1;
         for (int a = 0; a < 3; ++a)
         {
-          sum[a] += sign * other[a];
+          sum[a] = sign * nrm[a];
+        }
+      }
+      else // too few for a plane: the average of their normals
+      {
+        for (vtkIdType k = 0; k < m; ++k)
+        {
+          const float* other = &normals[3 * ids->GetId(k)];
+          const double sign = own[0] * other[0] + own[1] * other[1] + own[2] * other[2] < 0 ? -1 : 1;
+          for (int a = 0; a < 3; ++a)
+          {
+            sum[a] += sign * other[a];
+          }
         }
       }
       if (!Normalize(sum))

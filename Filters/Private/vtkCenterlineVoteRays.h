@@ -83,13 +83,16 @@ bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   std::string& error, const Ranks& ranks);
 
 /**
- * Average every sample's normal with those of the samples within `radius` (world
- * units), each turned to agree with the sample's own so that flipped neighbours add
- * rather than cancel; with several processes, the samples of the other pieces
- * within `radius` of this one's are fetched first (ghosts), so that the result
- * is the same however the surface is split. Noise on a scanned surface tilts face normals by many
- * degrees, and tilted rays meet off the axis, towards the scanned side of a
- * partial scan; the average removes most of that tilt.
+ * Re-estimate every sample's normal from its neighbours within `radius` (world
+ * units): the normal of the plane they lie on (the direction of least spread of
+ * their positions, PCA), turned to agree with the sample's own normal; with fewer
+ * than 8 neighbours, the average of their normals (each turned to agree first).
+ * Vertex noise on a scan tilts face normals by tens of degrees, and tilted rays
+ * meet off the axis (the confident voxels then form a ring around it, and on a
+ * partial scan move towards the scanned side); the positions of many samples pin
+ * the plane down far better than their normals. With several processes, the
+ * samples of the other pieces within `radius` of this one's are fetched first
+ * (ghosts), so that the result is the same however the surface is split.
  */
 void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks);
 
