@@ -807,11 +807,14 @@ int vtkGeodesicCenterlineGraph::RequestData(
   this->UpdateProgress(0.3);
 
   // 3. Connected parts; small ones are noise. Each keeps its seed: the voxel of
-  // largest accumulation (the first one on a tie).
+  // largest accumulation (the first one on a tie). Parts are connected through
+  // faces, as the fast marching moves: a piece that touches the rest only along
+  // an edge or at a corner is a part of its own (its own seed, or dropped when
+  // small), never a piece the marching cannot reach.
   UnionFind parts(n);
   for (size_t i = 0; i < n; ++i)
   {
-    for (int k = 0; k < 26; ++k)
+    for (int k = 0; k < 6; ++k)
     {
       const int32_t j = set.Neighbours[26 * i + k];
       if (j > static_cast<int32_t>(i))

@@ -11,6 +11,7 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkGeodesicCenterlineGraph.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
@@ -18,10 +19,12 @@
 #include "vtkNormalAccumulation.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
+#include "vtkUnsignedIntArray.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <initializer_list>
 #include <cmath>
 
 using namespace testshapes;
@@ -448,4 +451,56 @@ TEST(GeodesicCenterlineGraph, AGridOverTheLimitIsHeldInBlocksWithTheSameGraph)
   }
   EXPECT_EQ(graph->GetNumberOfLines(), expected->GetNumberOfLines());
   EXPECT_LT(MaxDistanceToAxis(graph, axis), 0.25 * 3);
+}
+
+TEST(GeodesicCenterlineGraph, APieceTouchingTheRestOnlyAlongAnEdgeIsAPartOfItsOwn)
+{
+  // Two rows of confident voxels; dilated by one voxel, they touch only along
+  // edges. The fast marching moves through faces: the second row must be a part
+  // of its own, with its own seed, not a piece the marching from the first cannot
+  // reach (which was dropped without a word).
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(32, 24, 20);
+  image->SetSpacing(1, 1, 1);
+  const vtkIdType n = image->GetNumberOfPoints();
+  vtkNew<vtkFloatArray> confidence, radius;
+  vtkNew<vtkUnsignedIntArray> accumulation;
+  confidence->SetName("Confidence");
+  radius->SetName("Radius");
+  accumulation->SetName("Accumulation");
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ confidence, radius, accumulation })
+  {
+    a->SetNumberOfTuples(n);
+    a->FillComponent(0, 0);
+    image->GetPointData()->AddArray(a);
+  }
+  auto confident = [&](int i, int j, vtkTypeUInt32 count) {
+    int ijk[3] = { i, j, 10 };
+    const vtkIdType v = image->ComputePointId(ijk);
+    confidence->SetValue(v, 1.f);
+    radius->SetValue(v, 1.f);
+    accumulation->SetValue(v, count);
+  };
+  for (int i = 5; i <= 14; ++i)
+  {
+    confident(i, 10, i == 5 ? 11 : 10); // the first row, its seed at its start
+    confident(i + 11, 12, 10);          // the second, one voxel up and past its end
+  }
+  vtkNew<vtkGeodesicCenterlineGraph> graph;
+  graph->SetInputData(image);
+  graph->SetDilationRadius(1);
+  graph->SetSpurLength(0);
+  graph->Update();
+  vtkPolyData* out = graph->GetOutput();
+  EXPECT_EQ(Analyze(out).Components, 2);
+  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    out->GetPoint(i, p);
+    lo = std::min(lo, p[0]);
+    hi = std::max(hi, p[0]);
+  }
+  EXPECT_LT(lo, 8) << "the first row is there";
+  EXPECT_GT(hi, 22) << "and the second";
 }
