@@ -55,6 +55,25 @@ static_assert(sizeof(std::atomic<vtkTypeUInt32>) == sizeof(vtkTypeUInt32) &&
     std::atomic<vtkTypeUInt32>::is_always_lock_free,
   "the accumulation is counted with lock-free atomics in place");
 
+// Walks sample s's ray along its normal, against it, or both ways when
+// `alongNormal` is null (1 per sample: along, 0: against).
+template <typename Visitor>
+void WalkSample(const VoxelGrid& grid, const RaySamples& samples, double length,
+  const std::vector<char>* alongNormal, vtkIdType s, Visitor&& visit)
+{
+  const float* n = &samples.Normals[3 * s];
+  const double* o = &samples.Origins[3 * s];
+  if (!alongNormal || (*alongNormal)[s])
+  {
+    WalkRay(grid, o, n, length, visit);
+  }
+  if (!alongNormal || !(*alongNormal)[s])
+  {
+    const float against[3] = { -n[0], -n[1], -n[2] };
+    WalkRay(grid, o, against, length, visit);
+  }
+}
+
 // Counts every ray once in each voxel it crosses. Increments commute, so the
 // image is the same whatever the number of threads or the order of rays.
 struct AccumulateRays
@@ -69,28 +88,17 @@ struct AccumulateRays
 
   void operator()(vtkIdType begin, vtkIdType end) const
   {
+    auto count = [this](vtkIdType v, int i, int j, int k) {
+      const vtkIdType at = this->Layout.Index(v, i, j, k);
+      if (at >= 0) // always, once the blocks rays cross are held
+      {
+        this->Counts[at].fetch_add(1, std::memory_order_relaxed);
+      }
+      return true;
+    };
     for (vtkIdType s = begin; s < end; ++s)
     {
-      const float* n = &this->Samples.Normals[3 * s];
-      const float along[3] = { n[0], n[1], n[2] };
-      const float against[3] = { -n[0], -n[1], -n[2] };
-      auto count = [this](vtkIdType v, int i, int j, int k) {
-        const vtkIdType at = this->Layout.Index(v, i, j, k);
-        if (at >= 0) // always, once the blocks rays cross are held
-        {
-          this->Counts[at].fetch_add(1, std::memory_order_relaxed);
-        }
-        return true;
-      };
-      const double* o = &this->Samples.Origins[3 * s];
-      if (!this->AlongNormal || (*this->AlongNormal)[s])
-      {
-        WalkRay(this->Grid, o, along, this->Length, count);
-      }
-      if (!this->AlongNormal || !(*this->AlongNormal)[s])
-      {
-        WalkRay(this->Grid, o, against, this->Length, count);
-      }
+      WalkSample(this->Grid, this->Samples, this->Length, this->AlongNormal, s, count);
     }
   }
 };
@@ -145,28 +153,17 @@ struct MarkBlocks
   {
     for (vtkIdType s = begin; s < end; ++s)
     {
-      const float* n = &this->Samples.Normals[3 * s];
-      const float along[3] = { n[0], n[1], n[2] };
-      const float against[3] = { -n[0], -n[1], -n[2] };
-      vtkIdType last = -1;
-      auto mark = [&](vtkIdType, int i, int j, int k) {
-        const vtkIdType b = this->Layout.BlockOf(i, j, k);
-        if (b != last)
-        {
-          this->Touched[b].store(1, std::memory_order_relaxed);
-          last = b;
-        }
-        return true;
-      };
-      const double* o = &this->Samples.Origins[3 * s];
-      if (!this->AlongNormal || (*this->AlongNormal)[s])
-      {
-        WalkRay(this->Grid, o, along, this->Length, mark);
-      }
-      if (!this->AlongNormal || !(*this->AlongNormal)[s])
-      {
-        WalkRay(this->Grid, o, against, this->Length, mark);
-      }
+      vtkIdType last = -1; // consecutive voxels are mostly in one block
+      WalkSample(this->Grid, this->Samples, this->Length, this->AlongNormal, s,
+        [&](vtkIdType, int i, int j, int k) {
+          const vtkIdType b = this->Layout.BlockOf(i, j, k);
+          if (b != last)
+          {
+            this->Touched[b].store(1, std::memory_order_relaxed);
+            last = b;
+          }
+          return true;
+        });
     }
   }
 };

@@ -22,17 +22,23 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+
+def _performance():
+    """bench/performance/run.py, for its pipeline and memory helpers."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("performance_run", os.path.join(HERE, "..", "performance", "run.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+_PERFORMANCE = _performance()
+status_kib = _PERFORMANCE.status_kib
+three_filters = _PERFORMANCE.three_filters
 RESULTS = os.path.join(HERE, "..", "results")
 DACC = 8.0
 REPEATS = 3
-
-
-def status_kib(key):
-    with open("/proc/self/status") as f:
-        for line in f:
-            if line.startswith(key + ":"):
-                return int(line.split()[1])
-    return 0
 
 
 def worker(folder, threads):
@@ -41,8 +47,6 @@ def worker(folder, threads):
     from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
     from vtkmodules.vtkParallelCore import vtkMultiProcessController
     from vtkmodules.vtkParallelMPI import vtkMPIController
-
-    import centerlinevote as cv
 
     comm = MPI.COMM_WORLD
     controller = vtkMPIController()
@@ -55,15 +59,7 @@ def worker(folder, threads):
     reader.Update()
     surface = reader.GetOutput()
     base = status_kib("VmRSS")
-    accumulate = cv.vtkNormalAccumulation()
-    accumulate.SetInputData(surface)
-    accumulate.SetAccumulationDistance(DACC)
-    vote = cv.vtkAccumulationConfidence()
-    vote.SetInputConnection(accumulate.GetOutputPort())
-    vote.SetSurfaceData(surface)
-    graph = cv.vtkGeodesicCenterlineGraph()
-    graph.SetInputConnection(vote.GetOutputPort())
-    graph.SetSurfaceData(surface)
+    accumulate, vote, graph = three_filters(surface, DACC)
     graph.Update()
     peak = status_kib("VmHWM")
     times = {"accumulation": [], "confidence": [], "graph": []}

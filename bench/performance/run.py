@@ -38,6 +38,23 @@ def status_kib(key):
     return 0
 
 
+def three_filters(surface, dacc, voxel=0.0):
+    """The three filters chained on `surface` (nothing run yet)."""
+    import centerlinevote as cv
+
+    accumulate = cv.vtkNormalAccumulation()
+    accumulate.SetInputData(surface)
+    accumulate.SetAccumulationDistance(dacc)
+    accumulate.SetVoxelSize(voxel)
+    vote = cv.vtkAccumulationConfidence()
+    vote.SetInputConnection(accumulate.GetOutputPort())
+    vote.SetSurfaceData(surface)
+    graph = cv.vtkGeodesicCenterlineGraph()
+    graph.SetInputConnection(vote.GetOutputPort())
+    graph.SetSurfaceData(surface)
+    return accumulate, vote, graph
+
+
 def worker(path, threads, dacc=DACC, voxel=0.0):
     from vtkmodules.vtkCommonCore import vtkSMPTools
 
@@ -51,16 +68,7 @@ def worker(path, threads, dacc=DACC, voxel=0.0):
     read = time.perf_counter() - t
     surface = reader.GetOutput()
     base = status_kib("VmRSS")
-    accumulate = cv.vtkNormalAccumulation()
-    accumulate.SetInputData(surface)
-    accumulate.SetAccumulationDistance(dacc)
-    accumulate.SetVoxelSize(voxel)
-    vote = cv.vtkAccumulationConfidence()
-    vote.SetInputConnection(accumulate.GetOutputPort())
-    vote.SetSurfaceData(surface)
-    graph = cv.vtkGeodesicCenterlineGraph()
-    graph.SetInputConnection(vote.GetOutputPort())
-    graph.SetSurfaceData(surface)
+    accumulate, vote, graph = three_filters(surface, dacc, voxel)
     # Peak memory of one pass (later passes would also count the previous pass's
     # outputs, which the next filter still holds while the first re-executes).
     graph.Update()
