@@ -5,7 +5,8 @@ usage: mpiexec -n 2 pvbatch --force-offscreen-rendering test_pvbatch_mpi.py PLUG
 
 The sample is cut unevenly among the processes (a Programmable Source: 70% of the
 faces, interleaved, on process 0; the rest, listed backwards, on process 1), and
-also read by the OFF reader (all of it on process 0). Both must give the graph of
+also read by the OFF reader (all of it on process 0), and spread by ParaView's
+Redistribute DataSet. All must give the graph of
 the whole surface on one process (Testing/Data's baseline), through the composite
 and through the three filters. Fails (non-zero exit) when a check fails.
 """
@@ -93,6 +94,11 @@ same_as_baseline(servermanager.Fetch(GeodesicCenterlineGraph(Input=confidence, S
                  "three filters on the uneven pieces")
 same_as_baseline(servermanager.Fetch(CenterlineExtraction(Input=OpenDataFile(sample), AccumulationDistance=8.0)),
                  "composite on the OFF reader (all on process 0)")
+# ParaView's own way to spread a surface: Redistribute DataSet (kd-tree pieces,
+# an unstructured grid), then Extract Surface for the polygonal input.
+spread = ExtractSurface(Input=RedistributeDataSet(Input=OpenDataFile(sample)))
+same_as_baseline(servermanager.Fetch(CenterlineExtraction(Input=spread, AccumulationDistance=8.0)),
+                 "composite on Redistribute DataSet + Extract Surface")
 
 # Not sys.exit: under MPI it would leave the other processes waiting at the end.
 if failures:
