@@ -53,42 +53,57 @@ vtkDataArray* FindNormals(vtkDataSetAttributes* attributes)
   return (normals && normals->GetNumberOfComponents() == 3) ? normals : nullptr;
 }
 
+// Reads points straight from float or double arrays (most meshes), through the
+// virtual vtkPoints::GetPoint otherwise: the per-face passes are dominated by it.
+struct PointReader
+{
+  const float* Floats = nullptr;
+  const double* Doubles = nullptr;
+  vtkPoints* Points;
+
+  explicit PointReader(vtkPoints* points)
+    : Points(points)
+  {
+    if (auto* f = vtkFloatArray::FastDownCast(points->GetData()))
+    {
+      this->Floats = f->GetPointer(0);
+    }
+    else if (auto* d = vtkDoubleArray::FastDownCast(points->GetData()))
+    {
+      this->Doubles = d->GetPointer(0);
+    }
+  }
+  void Get(vtkIdType id, double x[3]) const
+  {
+    if (this->Floats)
+    {
+      std::copy(this->Floats + 3 * id, this->Floats + 3 * id + 3, x);
+    }
+    else if (this->Doubles)
+    {
+      std::copy(this->Doubles + 3 * id, this->Doubles + 3 * id + 3, x);
+    }
+    else
+    {
+      this->Points->GetPoint(id, x);
+    }
+  }
+};
+
 vtkIdType CountNonFinitePoints(vtkPoints* points)
 {
   std::atomic<vtkIdType> bad(0);
-  vtkDataArray* data = points->GetData();
-  auto count = [&](auto* values) {
-    vtkSMPTools::For(0, points->GetNumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
-      vtkIdType local = 0;
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const auto* x = values + 3 * i;
-        local += !(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]));
-      }
-      bad += local;
-    });
-  };
-  if (auto* f = vtkFloatArray::FastDownCast(data))
-  {
-    count(f->GetPointer(0));
-  }
-  else if (auto* d = vtkDoubleArray::FastDownCast(data))
-  {
-    count(d->GetPointer(0));
-  }
-  else
-  {
-    vtkSMPTools::For(0, points->GetNumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
-      vtkIdType local = 0;
-      double p[3];
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        points->GetPoint(i, p);
-        local += !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]));
-      }
-      bad += local;
-    });
-  }
+  const PointReader reader(points);
+  vtkSMPTools::For(0, points->GetNumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType local = 0;
+    double p[3];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      reader.Get(i, p);
+      local += !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]));
+    }
+    bad += local;
+  });
   return bad.load();
 }
 
@@ -198,43 +213,6 @@ struct Triangles
   }
 
   vtkIdType CellOf(vtkIdType t) const { return this->Cell.empty() ? this->FirstCell + t : this->Cell[t]; }
-};
-
-// Reads points straight from float or double arrays (most meshes), through the
-// virtual vtkPoints::GetPoint otherwise: the per-face passes are dominated by it.
-struct PointReader
-{
-  const float* Floats = nullptr;
-  const double* Doubles = nullptr;
-  vtkPoints* Points;
-
-  explicit PointReader(vtkPoints* points)
-    : Points(points)
-  {
-    if (auto* f = vtkFloatArray::FastDownCast(points->GetData()))
-    {
-      this->Floats = f->GetPointer(0);
-    }
-    else if (auto* d = vtkDoubleArray::FastDownCast(points->GetData()))
-    {
-      this->Doubles = d->GetPointer(0);
-    }
-  }
-  void Get(vtkIdType id, double x[3]) const
-  {
-    if (this->Floats)
-    {
-      std::copy(this->Floats + 3 * id, this->Floats + 3 * id + 3, x);
-    }
-    else if (this->Doubles)
-    {
-      std::copy(this->Doubles + 3 * id, this->Doubles + 3 * id + 3, x);
-    }
-    else
-    {
-      this->Points->GetPoint(id, x);
-    }
-  }
 };
 
 // Twice the area and the unit normal (winding, or the cell-normals array) of a
