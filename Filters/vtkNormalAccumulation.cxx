@@ -33,6 +33,8 @@
 
 vtkStandardNewMacro(vtkNormalAccumulation);
 
+vtkCxxSetObjectMacro(vtkNormalAccumulation, Controller, vtkMultiProcessController);
+
 namespace
 {
 // The default normal smoothing radius, as a share of the accumulation distance
@@ -41,15 +43,26 @@ namespace
 // side of a tube and not to tilt at the edges of a partial scan. Chosen on the
 // accuracy benchmark: 0.12, 0.15, 0.18, 0.21 pass 22/35 (subset), 56, 60, 58 of 70.
 constexpr double DefaultSmoothingShare = 0.18;
-}
-vtkCxxSetObjectMacro(vtkNormalAccumulation, Controller, vtkMultiProcessController);
 
-namespace
-{
 using centerlinevote::RaySamples;
 using centerlinevote::VoxelGrid;
 using centerlinevote::VoxelLayout;
 using centerlinevote::WalkRay;
+
+// Whether a planned grid of `voxels` can be made: held whole within `limit`, or
+// in blocks when its list of blocks stays small (1/64 of the limit); never more
+// than 2^32 voxels (their ids are 32 bits in the votes).
+bool Accepted(const VoxelGrid& grid, double voxels, double limit)
+{
+  return std::isfinite(voxels) && voxels < 4294967296.0 &&
+    (voxels <= limit || VoxelLayout::CountBlocks(grid) <= limit / 64);
+}
+
+double Diagonal(const double b[6])
+{
+  return std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+}
 
 static_assert(sizeof(std::atomic<vtkTypeUInt32>) == sizeof(vtkTypeUInt32) &&
     std::atomic<vtkTypeUInt32>::is_always_lock_free,
@@ -243,9 +256,7 @@ int vtkNormalAccumulation::RequestInformation(
   double bounds[6];
   ranks.Bounds(input, bounds);
   const double voxels = dacc > 0 ? centerlinevote::PlanVoxelGrid(bounds, h, dacc, grid) : 0.0;
-  const double limit = static_cast<double>(this->MaximumNumberOfVoxels);
-  // The grids RequestData accepts: whole, or in blocks (see there).
-  if (dacc > 0 && voxels < 4294967296.0 && (voxels <= limit || VoxelLayout::CountBlocks(grid) <= limit / 64))
+  if (dacc > 0 && Accepted(grid, voxels, static_cast<double>(this->MaximumNumberOfVoxels)))
   {
     const int extent[6] = { 0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0,
       grid.Dimensions[2] - 1 };
@@ -337,8 +348,7 @@ int vtkNormalAccumulation::RequestData(
   const double h = this->ResolveVoxelSize(dacc);
   double bounds[6];
   ranks.Bounds(input, bounds);
-  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  const double diagonal = Diagonal(bounds);
   if (diagonal > 0 && dacc > 2 * diagonal && ranks.Rank() == 0)
   {
     vtkWarningMacro("AccumulationDistance (" << dacc << ") is more than twice the size of the whole "
@@ -347,13 +357,12 @@ int vtkNormalAccumulation::RequestData(
 
   // Plan the grid first so that one too large is refused before anything is built.
   // A grid within MaximumNumberOfVoxels is held whole; a larger one in blocks,
-  // where rays go, as long as its list of blocks stays small (1/64 of the limit).
+  // where rays go (see Accepted).
   VoxelGrid grid;
   const double voxels = centerlinevote::PlanVoxelGrid(bounds, h, dacc, grid);
   const double limit = static_cast<double>(this->MaximumNumberOfVoxels);
   const bool inBlocks = voxels > limit;
-  if (!std::isfinite(voxels) || voxels >= 4294967296.0 ||
-    (inBlocks && VoxelLayout::CountBlocks(grid) > limit / 64))
+  if (!Accepted(grid, voxels, limit))
   {
     std::ostringstream msg;
     msg << "The accumulation grid would be " << grid.Dimensions[0] << " x " << grid.Dimensions[1]
@@ -420,7 +429,7 @@ int vtkNormalAccumulation::RequestData(
   }
   else
   {
-    layout.Blocks(grid, std::vector<vtkTypeUInt32>()); // for its block dimensions
+    layout.Shape(grid);
     std::vector<vtkTypeUInt32> touched(static_cast<size_t>(VoxelLayout::CountBlocks(grid)), 0);
     vtkSMPTools::For(0, nRays,
       MarkBlocks{ grid, layout, samples, dacc,
@@ -529,10 +538,9 @@ double vtkNormalAccumulation::Estimate(
   {
     return 0;
   }
-  double b[6];
-  ranks.Bounds(surface, b);
-  const double diagonal =
-    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  double bounds[6];
+  ranks.Bounds(surface, bounds);
+  const double diagonal = Diagonal(bounds);
   if (!(diagonal > 0) || !std::isfinite(diagonal))
   {
     error = "Cannot cast rays: the input's faces have no area (all points at one place).";

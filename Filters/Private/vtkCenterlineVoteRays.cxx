@@ -703,7 +703,7 @@ void VoxelLayout::Blocks(const VoxelGrid& grid, const std::vector<vtkTypeUInt32>
   this->Blocks(grid, list.data(), static_cast<vtkIdType>(list.size()));
 }
 
-bool VoxelLayout::Blocks(const VoxelGrid& grid, const vtkIdType* blockOfSlot, vtkIdType slots)
+void VoxelLayout::Shape(const VoxelGrid& grid)
 {
   *this = VoxelLayout();
   this->InBlocks = true;
@@ -712,6 +712,11 @@ bool VoxelLayout::Blocks(const VoxelGrid& grid, const vtkIdType* blockOfSlot, vt
   {
     this->BlockDimensions[a] = (grid.Dimensions[a] + (1 << Shift) - 1) >> Shift;
   }
+}
+
+bool VoxelLayout::Blocks(const VoxelGrid& grid, const vtkIdType* blockOfSlot, vtkIdType slots)
+{
+  this->Shape(grid);
   const vtkIdType blocks = static_cast<vtkIdType>(CountBlocks(grid));
   this->Slot.assign(blocks, -1);
   this->BlockOfSlot.assign(blockOfSlot, blockOfSlot + slots);

@@ -122,6 +122,8 @@ struct VoxelLayout
 
   /** The whole grid. */
   void Whole(const VoxelGrid& grid);
+  /** Blocks of `grid`, none held yet: enough for BlockOf. */
+  void Shape(const VoxelGrid& grid);
   /** The number of blocks that cover `grid` (as a double: it may be huge). */
   static double CountBlocks(const VoxelGrid& grid);
   /** Blocks of `grid`: the blocks whose `touched` entry is not 0 get slots, in order. */
