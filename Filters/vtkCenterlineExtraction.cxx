@@ -93,6 +93,26 @@ int vtkCenterlineExtraction::FillOutputPortInformation(int port, vtkInformation*
 }
 
 //------------------------------------------------------------------------------
+void vtkCenterlineExtraction::SetUpAccumulation(
+  vtkNormalAccumulation* accumulate, vtkPolyData* input, vtkPolyData* surface)
+{
+  // The inner pipeline runs on a shallow copy so that it never reaches upstream.
+  if (input)
+  {
+    surface->ShallowCopy(input);
+  }
+  accumulate->SetController(this->Controller);
+  accumulate->SetInputData(surface);
+  accumulate->SetAccumulationDistance(this->AccumulationDistance);
+  accumulate->SetVoxelSize(this->VoxelSize);
+  accumulate->SetSamplingDensity(this->SamplingDensity);
+  accumulate->SetSmoothNormals(this->SmoothNormals);
+  accumulate->SetNormalSmoothingRadius(this->NormalSmoothingRadius);
+  accumulate->SetOrientationMode(this->OrientationMode);
+  accumulate->SetMaximumNumberOfVoxels(this->MaximumNumberOfVoxels);
+}
+
+//------------------------------------------------------------------------------
 int vtkCenterlineExtraction::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -105,16 +125,8 @@ int vtkCenterlineExtraction::RequestInformation(
   }
   auto* input = vtkPolyData::SafeDownCast(centerlinevote::Ranks(this->Controller).UpdateInput(this, 0));
   vtkNew<vtkPolyData> surface;
-  if (input)
-  {
-    surface->ShallowCopy(input);
-  }
   vtkNew<vtkNormalAccumulation> plan;
-  plan->SetController(this->Controller);
-  plan->SetInputData(surface);
-  plan->SetAccumulationDistance(this->AccumulationDistance);
-  plan->SetVoxelSize(this->VoxelSize);
-  plan->SetMaximumNumberOfVoxels(this->MaximumNumberOfVoxels);
+  this->SetUpAccumulation(plan, input, surface);
   centerlinevote::InnerErrors errors; // RequestData reports them
   errors.Watch(plan);
   plan->UpdateInformation();
@@ -146,25 +158,11 @@ int vtkCenterlineExtraction::RequestData(
   vtkImageData* image = vtkImageData::GetData(outputVector, 1);
   graph->Initialize();
   image->Initialize();
-  // The inner pipeline runs on a shallow copy so that it never reaches upstream.
   // (No early return on an empty piece: with several processes the inner filters
   // decide together; on one, they give an empty output for an empty input.)
   vtkNew<vtkPolyData> surface;
-  if (input)
-  {
-    surface->ShallowCopy(input);
-  }
-
   vtkNew<vtkNormalAccumulation> accumulate;
-  accumulate->SetController(this->Controller);
-  accumulate->SetInputData(surface);
-  accumulate->SetAccumulationDistance(this->AccumulationDistance);
-  accumulate->SetVoxelSize(this->VoxelSize);
-  accumulate->SetSamplingDensity(this->SamplingDensity);
-  accumulate->SetSmoothNormals(this->SmoothNormals);
-  accumulate->SetNormalSmoothingRadius(this->NormalSmoothingRadius);
-  accumulate->SetOrientationMode(this->OrientationMode);
-  accumulate->SetMaximumNumberOfVoxels(this->MaximumNumberOfVoxels);
+  this->SetUpAccumulation(accumulate, input, surface);
 
   vtkNew<vtkAccumulationConfidence> vote;
   vote->SetController(this->Controller);

@@ -139,6 +139,8 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /** The inner accumulation on a shallow copy (`surface`) of `input`, with this filter's parameters. */
+  void SetUpAccumulation(vtkNormalAccumulation* accumulate, vtkPolyData* input, vtkPolyData* surface);
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double AccumulationDistance = 0.0;
