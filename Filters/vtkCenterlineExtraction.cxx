@@ -179,6 +179,7 @@ int vtkCenterlineExtraction::RequestData(
   extract->SetGeodesicStep(this->GeodesicStep);
   extract->SetMinimumComponentSize(this->MinimumComponentSize);
   extract->SetSpurLength(this->SpurLength);
+  extract->SetGapLength(this->GapLength);
 
   centerlinevote::InnerErrors errors;
   StageProgress p1(this, 0.0, 0.4), p2(this, 0.4, 0.4), p3(this, 0.8, 0.2);
@@ -227,4 +228,5 @@ void vtkCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GeodesicStep: " << this->GeodesicStep << "\n";
   os << indent << "MinimumComponentSize: " << this->MinimumComponentSize << "\n";
   os << indent << "SpurLength: " << this->SpurLength << "\n";
+  os << indent << "GapLength: " << this->GapLength << "\n";
 }

@@ -113,6 +113,12 @@ public:
   vtkGetMacro(SpurLength, double);
   ///@}
 
+  ///@{
+  /** Pieces of one axis broken by a gap shorter than this many radii are joined; default 2. */
+  vtkSetClampMacro(GapLength, double, 0.0, 100.0);
+  vtkGetMacro(GapLength, double);
+  ///@}
+
   /** The ray length used by the last run: AccumulationDistance or its estimate. */
   vtkGetMacro(EffectiveAccumulationDistance, double);
 
@@ -156,6 +162,7 @@ protected:
   double GeodesicStep = 0.0;
   int MinimumComponentSize = 8;
   double SpurLength = 2.0;
+  double GapLength = 2.0;
   double EffectiveAccumulationDistance = 0.0;
 
   vtkMultiProcessController* Controller = nullptr;

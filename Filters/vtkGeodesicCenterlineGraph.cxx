@@ -12,6 +12,7 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -19,12 +20,14 @@
 #include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -34,6 +37,7 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -461,6 +465,110 @@ void PlaceJunctions(std::vector<NodeSums>& sums, const std::vector<std::pair<int
       sums[j].PointRadius = NodeRadius(sums[j]);
       sums[j].Refined = true;
     }
+  }
+}
+
+// Holes in a scan, or confidence that thins out for a few voxels, break one tube's
+// axis into pieces, each with free ends facing the gap. Join an end to the nearest
+// vertex of another piece that it points at (within 60 degrees), closer than
+// `factor` times its scale: its radius, or `minimumScale` (the band step) where the
+// tube is thinner than the graph resolves. Gaps are taken shortest first, each
+// joining two pieces not joined yet, so no loop is made; a vertex without edges has
+// no direction and joins the nearest piece in reach.
+void JoinBrokenEnds(const std::vector<NodeSums>& sums,
+  std::vector<std::pair<int32_t, int32_t>>& edges, double factor, double minimumScale)
+{
+  const size_t n = sums.size();
+  if (!(factor > 0) || n < 2)
+  {
+    return;
+  }
+  std::vector<std::vector<int32_t>> neighbours(n);
+  UnionFind pieces(n);
+  for (const auto& e : edges)
+  {
+    neighbours[e.first].push_back(e.second);
+    neighbours[e.second].push_back(e.first);
+    pieces.Union(e.first, e.second);
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(n));
+  for (size_t v = 0; v < n; ++v)
+  {
+    double x[3];
+    NodePosition(sums[v], x);
+    points->SetPoint(static_cast<vtkIdType>(v), x);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(cloud);
+  locator->BuildLocator();
+
+  struct Gap
+  {
+    double Length;
+    int32_t End;
+    int32_t Other;
+    bool operator<(const Gap& g) const
+    {
+      return std::tie(this->Length, this->End, this->Other) < std::tie(g.Length, g.End, g.Other);
+    }
+  };
+  std::vector<Gap> gaps;
+  vtkNew<vtkIdList> near;
+  for (size_t v = 0; v < n; ++v)
+  {
+    if (neighbours[v].size() > 1)
+    {
+      continue;
+    }
+    double x[3], out[3] = { 0, 0, 0 };
+    points->GetPoint(static_cast<vtkIdType>(v), x);
+    if (neighbours[v].size() == 1)
+    {
+      points->GetPoint(neighbours[v][0], out);
+      vtkMath::Subtract(x, out, out);
+      if (vtkMath::Normalize(out) == 0)
+      {
+        continue;
+      }
+    }
+    const double reach = factor * std::max(NodeRadius(sums[v]), minimumScale);
+    locator->FindPointsWithinRadius(reach, x, near);
+    for (vtkIdType k = 0; k < near->GetNumberOfIds(); ++k)
+    {
+      const int32_t w = static_cast<int32_t>(near->GetId(k));
+      if (pieces.Find(w) == pieces.Find(static_cast<int32_t>(v)))
+      {
+        continue;
+      }
+      double y[3];
+      points->GetPoint(w, y);
+      vtkMath::Subtract(y, x, y);
+      const double length = vtkMath::Norm(y);
+      if (neighbours[v].size() == 1 && vtkMath::Dot(out, y) < 0.5 * length)
+      {
+        continue;
+      }
+      gaps.push_back({ length, static_cast<int32_t>(v), w });
+    }
+  }
+  std::sort(gaps.begin(), gaps.end());
+  bool joined = false;
+  for (const Gap& g : gaps)
+  {
+    if (pieces.Find(g.End) != pieces.Find(g.Other))
+    {
+      pieces.Union(g.End, g.Other);
+      edges.emplace_back(std::min(g.End, g.Other), std::max(g.End, g.Other));
+      joined = true;
+    }
+  }
+  if (joined)
+  {
+    std::sort(edges.begin(), edges.end());
   }
 }
 
@@ -993,6 +1101,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
   this->UpdateProgress(0.7);
 
 
+  JoinBrokenEnds(sums, edges, this->GapLength, step * h);
   MergeJunctions(sums, edges);
   PruneSpurs(sums, edges, this->SpurLength);
   if (surface)
@@ -1140,4 +1249,5 @@ void vtkGeodesicCenterlineGraph::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GeodesicStep: " << this->GeodesicStep << "\n";
   os << indent << "MinimumComponentSize: " << this->MinimumComponentSize << "\n";
   os << indent << "SpurLength: " << this->SpurLength << "\n";
+  os << indent << "GapLength: " << this->GapLength << "\n";
 }

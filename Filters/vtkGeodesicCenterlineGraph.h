@@ -15,7 +15,8 @@
  * voxels weighted by their votes; two pieces of consecutive bands that touch are
  * joined by an edge. Where a tube closes a loop the bands meet and the graph closes
  * it too. Ends that no ray voted for (the dilation's tips) and side branches
- * shorter than SpurLength radii are pruned. With the surface on port 1, vertices then
+ * shorter than SpurLength radii are pruned; pieces of
+ * one axis broken by a gap shorter than GapLength radii are joined. With the surface on port 1, vertices then
  * move onto the rays that voted for them (sub-voxel, on the axis; ends at the centre
  * of the end caps) and junctions to where their branches' axes meet.
  *
@@ -99,6 +100,19 @@ public:
 
   ///@{
   /**
+   * Holes in a scan, or confidence that thins out, can break one tube's axis into
+   * separate pieces. A free end that points (within 60 degrees) at a vertex of
+   * another piece closer than GapLength times the local scale (the end's radius, or
+   * the geodesic step where the tube is thinner than that) is joined to it, nearest
+   * gaps first, only between pieces not yet joined; in [0, 100]; default 2, 0 joins
+   * nothing. Two separate tubes whose axes come that close would be touching.
+   */
+  vtkSetClampMacro(GapLength, double, 0.0, 100.0);
+  vtkGetMacro(GapLength, double);
+  ///@}
+
+  ///@{
+  /**
    * The processes that run the pipeline together, each with a piece of the surface
    * (ParaView's parallel server, or a VTK script under MPI): they agree on the grid
    * and add up their counts and votes, so that the pieces give the same result as
@@ -122,6 +136,7 @@ protected:
   double GeodesicStep = 0.0;
   int MinimumComponentSize = 8;
   double SpurLength = 2.0;
+  double GapLength = 2.0;
 
   vtkMultiProcessController* Controller = nullptr;
 

@@ -208,6 +208,11 @@
         <DoubleRangeDomain name="range" min="0" max="100" />
         <Documentation>Free side branches shorter than this many tube radii (at their junction) are pruned (default 2; 0 keeps all).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="GapLength" command="SetGapLength" number_of_elements="1"
+                            default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>Pieces of one axis broken by a gap (holes in the scan) are joined where a free end points at another piece closer than this many radii (or geodesic steps, for tubes thinner than a step) (default 2; 0 joins nothing).</Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Centerline" />
       </Hints>
@@ -300,6 +305,11 @@
         <DoubleRangeDomain name="range" min="0" max="100" />
         <Documentation>Free side branches shorter than this many radii are pruned (default 2).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="GapLength" command="SetGapLength" number_of_elements="1"
+                            default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>Pieces of one axis broken by a gap shorter than this many radii are joined (default 2; 0 joins nothing).</Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Rays">
         <Property name="AccumulationDistance" />
         <Property name="OrientationMode" />
@@ -316,6 +326,7 @@
         <Property name="GeodesicStep" />
         <Property name="MinimumComponentSize" />
         <Property name="SpurLength" />
+        <Property name="GapLength" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Centerline" />

@@ -292,6 +292,58 @@ TEST(GeodesicCenterlineGraph, SpursShorterThanTwoRadiiArePruned)
   EXPECT_LT(MaxDistanceToAxis(graph->GetOutput(), axis, 0, 2), 1.0 * Voxel);
 }
 
+// A hole all round a tube cuts its confident axis in two; the two ends face each
+// other across the gap and are joined again.
+TEST(GeodesicCenterlineGraph, AnAxisBrokenByAHoleIsJoinedAgain)
+{
+  const auto axis = StraightAxis(R, 60);
+  auto surface = WithoutBox(TubeSurface(axis, 0.5), { -10, -10, 27 }, { 10, 10, 33 });
+  Pipeline pipeline(surface, Dacc);
+  vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
+  graph->SetGapLength(0); // as the votes fall: the axis in two
+  graph->Update();
+  EXPECT_EQ(Analyze(graph->GetOutput()).Components, 2);
+  graph->SetGapLength(2); // the default
+  graph->Update();
+  const GraphStats s = Analyze(graph->GetOutput());
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 2);
+  EXPECT_EQ(s.Junctions, 0);
+  EXPECT_LT(MaxDistanceToAxis(graph->GetOutput(), axis), 0.5 * Voxel);
+}
+
+// A side branch whose surface is missing where it leaves the main tube: its axis
+// ends short of the main one and is joined to it, at a junction.
+TEST(GeodesicCenterlineGraph, ABranchBrokenOffNearItsJunctionIsJoinedToIt)
+{
+  std::vector<Segment> axis = StraightAxis(R, 60);
+  axis.push_back({ { 0, 0, 30 }, { 30, 0, 30 }, 4, 4 });
+  auto surface = WithoutBox(TubeSurface(axis, 0.5), { 6, -10, 20 }, { 12, 10, 40 });
+  Pipeline pipeline(surface, Dacc);
+  vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
+  graph->SetGapLength(0);
+  graph->Update();
+  EXPECT_EQ(Analyze(graph->GetOutput()).Components, 2);
+  graph->SetGapLength(2);
+  graph->Update();
+  const GraphStats s = Analyze(graph->GetOutput());
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 3);
+  EXPECT_EQ(s.Junctions, 1);
+  EXPECT_LT(MaxJunctionDistance(graph->GetOutput(), { 0, 0, 30 }), 2.0 * Voxel);
+}
+
+// Two tubes end to end, their axes 3 radii apart: two shapes, not one broken tube.
+TEST(GeodesicCenterlineGraph, TubesFurtherApartThanTheGapLengthStayApart)
+{
+  auto first = TubeSurface(StraightAxis(R, 30), 0.5);
+  auto second = Translated(first, { 0, 0, 30 + 3 * R });
+  auto graph = Centerline(Merged(first, second), Dacc);
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 2);
+  EXPECT_EQ(s.Ends, 4);
+}
+
 TEST(GeodesicCenterlineGraph, SameGraphOnOneAndManyThreads)
 {
   auto surface = OneSided(TubeSurface(YAxis(R, 30), 0.5), { 0, 0, 1 });
@@ -490,6 +542,7 @@ TEST(GeodesicCenterlineGraph, APieceTouchingTheRestOnlyAlongAnEdgeIsAPartOfItsOw
   graph->SetInputData(image);
   graph->SetDilationRadius(1);
   graph->SetSpurLength(0);
+  graph->SetGapLength(0); // the parts as they are
   graph->Update();
   vtkPolyData* out = graph->GetOutput();
   EXPECT_EQ(Analyze(out).Components, 2);
@@ -503,4 +556,7 @@ TEST(GeodesicCenterlineGraph, APieceTouchingTheRestOnlyAlongAnEdgeIsAPartOfItsOw
   }
   EXPECT_LT(lo, 8) << "the first row is there";
   EXPECT_GT(hi, 22) << "and the second";
+  graph->SetGapLength(2); // the default: one row carries on where the other stops
+  graph->Update();
+  EXPECT_EQ(Analyze(graph->GetOutput()).Components, 1);
 }

@@ -206,6 +206,38 @@ vtkSmartPointer<vtkPolyData> OneSided(vtkPolyData* mesh, const Vec3& direction)
   return WithPolys(mesh, kept);
 }
 
+vtkSmartPointer<vtkPolyData> WithoutBox(vtkPolyData* mesh, const Vec3& low, const Vec3& high)
+{
+  vtkNew<vtkCellArray> kept;
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    Vec3 centre{ 0, 0, 0 };
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      double p[3];
+      mesh->GetPoint(ids[k], p);
+      for (int a = 0; a < 3; ++a)
+      {
+        centre[a] += p[a] / n;
+      }
+    }
+    bool inside = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      inside = inside && centre[a] >= low[a] && centre[a] <= high[a];
+    }
+    if (!inside)
+    {
+      kept->InsertNextCell(n, ids);
+    }
+  }
+  return WithPolys(mesh, kept);
+}
+
 vtkSmartPointer<vtkPolyData> Scaled(vtkPolyData* mesh, double factor)
 {
   vtkNew<vtkTransform> t;

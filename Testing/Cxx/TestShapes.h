@@ -57,6 +57,8 @@ vtkSmartPointer<vtkPolyData> Reversed(vtkPolyData* mesh, double share = 1.0);
 /** An oriented point cloud: the face centres with their (winding) normals, no faces
  * (degenerate faces give no point). */
 vtkSmartPointer<vtkPolyData> PointCloud(vtkPolyData* mesh);
+/** The mesh without the faces whose centre lies in the box from `low` to `high`: a hole. */
+vtkSmartPointer<vtkPolyData> WithoutBox(vtkPolyData* mesh, const Vec3& low, const Vec3& high);
 /** Translate the mesh by `offset`. */
 vtkSmartPointer<vtkPolyData> Translated(vtkPolyData* mesh, const Vec3& offset);
 /** The mesh with Gaussian noise of `sigma` on every vertex coordinate (seeded, repeatable). */
