@@ -572,10 +572,51 @@ void JoinBrokenEnds(const std::vector<NodeSums>& sums,
   }
 }
 
+// The length of the shortest path from a to b that does not take the edge (a, b),
+// if shorter than `limit` (infinity otherwise): Dijkstra, stopped at the limit.
+double ShortestDetour(const std::vector<std::vector<std::pair<int32_t, double>>>& adjacency,
+  int32_t a, int32_t b, double limit)
+{
+  std::unordered_map<int32_t, double> reached{ { a, 0.0 } };
+  using Entry = std::pair<double, int32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> front;
+  front.emplace(0.0, a);
+  while (!front.empty())
+  {
+    const auto [d, v] = front.top();
+    front.pop();
+    if (v == b)
+    {
+      return d;
+    }
+    if (d > reached[v])
+    {
+      continue;
+    }
+    for (const auto& [w, length] : adjacency[v])
+    {
+      const double dw = d + length;
+      if ((v == a && w == b) || dw >= limit)
+      {
+        continue;
+      }
+      auto it = reached.find(w);
+      if (it == reached.end() || dw < it->second)
+      {
+        reached[w] = dw;
+        front.emplace(dw, w);
+      }
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
 // Where branches part, the bands can cut the junction region into several pieces
-// joined by short edges (a small loop of junctions). Merge junctions joined by an
-// edge shorter than 1.5 times the widest tube around them into one vertex: what
-// was a small loop becomes a single junction (a leftover stub is then a spur).
+// joined by short edges, or around a small loop. Merge into one vertex junctions
+// joined by an edge shorter than 1.5 times the widest tube around them, and the
+// vertices of loops shorter than the circumference of the widest tube around them
+// (no hole fits inside: not a loop of the shape): what was a small loop becomes a
+// single vertex (a leftover stub is then a spur).
 void MergeJunctions(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int32_t>>& edges)
 {
   const size_t n = sums.size();
@@ -592,18 +633,28 @@ void MergeJunctions(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, 
     around[e.first] = std::max(around[e.first], NodeRadius(sums[e.second]));
     around[e.second] = std::max(around[e.second], NodeRadius(sums[e.first]));
   }
-  UnionFind groups(n);
-  bool merged = false;
-  for (const auto& [a, b] : edges)
+  std::vector<double> length(edges.size());
+  std::vector<std::vector<std::pair<int32_t, double>>> adjacency(n);
+  for (size_t e = 0; e < edges.size(); ++e)
   {
-    if (degree[a] < 3 || degree[b] < 3)
-    {
-      continue;
-    }
+    const auto [a, b] = edges[e];
     double pa[3], pb[3];
     NodePosition(sums[a], pa);
     NodePosition(sums[b], pb);
-    if (std::sqrt(vtkMath::Distance2BetweenPoints(pa, pb)) < 1.5 * std::max(around[a], around[b]))
+    length[e] = std::sqrt(vtkMath::Distance2BetweenPoints(pa, pb));
+    adjacency[a].emplace_back(b, length[e]);
+    adjacency[b].emplace_back(a, length[e]);
+  }
+  UnionFind groups(n);
+  bool merged = false;
+  for (size_t e = 0; e < edges.size(); ++e)
+  {
+    const auto [a, b] = edges[e];
+    const double widest = std::max(around[a], around[b]);
+    const bool shortJunctionEdge =
+      degree[a] >= 3 && degree[b] >= 3 && length[e] < 1.5 * widest;
+    const double loop = 2 * vtkMath::Pi() * widest;
+    if (shortJunctionEdge || length[e] + ShortestDetour(adjacency, a, b, loop - length[e]) < loop)
     {
       groups.Union(a, b);
       merged = true;

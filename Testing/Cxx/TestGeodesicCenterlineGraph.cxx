@@ -560,3 +560,65 @@ TEST(GeodesicCenterlineGraph, APieceTouchingTheRestOnlyAlongAnEdgeIsAPartOfItsOw
   graph->Update();
   EXPECT_EQ(Analyze(graph->GetOutput()).Components, 1);
 }
+
+TEST(GeodesicCenterlineGraph, ALoopShorterThanTheTubeIsAroundIsOneVertex)
+{
+  // A row of confident voxels that opens into a ring of radius 6 voxels and goes
+  // on (as the bands can cut a wide junction region). In a tube of radius 8 that
+  // ring is shorter than the tube's circumference: no hole fits in it, so it is
+  // one vertex. In a tube of radius 0.5 it is a real loop, as a torus is.
+  for (const double tubeRadius : { 8.0, 0.5 })
+  {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(40, 24, 20);
+    image->SetSpacing(1, 1, 1);
+    const vtkIdType n = image->GetNumberOfPoints();
+    vtkNew<vtkFloatArray> confidence, radius;
+    vtkNew<vtkUnsignedIntArray> accumulation;
+    confidence->SetName("Confidence");
+    radius->SetName("Radius");
+    accumulation->SetName("Accumulation");
+    for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ confidence, radius, accumulation })
+    {
+      a->SetNumberOfTuples(n);
+      a->FillComponent(0, 0);
+      image->GetPointData()->AddArray(a);
+    }
+    auto confident = [&](int i, int j) {
+      int ijk[3] = { i, j, 10 };
+      const vtkIdType v = image->ComputePointId(ijk);
+      confidence->SetValue(v, 1.f);
+      radius->SetValue(v, static_cast<float>(tubeRadius));
+      accumulation->SetValue(v, i == 2 ? 11 : 10);
+    };
+    for (int i = 2; i <= 13; ++i)
+    {
+      confident(i, 12);
+      confident(i + 24, 12);
+    }
+    for (int k = 0; k < 64; ++k)
+    {
+      const double a = 2 * vtkMath::Pi() * k / 64;
+      confident(static_cast<int>(std::lround(19.5 + 6 * std::cos(a))),
+        static_cast<int>(std::lround(12 + 6 * std::sin(a))));
+    }
+    vtkNew<vtkGeodesicCenterlineGraph> graph;
+    graph->SetInputData(image);
+    graph->SetDilationRadius(1);
+    graph->SetSpurLength(0);
+    graph->Update();
+    const GraphStats s = Analyze(graph->GetOutput());
+    EXPECT_EQ(s.Components, 1) << tubeRadius;
+    EXPECT_EQ(s.Ends, 2) << tubeRadius;
+    if (tubeRadius > 1)
+    {
+      EXPECT_EQ(s.Loops, 0) << tubeRadius;
+      EXPECT_EQ(s.Junctions, 0) << tubeRadius;
+    }
+    else
+    {
+      EXPECT_EQ(s.Loops, 1) << tubeRadius;
+      EXPECT_EQ(s.Junctions, 2) << tubeRadius;
+    }
+  }
+}
