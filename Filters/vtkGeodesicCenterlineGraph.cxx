@@ -197,6 +197,8 @@ struct NodeSums
   bool Refined = false;
   double Point[3] = { 0, 0, 0 };
   double PointRadius = 0;
+  // Set by PruneSpurs: a junction that lost a spur.
+  bool LostSpur = false;
 };
 
 // Drops the `removed` vertices and their edges, numbering the others in order.
@@ -468,13 +470,57 @@ void PlaceJunctions(std::vector<NodeSums>& sums, const std::vector<std::pair<int
   }
 }
 
+using WeightedAdjacency = std::vector<std::vector<std::pair<int32_t, double>>>;
+
+// The length of the shortest path from a to b along the graph (without the edge
+// (a, b) if `detour`), if shorter than `limit`, infinity otherwise: Dijkstra,
+// stopped at the limit.
+double PathLength(
+  const WeightedAdjacency& adjacency, int32_t a, int32_t b, double limit, bool detour)
+{
+  std::unordered_map<int32_t, double> reached{ { a, 0.0 } };
+  using Entry = std::pair<double, int32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> front;
+  front.emplace(0.0, a);
+  while (!front.empty())
+  {
+    const auto [d, v] = front.top();
+    front.pop();
+    if (v == b)
+    {
+      return d;
+    }
+    if (d > reached[v])
+    {
+      continue;
+    }
+    for (const auto& [w, length] : adjacency[v])
+    {
+      const double dw = d + length;
+      if ((detour && v == a && w == b) || dw >= limit)
+      {
+        continue;
+      }
+      auto it = reached.find(w);
+      if (it == reached.end() || dw < it->second)
+      {
+        reached[w] = dw;
+        front.emplace(dw, w);
+      }
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
 // Holes in a scan, or confidence that thins out for a few voxels, break one tube's
-// axis into pieces, each with free ends facing the gap. Join an end to the nearest
-// vertex of another piece that it points at (within 60 degrees), closer than
-// `factor` times its scale: its radius, or `minimumScale` (the band step) where the
-// tube is thinner than the graph resolves. Gaps are taken shortest first, each
-// joining two pieces not joined yet, so no loop is made; a vertex without edges has
-// no direction and joins the nearest piece in reach.
+// axis into pieces, each with free ends facing the gap. Join a free end to a vertex
+// that it points at (within 60 degrees), closer than `factor` times the scale
+// there: the larger radius of the two (a branch broken off where it leaves a wider
+// tube ends at least that tube's radius from its axis), or `minimumScale` (the band
+// step) where tubes are thinner than the graph resolves. The vertex is on another
+// piece, or on the same piece if the loop this closes is longer than the tube's
+// circumference (a ring broken by a hole). Gaps are taken shortest first; a vertex
+// without edges has no direction and joins the nearest piece in reach.
 void JoinBrokenEnds(const std::vector<NodeSums>& sums,
   std::vector<std::pair<int32_t, int32_t>>& edges, double factor, double minimumScale)
 {
@@ -491,14 +537,26 @@ void JoinBrokenEnds(const std::vector<NodeSums>& sums,
     neighbours[e.second].push_back(e.first);
     pieces.Union(e.first, e.second);
   }
+  WeightedAdjacency adjacency(n); // for the length of a loop that a gap would close
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(n));
+  double widest = 0;
   for (size_t v = 0; v < n; ++v)
   {
     double x[3];
     NodePosition(sums[v], x);
     points->SetPoint(static_cast<vtkIdType>(v), x);
+    widest = std::max(widest, NodeRadius(sums[v]));
+  }
+  for (const auto& [a, b] : edges)
+  {
+    double pa[3], pb[3];
+    points->GetPoint(a, pa);
+    points->GetPoint(b, pb);
+    const double length = std::sqrt(vtkMath::Distance2BetweenPoints(pa, pb));
+    adjacency[a].emplace_back(b, length);
+    adjacency[b].emplace_back(a, length);
   }
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(points);
@@ -535,20 +593,27 @@ void JoinBrokenEnds(const std::vector<NodeSums>& sums,
         continue;
       }
     }
-    const double reach = factor * std::max(NodeRadius(sums[v]), minimumScale);
-    locator->FindPointsWithinRadius(reach, x, near);
+    const double scale = std::max(NodeRadius(sums[v]), minimumScale);
+    locator->FindPointsWithinRadius(factor * std::max(scale, widest), x, near);
     for (vtkIdType k = 0; k < near->GetNumberOfIds(); ++k)
     {
       const int32_t w = static_cast<int32_t>(near->GetId(k));
-      if (pieces.Find(w) == pieces.Find(static_cast<int32_t>(v)))
-      {
-        continue;
-      }
       double y[3];
       points->GetPoint(w, y);
       vtkMath::Subtract(y, x, y);
       const double length = vtkMath::Norm(y);
-      if (neighbours[v].size() == 1 && vtkMath::Dot(out, y) < 0.5 * length)
+      const double reach = factor * std::max(scale, NodeRadius(sums[w]));
+      if (w == static_cast<int32_t>(v) || length > reach ||
+        (neighbours[v].size() == 1 && vtkMath::Dot(out, y) < 0.5 * length))
+      {
+        continue;
+      }
+      // Within one piece, a gap closes a loop: one the shape has (a ring broken by
+      // a hole) only if it is longer than the tube's circumference (see
+      // MergeJunctions).
+      const double loop = 2 * vtkMath::Pi() * reach / factor;
+      if (pieces.Find(w) == pieces.Find(static_cast<int32_t>(v)) &&
+        length + PathLength(adjacency, static_cast<int32_t>(v), w, loop, false) < loop)
       {
         continue;
       }
@@ -556,13 +621,22 @@ void JoinBrokenEnds(const std::vector<NodeSums>& sums,
     }
   }
   std::sort(gaps.begin(), gaps.end());
+  // Each end is joined once; pieces once to each other, and a piece to itself
+  // (closing a loop) only by two free ends.
+  std::vector<char> free(n, 0);
+  for (size_t v = 0; v < n; ++v)
+  {
+    free[v] = neighbours[v].size() <= 1;
+  }
   bool joined = false;
   for (const Gap& g : gaps)
   {
-    if (pieces.Find(g.End) != pieces.Find(g.Other))
+    const bool apart = pieces.Find(g.End) != pieces.Find(g.Other);
+    if (free[g.End] && (apart || free[g.Other]))
     {
       pieces.Union(g.End, g.Other);
       edges.emplace_back(std::min(g.End, g.Other), std::max(g.End, g.Other));
+      free[g.End] = free[g.Other] = 0;
       joined = true;
     }
   }
@@ -570,45 +644,6 @@ void JoinBrokenEnds(const std::vector<NodeSums>& sums,
   {
     std::sort(edges.begin(), edges.end());
   }
-}
-
-// The length of the shortest path from a to b that does not take the edge (a, b),
-// if shorter than `limit` (infinity otherwise): Dijkstra, stopped at the limit.
-double ShortestDetour(const std::vector<std::vector<std::pair<int32_t, double>>>& adjacency,
-  int32_t a, int32_t b, double limit)
-{
-  std::unordered_map<int32_t, double> reached{ { a, 0.0 } };
-  using Entry = std::pair<double, int32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> front;
-  front.emplace(0.0, a);
-  while (!front.empty())
-  {
-    const auto [d, v] = front.top();
-    front.pop();
-    if (v == b)
-    {
-      return d;
-    }
-    if (d > reached[v])
-    {
-      continue;
-    }
-    for (const auto& [w, length] : adjacency[v])
-    {
-      const double dw = d + length;
-      if ((v == a && w == b) || dw >= limit)
-      {
-        continue;
-      }
-      auto it = reached.find(w);
-      if (it == reached.end() || dw < it->second)
-      {
-        reached[w] = dw;
-        front.emplace(dw, w);
-      }
-    }
-  }
-  return std::numeric_limits<double>::infinity();
 }
 
 // Where branches part, the bands can cut the junction region into several pieces
@@ -634,7 +669,7 @@ void MergeJunctions(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, 
     around[e.second] = std::max(around[e.second], NodeRadius(sums[e.first]));
   }
   std::vector<double> length(edges.size());
-  std::vector<std::vector<std::pair<int32_t, double>>> adjacency(n);
+  WeightedAdjacency adjacency(n);
   for (size_t e = 0; e < edges.size(); ++e)
   {
     const auto [a, b] = edges[e];
@@ -654,7 +689,7 @@ void MergeJunctions(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, 
     const bool shortJunctionEdge =
       degree[a] >= 3 && degree[b] >= 3 && length[e] < 1.5 * widest;
     const double loop = 2 * vtkMath::Pi() * widest;
-    if (shortJunctionEdge || length[e] + ShortestDetour(adjacency, a, b, loop - length[e]) < loop)
+    if (shortJunctionEdge || length[e] + PathLength(adjacency, a, b, loop - length[e], true) < loop)
     {
       groups.Union(a, b);
       merged = true;
@@ -774,11 +809,54 @@ void PruneSpurs(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int3
           removed[v] = 1;
         }
         --degree[current];
+        sums[current].LostSpur = true;
         changed = true;
       }
     }
   }
   RemoveNodes(sums, edges, removed);
+}
+
+// A junction whose spur was pruned, left with two edges, is still where the
+// junction's piece was (its barycentre, pulled towards the spur, never placed on
+// rays): it goes midway between its two neighbours, back onto the branch.
+void StraightenFormerJunctions(
+  std::vector<NodeSums>& sums, const std::vector<std::pair<int32_t, int32_t>>& edges)
+{
+  const size_t n = sums.size();
+  std::vector<std::vector<int32_t>> neighbours(n);
+  for (const auto& e : edges)
+  {
+    neighbours[e.first].push_back(e.second);
+    neighbours[e.second].push_back(e.first);
+  }
+  std::vector<std::array<double, 4>> placed(n); // from the positions before any move
+  for (size_t v = 0; v < n; ++v)
+  {
+    if (!sums[v].LostSpur || neighbours[v].size() != 2)
+    {
+      continue;
+    }
+    double a[3], b[3];
+    NodePosition(sums[neighbours[v][0]], a);
+    NodePosition(sums[neighbours[v][1]], b);
+    for (int k = 0; k < 3; ++k)
+    {
+      placed[v][k] = 0.5 * (a[k] + b[k]);
+    }
+    placed[v][3] =
+      0.5 * (NodeRadius(sums[neighbours[v][0]]) + NodeRadius(sums[neighbours[v][1]]));
+  }
+  for (size_t v = 0; v < n; ++v)
+  {
+    if (!sums[v].LostSpur || neighbours[v].size() != 2)
+    {
+      continue;
+    }
+    std::copy(placed[v].begin(), placed[v].begin() + 3, sums[v].Point);
+    sums[v].PointRadius = placed[v][3];
+    sums[v].Refined = true;
+  }
 }
 } // namespace
 
@@ -1155,6 +1233,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
   JoinBrokenEnds(sums, edges, this->GapLength, step * h);
   MergeJunctions(sums, edges);
   PruneSpurs(sums, edges, this->SpurLength);
+  StraightenFormerJunctions(sums, edges);
   if (surface)
   {
     PlaceJunctions(sums, edges, 2 * step * h);

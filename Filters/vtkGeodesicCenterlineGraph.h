@@ -102,8 +102,8 @@ public:
   /**
    * Holes in a scan, or confidence that thins out, can break one tube's axis into
    * separate pieces. A free end that points (within 60 degrees) at a vertex of
-   * another piece closer than GapLength times the local scale (the end's radius, or
-   * the geodesic step where the tube is thinner than that) is joined to it, nearest
+   * another piece closer than GapLength times the local scale (the larger radius of
+   * the two, or the geodesic step where tubes are thinner than that) is joined to it, nearest
    * gaps first, only between pieces not yet joined; in [0, 100]; default 2, 0 joins
    * nothing. Two separate tubes whose axes come that close would be touching.
    */

@@ -116,11 +116,14 @@ public:
 
   ///@{
   /**
-   * Re-estimate each ray's normal as the normal of the plane through the ray
-   * origins within NormalSmoothingRadius (world units; 0, the default, means 0.18
-   * times the accumulation distance, about a quarter of the widest tube's radius),
-   * turned to agree with the ray's own. On by default: the noise of a scan tilts
-   * face normals, and tilted rays meet off the axis, towards the scanned side.
+   * Re-estimate each ray's normal as the normal at its origin of the quadric that
+   * fits the ray origins within NormalSmoothingRadius best (world units; 0, the
+   * default, means 0.18 times the accumulation distance, about a quarter of the
+   * widest tube's radius), turned to agree with the ray's own; the quadric's slopes
+   * are shrunk towards those of the neighbours' plane by their signal to noise. On
+   * by default: the noise of a scan tilts face normals, and tilted rays meet off the
+   * axis, towards the scanned side. (A plane through the neighbours would be tilted
+   * at the edges of a partial scan, where they all lie on one side.)
    */
   vtkSetMacro(SmoothNormals, bool);
   vtkGetMacro(SmoothNormals, bool);

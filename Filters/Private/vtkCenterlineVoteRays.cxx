@@ -503,6 +503,53 @@ std::vector<double> GhostSamples(const RaySamples& samples, double radius, const
 }
 }
 
+// The normal at `origin` of the quadric that fits its neighbours best (a jet of
+// order 2 in the frame of their plane: w = a + b u + c v + d u^2 + e u v + f v^2).
+// The plane of the neighbours is tilted where they lie on one side of the origin
+// (at the edge of a partial scan, on a curved surface: the rays from there miss
+// the axis); the quadric is not. The plane's normal where the fit is degenerate.
+Eigen::Vector3d JetNormal(const double* xyz, vtkIdList* ids, const Eigen::Vector3d& origin,
+  const Eigen::Matrix3d& frame, double radius)
+{
+  const Eigen::Vector3d plane = frame.col(0);
+  const vtkIdType m = ids->GetNumberOfIds();
+  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
+  double btb = 0;
+  for (vtkIdType k = 0; k < m; ++k)
+  {
+    const Eigen::Vector3d d =
+      (Eigen::Map<const Eigen::Vector3d>(xyz + 3 * ids->GetId(k)) - origin) / radius;
+    const double u = d.dot(frame.col(2)), v = d.dot(frame.col(1)), w = d.dot(frame.col(0));
+    Eigen::Matrix<double, 6, 1> row;
+    row << 1, u, v, u * u, u * v, v * v;
+    ata += row * row.transpose();
+    atb += w * row;
+    btb += w * w;
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(ata);
+  if (solver.info() != Eigen::Success || !(solver.rcond() > 1e-6))
+  {
+    return plane;
+  }
+  const Eigen::Matrix<double, 6, 1> jet = solver.solve(atb);
+  // Noise makes the slopes of a quadric uncertain, most where the neighbours are
+  // one-sided: shrink each towards the plane's by its signal to noise,
+  // s^2 / (s^2 + var(s)), var(s) from the residuals.
+  const double residual = m > 6 ? std::max(0.0, btb - jet.dot(atb)) / static_cast<double>(m - 6) : 0.0;
+  Eigen::Matrix<double, 6, 2> unit = Eigen::Matrix<double, 6, 2>::Zero();
+  unit(1, 0) = unit(2, 1) = 1;
+  const Eigen::Matrix<double, 6, 2> inverse = solver.solve(unit); // columns 1, 2 of the inverse
+  double slope[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    const double s = jet[1 + k], var = residual * inverse(1 + k, k);
+    slope[k] = s * s + var > 0 ? s * s * s / (s * s + var) : 0.0;
+  }
+  Eigen::Vector3d n = frame.col(0) - slope[0] * frame.col(2) - slope[1] * frame.col(1);
+  return n.allFinite() ? Eigen::Vector3d(n.normalized()) : plane;
+}
+
 void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks)
 {
   if (!(radius > 0))
@@ -558,7 +605,8 @@ void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks)
           cov += d * d.transpose();
         }
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-        Eigen::Vector3d nrm = eig.eigenvectors().col(0);
+        const Eigen::Vector3d nrm = JetNormal(xyz, ids,
+          Eigen::Map<const Eigen::Vector3d>(xyz + 3 * s), eig.eigenvectors(), radius);
         const double sign = own[0] * nrm[0] + own[1] * nrm[1] + own[2] * nrm[2] < 0 ? -1 : 1;
         for (int a = 0; a < 3; ++a)
         {

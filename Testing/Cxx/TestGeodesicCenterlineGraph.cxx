@@ -312,25 +312,74 @@ TEST(GeodesicCenterlineGraph, AnAxisBrokenByAHoleIsJoinedAgain)
   EXPECT_LT(MaxDistanceToAxis(graph->GetOutput(), axis), 0.5 * Voxel);
 }
 
-// A side branch whose surface is missing where it leaves the main tube: its axis
-// ends short of the main one and is joined to it, at a junction.
+// A side branch whose axis stops short of the main one (the scan missed where it
+// leaves the main tube): the branch's free end points at the main axis, a gap of
+// 6 voxels in tubes of radius 4, and is joined to it, at a junction.
 TEST(GeodesicCenterlineGraph, ABranchBrokenOffNearItsJunctionIsJoinedToIt)
 {
-  std::vector<Segment> axis = StraightAxis(R, 60);
-  axis.push_back({ { 0, 0, 30 }, { 30, 0, 30 }, 4, 4 });
-  auto surface = WithoutBox(TubeSurface(axis, 0.5), { 6, -10, 20 }, { 12, 10, 40 });
-  Pipeline pipeline(surface, Dacc);
-  vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(40, 40, 20);
+  image->SetSpacing(1, 1, 1);
+  const vtkIdType n = image->GetNumberOfPoints();
+  vtkNew<vtkFloatArray> confidence, radius;
+  vtkNew<vtkUnsignedIntArray> accumulation;
+  confidence->SetName("Confidence");
+  radius->SetName("Radius");
+  accumulation->SetName("Accumulation");
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ confidence, radius, accumulation })
+  {
+    a->SetNumberOfTuples(n);
+    a->FillComponent(0, 0);
+    image->GetPointData()->AddArray(a);
+  }
+  auto confident = [&](int i, int j) {
+    int ijk[3] = { i, j, 10 };
+    const vtkIdType v = image->ComputePointId(ijk);
+    confidence->SetValue(v, 1.f);
+    radius->SetValue(v, 4.f);
+    accumulation->SetValue(v, i == 2 && j == 5 ? 11 : 10);
+  };
+  for (int i = 2; i <= 37; ++i)
+  {
+    confident(i, 5); // the main axis along x
+  }
+  for (int j = 11; j <= 37; ++j)
+  {
+    confident(20, j); // the branch along y, from 6 voxels off the main axis
+  }
+  vtkNew<vtkGeodesicCenterlineGraph> graph;
+  graph->SetInputData(image);
+  graph->SetDilationRadius(1);
   graph->SetGapLength(0);
   graph->Update();
   EXPECT_EQ(Analyze(graph->GetOutput()).Components, 2);
-  graph->SetGapLength(2);
+  graph->SetGapLength(2); // the default
   graph->Update();
   const GraphStats s = Analyze(graph->GetOutput());
   EXPECT_EQ(s.Components, 1);
   EXPECT_EQ(s.Ends, 3);
   EXPECT_EQ(s.Junctions, 1);
-  EXPECT_LT(MaxJunctionDistance(graph->GetOutput(), { 0, 0, 30 }), 2.0 * Voxel);
+  EXPECT_LT(MaxJunctionDistance(graph->GetOutput(), { 20, 5, 10 }), 2.0);
+}
+
+// A ring broken by a hole: the two ends of its one piece face each other, and
+// the loop they close is much longer than the tube's circumference.
+TEST(GeodesicCenterlineGraph, ARingBrokenByAHoleIsClosedAgain)
+{
+  auto surface = WithoutBox(TubeSurface(TorusAxis(20, 4), 0.5), { 10, -3.5, -10 }, { 30, 3.5, 10 });
+  Pipeline pipeline(surface, Dacc);
+  vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
+  graph->SetGapLength(0);
+  graph->Update();
+  const GraphStats open = Analyze(graph->GetOutput());
+  EXPECT_EQ(open.Ends, 2);
+  EXPECT_EQ(open.Loops, 0);
+  graph->SetGapLength(2);
+  graph->Update();
+  const GraphStats s = Analyze(graph->GetOutput());
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 0);
+  EXPECT_EQ(s.Loops, 1);
 }
 
 // Two tubes end to end, their axes 3 radii apart: two shapes, not one broken tube.

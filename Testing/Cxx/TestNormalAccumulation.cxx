@@ -472,3 +472,37 @@ TEST(NormalAccumulation, RaysDoNotDependOnTheOrderOrSplitOfTheFaces)
   EXPECT_TRUE(a == whole);
   EXPECT_TRUE(rays(Piece(surface, [](vtkIdType) { return true; })) == whole);
 }
+
+TEST(NormalAccumulation, RaysFromTheEdgeOfAPartialScanPassThroughTheAxis)
+{
+  // Half a cylinder of radius 5 along z. At the scan's edges the neighbours of a
+  // sample all lie on one side of it: the plane through them is tilted by about
+  // half the smoothing radius over the radius, and its rays would miss the axis
+  // by about half the smoothing radius (0.7 here, 0.14 radius). The normals must
+  // follow the curved surface right up to the edge.
+  constexpr double radius = 5, dacc = 8;
+  auto half = OneSided(TubeSurface(StraightAxis(radius, 60), 0.5), { 0, 1, 0 });
+  auto image = Accumulate(half, dacc);
+  auto* origins = vtkDoubleArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayOrigins"));
+  auto* normals = vtkFloatArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayNormals"));
+  ASSERT_TRUE(origins && normals);
+  double worstEdge = 0;
+  int edgeRays = 0;
+  for (vtkIdType s = 0; s < origins->GetNumberOfTuples(); ++s)
+  {
+    double p[3], d[3];
+    origins->GetTuple(s, p);
+    normals->GetTuple(s, d);
+    if (p[2] < 10 || p[2] > 50 || p[1] > 1.0) // the side walls' last millimetre only
+    {
+      continue;
+    }
+    // Distance between the ray's line and the z axis: |p . (d x z)| / |d x z|.
+    const double cross[2] = { d[1], -d[0] };
+    const double norm = std::hypot(cross[0], cross[1]);
+    worstEdge = std::max(worstEdge, std::abs(p[0] * cross[0] + p[1] * cross[1]) / norm);
+    ++edgeRays;
+  }
+  EXPECT_GT(edgeRays, 100);
+  EXPECT_LT(worstEdge, 0.03 * radius);
+}
