@@ -233,7 +233,10 @@ inline void WalkRay(const VoxelGrid& grid, const double origin[3], const float d
 /**
  * The voxel the ray votes for: the one of largest count along it, the middle one
  * of the first run of equal largest counts (a flat peak must not pull votes
- * towards the scanned side); -1 when the largest count is below `minimumCount`.
+ * towards the scanned side); -1 when the largest count is below `minimumCount`,
+ * or is that of the voxel the ray starts in: a ray whose count never rises above
+ * its start, on the surface among its neighbours' origins, met no axis (noise has
+ * turned its normal), and its vote would make the surface confident.
  * `counts` are held as `layout` says. `visited` is scratch space.
  */
 inline vtkIdType FindVote(const VoxelGrid& grid, const VoxelLayout& layout, const vtkTypeUInt32* counts,
@@ -266,7 +269,7 @@ inline vtkIdType FindVote(const VoxelGrid& grid, const VoxelLayout& layout, cons
     ++step;
     return true;
   });
-  return (runStart >= 0 && best >= minimumCount) ? visited[runStart + (runLength - 1) / 2] : -1;
+  return (runStart > 0 && best >= minimumCount) ? visited[runStart + (runLength - 1) / 2] : -1;
 }
 
 /**

@@ -13,7 +13,13 @@ spec.loader.exec_module(bench)
 
 CASES = [("Y", "arc 126"), ("Y", "30% holes"), ("Y", "20% reversed"), ("loop", "one-sided"),
          ("straight", "decimated 5%"), ("bent", "arc 90"), ("helix", "arc 126"), ("tree", "one-sided"),
-         ("straight", "metres")]
+         ("straight", "metres"), ("helix", "arc 90"), ("loop", "30% holes")]
+
+# Noisy one-sided point clouds with other noise than the benchmark's. Each failed
+# while a ray could vote for the voxel it starts in (its count never rising above
+# that): such rays, where noise turned the normals, put confident voxels on the
+# surface and the graph's ends ran out to it (p95 0.57, 0.59, 0.48 radius).
+CLOUDS = [("straight", 13), ("bent", 11), ("bent", 12)]
 
 
 @pytest.mark.parametrize("shape,variant", CASES)
@@ -28,3 +34,14 @@ def test_case_passes(shape, variant):
             assert bench.passes(score, truth), score
             return
     pytest.fail("no variant " + variant)
+
+
+@pytest.mark.parametrize("shape,seed", CLOUDS)
+def test_noisy_cloud_passes(shape, seed):
+    make, view = bench.SHAPES[shape]
+    axis = make()
+    truth = bench.Truth(axis)
+    surface = bench.shapes.tube_surface(axis, min(0.8, 0.2 * min(min(s[2], s[3]) for s in axis)))
+    cloud = bench.point_cloud(bench.noise(bench.one_sided(surface, view), 0.1, truth, seed=seed))
+    score = bench.run_case(cloud, truth, 1.0)
+    assert bench.passes(score, truth), score
