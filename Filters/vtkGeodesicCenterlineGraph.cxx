@@ -740,9 +740,12 @@ void MergeJunctions(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, 
 
 // Noise on the surface makes short side branches: chains from a free end to a
 // junction, shorter than the tube is wide there. Remove those shorter than
-// `factor` times the junction's radius, one at a time so that a junction left
-// with two branches becomes a plain vertex before the next spur is judged.
-void PruneSpurs(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int32_t>>& edges, double factor)
+// `factor` times the junction's radius, or than `factor` times `minimumScale` (the
+// band step) where the tube is thinner than the graph resolves, one at a time so
+// that a junction left with two branches becomes a plain vertex before the next
+// spur is judged.
+void PruneSpurs(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int32_t>>& edges,
+  double factor, double minimumScale)
 {
   if (!(factor > 0))
   {
@@ -802,7 +805,8 @@ void PruneSpurs(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int3
         }
         chain.push_back(current);
       }
-      if (degree[current] >= 3 && length < factor * NodeRadius(sums[current]))
+      if (degree[current] >= 3 &&
+        length < factor * std::max(NodeRadius(sums[current]), minimumScale))
       {
         for (int32_t v : chain)
         {
@@ -1232,7 +1236,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
 
   JoinBrokenEnds(sums, edges, this->GapLength, step * h);
   MergeJunctions(sums, edges);
-  PruneSpurs(sums, edges, this->SpurLength);
+  PruneSpurs(sums, edges, this->SpurLength, step * h);
   StraightenFormerJunctions(sums, edges);
   if (surface)
   {

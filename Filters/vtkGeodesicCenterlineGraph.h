@@ -92,7 +92,8 @@ public:
   ///@{
   /**
    * Side branches that end free and are shorter than SpurLength times the tube
-   * radius at their junction are removed as noise, in [0, 100]; default 2, 0 keeps all.
+   * radius at their junction (or the geodesic step, where the tube is thinner than
+   * that) are removed as noise, in [0, 100]; default 2, 0 keeps all.
    */
   vtkSetClampMacro(SpurLength, double, 0.0, 100.0);
   vtkGetMacro(SpurLength, double);

@@ -206,7 +206,7 @@
       <DoubleVectorProperty name="SpurLength" command="SetSpurLength" number_of_elements="1"
                             default_values="2" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100" />
-        <Documentation>Free side branches shorter than this many tube radii (at their junction) are pruned (default 2; 0 keeps all).</Documentation>
+        <Documentation>Free side branches shorter than this many tube radii (at their junction; geodesic steps where the tube is thinner than a step) are pruned (default 2; 0 keeps all).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="GapLength" command="SetGapLength" number_of_elements="1"
                             default_values="2" panel_visibility="advanced">

@@ -62,6 +62,39 @@ void AxisError(vtkPolyData* graph, double zmin, double zmax, double& meanY, doub
   meanY = n ? sum / n : 1e9;
 }
 
+// A confidence image made by hand, in the plane k = 10 of a grid of unit voxels:
+// voxels set with Confident() have confidence 1, the given radius and count
+// (votes = count); all others 0.
+struct ConfidentImage
+{
+  vtkNew<vtkImageData> Image;
+  vtkNew<vtkFloatArray> Confidence, Radius;
+  vtkNew<vtkUnsignedIntArray> Accumulation;
+  ConfidentImage(int nx, int ny)
+  {
+    this->Image->SetDimensions(nx, ny, 20);
+    this->Image->SetSpacing(1, 1, 1);
+    this->Confidence->SetName("Confidence");
+    this->Radius->SetName("Radius");
+    this->Accumulation->SetName("Accumulation");
+    for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ this->Confidence, this->Radius,
+           this->Accumulation })
+    {
+      a->SetNumberOfTuples(this->Image->GetNumberOfPoints());
+      a->FillComponent(0, 0);
+      this->Image->GetPointData()->AddArray(a);
+    }
+  }
+  void Confident(int i, int j, double radius, vtkTypeUInt32 count = 10)
+  {
+    int ijk[3] = { i, j, 10 };
+    const vtkIdType v = this->Image->ComputePointId(ijk);
+    this->Confidence->SetValue(v, 1.f);
+    this->Radius->SetValue(v, static_cast<float>(radius));
+    this->Accumulation->SetValue(v, count);
+  }
+};
+
 constexpr double R = 5.0;      // tube radius
 constexpr double Dacc = 8.0;   // ray length, so the voxel is 1
 constexpr double Voxel = Dacc / 8;
@@ -317,38 +350,17 @@ TEST(GeodesicCenterlineGraph, AnAxisBrokenByAHoleIsJoinedAgain)
 // 6 voxels in tubes of radius 4, and is joined to it, at a junction.
 TEST(GeodesicCenterlineGraph, ABranchBrokenOffNearItsJunctionIsJoinedToIt)
 {
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(40, 40, 20);
-  image->SetSpacing(1, 1, 1);
-  const vtkIdType n = image->GetNumberOfPoints();
-  vtkNew<vtkFloatArray> confidence, radius;
-  vtkNew<vtkUnsignedIntArray> accumulation;
-  confidence->SetName("Confidence");
-  radius->SetName("Radius");
-  accumulation->SetName("Accumulation");
-  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ confidence, radius, accumulation })
-  {
-    a->SetNumberOfTuples(n);
-    a->FillComponent(0, 0);
-    image->GetPointData()->AddArray(a);
-  }
-  auto confident = [&](int i, int j) {
-    int ijk[3] = { i, j, 10 };
-    const vtkIdType v = image->ComputePointId(ijk);
-    confidence->SetValue(v, 1.f);
-    radius->SetValue(v, 4.f);
-    accumulation->SetValue(v, i == 2 && j == 5 ? 11 : 10);
-  };
+  ConfidentImage image(40, 40);
   for (int i = 2; i <= 37; ++i)
   {
-    confident(i, 5); // the main axis along x
+    image.Confident(i, 5, 4, i == 2 ? 11 : 10); // the main axis along x, its seed at its start
   }
   for (int j = 11; j <= 37; ++j)
   {
-    confident(20, j); // the branch along y, from 6 voxels off the main axis
+    image.Confident(20, j, 4); // the branch along y, from 6 voxels off the main axis
   }
   vtkNew<vtkGeodesicCenterlineGraph> graph;
-  graph->SetInputData(image);
+  graph->SetInputData(image.Image);
   graph->SetDilationRadius(1);
   graph->SetGapLength(0);
   graph->Update();
@@ -560,35 +572,14 @@ TEST(GeodesicCenterlineGraph, APieceTouchingTheRestOnlyAlongAnEdgeIsAPartOfItsOw
   // edges. The fast marching moves through faces: the second row must be a part
   // of its own, with its own seed, not a piece the marching from the first cannot
   // reach (which was dropped without a word).
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(32, 24, 20);
-  image->SetSpacing(1, 1, 1);
-  const vtkIdType n = image->GetNumberOfPoints();
-  vtkNew<vtkFloatArray> confidence, radius;
-  vtkNew<vtkUnsignedIntArray> accumulation;
-  confidence->SetName("Confidence");
-  radius->SetName("Radius");
-  accumulation->SetName("Accumulation");
-  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ confidence, radius, accumulation })
-  {
-    a->SetNumberOfTuples(n);
-    a->FillComponent(0, 0);
-    image->GetPointData()->AddArray(a);
-  }
-  auto confident = [&](int i, int j, vtkTypeUInt32 count) {
-    int ijk[3] = { i, j, 10 };
-    const vtkIdType v = image->ComputePointId(ijk);
-    confidence->SetValue(v, 1.f);
-    radius->SetValue(v, 1.f);
-    accumulation->SetValue(v, count);
-  };
+  ConfidentImage image(32, 24);
   for (int i = 5; i <= 14; ++i)
   {
-    confident(i, 10, i == 5 ? 11 : 10); // the first row, its seed at its start
-    confident(i + 11, 12, 10);          // the second, one voxel up and past its end
+    image.Confident(i, 10, 1, i == 5 ? 11 : 10); // the first row, its seed at its start
+    image.Confident(i + 11, 12, 1);              // the second, one voxel up and past its end
   }
   vtkNew<vtkGeodesicCenterlineGraph> graph;
-  graph->SetInputData(image);
+  graph->SetInputData(image.Image);
   graph->SetDilationRadius(1);
   graph->SetSpurLength(0);
   graph->SetGapLength(0); // the parts as they are
@@ -618,41 +609,20 @@ TEST(GeodesicCenterlineGraph, ALoopShorterThanTheTubeIsAroundIsOneVertex)
   // one vertex. In a tube of radius 0.5 it is a real loop, as a torus is.
   for (const double tubeRadius : { 8.0, 0.5 })
   {
-    vtkNew<vtkImageData> image;
-    image->SetDimensions(40, 24, 20);
-    image->SetSpacing(1, 1, 1);
-    const vtkIdType n = image->GetNumberOfPoints();
-    vtkNew<vtkFloatArray> confidence, radius;
-    vtkNew<vtkUnsignedIntArray> accumulation;
-    confidence->SetName("Confidence");
-    radius->SetName("Radius");
-    accumulation->SetName("Accumulation");
-    for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ confidence, radius, accumulation })
-    {
-      a->SetNumberOfTuples(n);
-      a->FillComponent(0, 0);
-      image->GetPointData()->AddArray(a);
-    }
-    auto confident = [&](int i, int j) {
-      int ijk[3] = { i, j, 10 };
-      const vtkIdType v = image->ComputePointId(ijk);
-      confidence->SetValue(v, 1.f);
-      radius->SetValue(v, static_cast<float>(tubeRadius));
-      accumulation->SetValue(v, i == 2 ? 11 : 10);
-    };
+    ConfidentImage image(40, 24);
     for (int i = 2; i <= 13; ++i)
     {
-      confident(i, 12);
-      confident(i + 24, 12);
+      image.Confident(i, 12, tubeRadius, i == 2 ? 11 : 10);
+      image.Confident(i + 24, 12, tubeRadius);
     }
     for (int k = 0; k < 64; ++k)
     {
       const double a = 2 * vtkMath::Pi() * k / 64;
-      confident(static_cast<int>(std::lround(19.5 + 6 * std::cos(a))),
-        static_cast<int>(std::lround(12 + 6 * std::sin(a))));
+      image.Confident(static_cast<int>(std::lround(19.5 + 6 * std::cos(a))),
+        static_cast<int>(std::lround(12 + 6 * std::sin(a))), tubeRadius);
     }
     vtkNew<vtkGeodesicCenterlineGraph> graph;
-    graph->SetInputData(image);
+    graph->SetInputData(image.Image);
     graph->SetDilationRadius(1);
     graph->SetSpurLength(0);
     graph->Update();
@@ -669,5 +639,36 @@ TEST(GeodesicCenterlineGraph, ALoopShorterThanTheTubeIsAroundIsOneVertex)
       EXPECT_EQ(s.Loops, 1) << tubeRadius;
       EXPECT_EQ(s.Junctions, 2) << tubeRadius;
     }
+  }
+}
+
+TEST(GeodesicCenterlineGraph, SpursOfTubesThinnerThanAStepArePrunedAtTheStepsScale)
+{
+  // A tube of radius 0.5 voxel (thinner than the graph resolves: its vertices are
+  // 3 voxels apart) with a stub of 5 voxels at its middle. Twice the radius is 1
+  // voxel, and the stub is longer than that; but it is shorter than two steps,
+  // the shortest side branch the graph can tell from noise.
+  for (const bool stub : { false, true })
+  {
+    ConfidentImage image(40, 24);
+    for (int i = 2; i <= 37; ++i)
+    {
+      image.Confident(i, 12, 0.5, i == 2 ? 11 : 10);
+    }
+    for (int j = 13; stub && j <= 17; ++j)
+    {
+      image.Confident(20, j, 0.5);
+    }
+    vtkNew<vtkGeodesicCenterlineGraph> graph;
+    graph->SetInputData(image.Image);
+    graph->SetDilationRadius(1);
+    graph->SetSpurLength(0); // keep all: the stub shows
+    graph->Update();
+    EXPECT_EQ(Analyze(graph->GetOutput()).Ends, stub ? 3 : 2);
+    graph->SetSpurLength(2); // the default
+    graph->Update();
+    const GraphStats s = Analyze(graph->GetOutput());
+    EXPECT_EQ(s.Ends, 2) << stub;
+    EXPECT_EQ(s.Junctions, 0) << stub;
   }
 }
