@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <random>
@@ -187,7 +188,9 @@ double DistanceToAxis(const std::vector<Segment>& axis, const double p[3])
   return best;
 }
 
-vtkSmartPointer<vtkPolyData> OneSided(vtkPolyData* mesh, const Vec3& direction)
+// The mesh with the faces for which keep(n, ids) is true.
+vtkSmartPointer<vtkPolyData> KeptFaces(
+  vtkPolyData* mesh, const std::function<bool(vtkIdType, const vtkIdType*)>& keep)
 {
   vtkNew<vtkCellArray> kept;
   auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
@@ -196,9 +199,7 @@ vtkSmartPointer<vtkPolyData> OneSided(vtkPolyData* mesh, const Vec3& direction)
     vtkIdType n;
     const vtkIdType* ids;
     it->GetCurrentCell(n, ids);
-    double normal[3];
-    FaceNormal(mesh, n, ids, normal);
-    if (normal[0] * direction[0] + normal[1] * direction[1] + normal[2] * direction[2] > 0)
+    if (keep(n, ids))
     {
       kept->InsertNextCell(n, ids);
     }
@@ -206,15 +207,18 @@ vtkSmartPointer<vtkPolyData> OneSided(vtkPolyData* mesh, const Vec3& direction)
   return WithPolys(mesh, kept);
 }
 
+vtkSmartPointer<vtkPolyData> OneSided(vtkPolyData* mesh, const Vec3& direction)
+{
+  return KeptFaces(mesh, [&](vtkIdType n, const vtkIdType* ids) {
+    double normal[3];
+    FaceNormal(mesh, n, ids, normal);
+    return normal[0] * direction[0] + normal[1] * direction[1] + normal[2] * direction[2] > 0;
+  });
+}
+
 vtkSmartPointer<vtkPolyData> WithoutBox(vtkPolyData* mesh, const Vec3& low, const Vec3& high)
 {
-  vtkNew<vtkCellArray> kept;
-  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
+  return KeptFaces(mesh, [&](vtkIdType n, const vtkIdType* ids) {
     Vec3 centre{ 0, 0, 0 };
     for (vtkIdType k = 0; k < n; ++k)
     {
@@ -230,12 +234,8 @@ vtkSmartPointer<vtkPolyData> WithoutBox(vtkPolyData* mesh, const Vec3& low, cons
     {
       inside = inside && centre[a] >= low[a] && centre[a] <= high[a];
     }
-    if (!inside)
-    {
-      kept->InsertNextCell(n, ids);
-    }
-  }
-  return WithPolys(mesh, kept);
+    return !inside;
+  });
 }
 
 vtkSmartPointer<vtkPolyData> Scaled(vtkPolyData* mesh, double factor)
