@@ -13,7 +13,8 @@ shape would set). Scores, distances in units of the local radius:
   comp, ends, junc   connected components, degree-1 and degree-3+ vertices, against the truth;
   radius       median relative error of the vertices' radius.
 A case passes when p95 <= 0.25, cover >= 0.95, comp, ends and junc are exact and the
-radius error is <= 0.10. Writes bench/results/accuracy.md and accuracy.json.
+radius error is <= 0.10. The noisy one-sided clouds run again with three other
+noise seeds (not with --quick). Writes bench/results/accuracy.md and accuracy.json.
 """
 import json
 import math
@@ -314,15 +315,26 @@ def run_case(surface, truth, scale):
     return score(graph, truth, scale)
 
 
+# Noise is random: the noisy one-sided cloud again with other seeds than variants' (5).
+CLOUD_SEEDS = (11, 12, 13)
+
+
 def main():
     quick = "--quick" in sys.argv
     os.makedirs(RESULTS, exist_ok=True)
     rows = []
+    seeded = []
     for name, (make, view) in SHAPES.items():
         axis = make()
         truth = Truth(axis)
         edge = min(0.8, 0.2 * min(min(s[2], s[3]) for s in axis))
         surface = shapes.tube_surface(axis, edge)
+        for seed in () if quick else CLOUD_SEEDS:
+            s = run_case(point_cloud(noise(one_sided(surface, view), 0.1, truth, seed=seed)), truth, 1.0)
+            s.update(shape=name, seed=seed, passed=passes(s, truth))
+            seeded.append(s)
+            print("%-10s cloud, noise seed %d   p95 %5.2f comp %d ends %d junc %d  %s" % (
+                name, seed, s["p95"], s["comp"], s["ends"], s["junc"], "pass" if s["passed"] else "FAIL"), flush=True)
         for variant, data, scale in variants(surface, truth, view):
             if quick and variant not in ("closed", "one-sided"):
                 continue
@@ -339,7 +351,7 @@ def main():
                      truth.ends, s["junc"], truth.junctions, s["radius"], "pass" if s["passed"] else "FAIL"),
                   flush=True)
     with open(os.path.join(RESULTS, "accuracy.json"), "w") as f:
-        json.dump(rows, f, indent=1)
+        json.dump({"cases": rows, "seeded_clouds": seeded}, f, indent=1)
     passed = sum(r["passed"] for r in rows)
     lines = ["# Accuracy", "", "`bench/accuracy/run.py`: %d cases, %d pass. Distances in local radii; "
              "limits: p95 <= %.2f, cover >= %.2f, components, ends and junctions exact, radius error <= %.2f."
@@ -351,6 +363,15 @@ def main():
         lines.append("| %s | %s | %.2f | %.2f | %.2f | %d / %d | %d / %d | %d / %d | %.2f | %s |" % (
             r["shape"], r["variant"], r["p95"], r["mean"], r["cover"], r["comp"], t["comp"], r["ends"], t["ends"],
             r["junc"], t["junc"], r["radius"], "pass" if r["passed"] else "**fail**"))
+    if seeded:
+        lines += ["", "The noisy one-sided point cloud of every shape again, with noise seeds %s (the table's: 5): "
+                  "%d of %d pass." % (", ".join(map(str, CLOUD_SEEDS)), sum(s["passed"] for s in seeded), len(seeded)),
+                  "", "| shape | seed | p95 | cover | components | ends | junctions | radius error | result |",
+                  "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+        for s in seeded:
+            lines.append("| %s | %d | %.2f | %.2f | %d | %d | %d | %.2f | %s |" % (
+                s["shape"], s["seed"], s["p95"], s["cover"], s["comp"], s["ends"], s["junc"], s["radius"],
+                "pass" if s["passed"] else "**fail**"))
     with open(os.path.join(RESULTS, "accuracy.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("%d of %d cases pass" % (passed, len(rows)))
