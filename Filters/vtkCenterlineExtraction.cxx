@@ -180,6 +180,7 @@ int vtkCenterlineExtraction::RequestData(
   extract->SetMinimumComponentSize(this->MinimumComponentSize);
   extract->SetSpurLength(this->SpurLength);
   extract->SetGapLength(this->GapLength);
+  extract->SetBranchSmoothing(this->BranchSmoothing);
 
   centerlinevote::InnerErrors errors;
   StageProgress p1(this, 0.0, 0.4), p2(this, 0.4, 0.4), p3(this, 0.8, 0.2);
@@ -229,4 +230,5 @@ void vtkCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumComponentSize: " << this->MinimumComponentSize << "\n";
   os << indent << "SpurLength: " << this->SpurLength << "\n";
   os << indent << "GapLength: " << this->GapLength << "\n";
+  os << indent << "BranchSmoothing: " << this->BranchSmoothing << "\n";
 }

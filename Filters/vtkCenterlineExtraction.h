@@ -119,6 +119,12 @@ public:
   vtkGetMacro(GapLength, double);
   ///@}
 
+  ///@{
+  /** Passes of (non-shrinking) smoothing of the vertices inside branches; default 3. */
+  vtkSetClampMacro(BranchSmoothing, int, 0, 100);
+  vtkGetMacro(BranchSmoothing, int);
+  ///@}
+
   /** The ray length used by the last run: AccumulationDistance or its estimate. */
   vtkGetMacro(EffectiveAccumulationDistance, double);
 
@@ -163,6 +169,7 @@ protected:
   int MinimumComponentSize = 8;
   double SpurLength = 2.0;
   double GapLength = 2.0;
+  int BranchSmoothing = 3;
   double EffectiveAccumulationDistance = 0.0;
 
   vtkMultiProcessController* Controller = nullptr;

@@ -862,6 +862,54 @@ void StraightenFormerJunctions(
     sums[v].Refined = true;
   }
 }
+// Noise leaves the vertices of a branch scattered about its axis by a fraction of
+// a voxel. Taubin's smoothing (a step of lambda = 0.5 towards the neighbours'
+// mean, then one of mu = -0.53 back, which keeps curves from shrinking) of the
+// vertices inside branches, `passes` times; ends and junctions stay.
+void SmoothBranches(
+  std::vector<NodeSums>& sums, const std::vector<std::pair<int32_t, int32_t>>& edges, int passes)
+{
+  const size_t n = sums.size();
+  std::vector<std::vector<int32_t>> neighbours(n);
+  for (const auto& e : edges)
+  {
+    neighbours[e.first].push_back(e.second);
+    neighbours[e.second].push_back(e.first);
+  }
+  std::vector<std::array<double, 3>> x(n), moved(n);
+  for (size_t v = 0; v < n; ++v)
+  {
+    NodePosition(sums[v], x[v].data());
+  }
+  for (int pass = 0; pass < 2 * passes; ++pass)
+  {
+    const double step = pass % 2 == 0 ? 0.5 : -0.53;
+    for (size_t v = 0; v < n; ++v)
+    {
+      moved[v] = x[v];
+      if (neighbours[v].size() != 2)
+      {
+        continue;
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        const double mean = 0.5 * (x[neighbours[v][0]][a] + x[neighbours[v][1]][a]);
+        moved[v][a] = x[v][a] + step * (mean - x[v][a]);
+      }
+    }
+    x.swap(moved);
+  }
+  for (size_t v = 0; v < n; ++v)
+  {
+    if (neighbours[v].size() == 2)
+    {
+      const double radius = NodeRadius(sums[v]);
+      std::copy(x[v].begin(), x[v].end(), sums[v].Point);
+      sums[v].PointRadius = radius;
+      sums[v].Refined = true;
+    }
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -1242,6 +1290,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
   {
     PlaceJunctions(sums, edges, 2 * step * h);
   }
+  SmoothBranches(sums, edges, this->BranchSmoothing);
   const vtkIdType nNodes = static_cast<vtkIdType>(sums.size());
   this->UpdateProgress(0.8);
 
@@ -1384,4 +1433,5 @@ void vtkGeodesicCenterlineGraph::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumComponentSize: " << this->MinimumComponentSize << "\n";
   os << indent << "SpurLength: " << this->SpurLength << "\n";
   os << indent << "GapLength: " << this->GapLength << "\n";
+  os << indent << "BranchSmoothing: " << this->BranchSmoothing << "\n";
 }

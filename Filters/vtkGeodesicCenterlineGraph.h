@@ -114,6 +114,17 @@ public:
 
   ///@{
   /**
+   * Passes of Taubin smoothing (a step towards the mean of the two neighbours, then
+   * a smaller one back, so that curves do not shrink) of the vertices inside
+   * branches, ends and junctions fixed: noise scatters them about the axis. In
+   * [0, 100]; default 3, 0 leaves them where their rays put them.
+   */
+  vtkSetClampMacro(BranchSmoothing, int, 0, 100);
+  vtkGetMacro(BranchSmoothing, int);
+  ///@}
+
+  ///@{
+  /**
    * The processes that run the pipeline together, each with a piece of the surface
    * (ParaView's parallel server, or a VTK script under MPI): they agree on the grid
    * and add up their counts and votes, so that the pieces give the same result as
@@ -138,6 +149,7 @@ protected:
   int MinimumComponentSize = 8;
   double SpurLength = 2.0;
   double GapLength = 2.0;
+  int BranchSmoothing = 3;
 
   vtkMultiProcessController* Controller = nullptr;
 

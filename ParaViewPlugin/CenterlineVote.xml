@@ -213,6 +213,11 @@
         <DoubleRangeDomain name="range" min="0" max="100" />
         <Documentation>Pieces of one axis broken by a gap (holes in the scan) are joined where a free end points at another piece closer than this many radii (or geodesic steps, for tubes thinner than a step) (default 2; 0 joins nothing).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="BranchSmoothing" command="SetBranchSmoothing" number_of_elements="1"
+                         default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>Passes of Taubin smoothing (which does not shrink curves) of the vertices inside branches; ends and junctions stay (default 3; 0 leaves the vertices where their rays put them).</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Centerline" />
       </Hints>
@@ -310,6 +315,11 @@
         <DoubleRangeDomain name="range" min="0" max="100" />
         <Documentation>Pieces of one axis broken by a gap shorter than this many radii are joined (default 2; 0 joins nothing).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="BranchSmoothing" command="SetBranchSmoothing" number_of_elements="1"
+                         default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>Passes of (non-shrinking) smoothing of the vertices inside branches (default 3).</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Rays">
         <Property name="AccumulationDistance" />
         <Property name="OrientationMode" />
@@ -327,6 +337,7 @@
         <Property name="MinimumComponentSize" />
         <Property name="SpurLength" />
         <Property name="GapLength" />
+        <Property name="BranchSmoothing" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Centerline" />

@@ -672,3 +672,38 @@ TEST(GeodesicCenterlineGraph, SpursOfTubesThinnerThanAStepArePrunedAtTheStepsSca
     EXPECT_EQ(s.Junctions, 0) << stub;
   }
 }
+
+TEST(GeodesicCenterlineGraph, BranchesAreSmoothedWithoutShrinking)
+{
+  // A noisy one-sided point cloud of a torus (circle of radius 20, tube radius 4):
+  // noise scatters the vertices about the circle; smoothing brings them closer to
+  // it, and does not pull the loop inwards (a plain average of the neighbours
+  // would, by about step^2 / (4 x 20) = 0.1 voxel per pass).
+  const auto axis = TorusAxis(20, 4);
+  auto surface = PointCloud(Noisy(OneSided(TubeSurface(axis, 0.5), { 0, 0, 1 }), 0.4));
+  Pipeline pipeline(surface, Dacc);
+  vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
+  auto spread = [&](double& rms, double& meanRadius) {
+    graph->Update();
+    vtkPolyData* out = graph->GetOutput();
+    double sum2 = 0, sum = 0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      out->GetPoint(i, p);
+      const double d = DistanceToAxis(axis, p);
+      sum2 += d * d;
+      sum += std::hypot(p[0], p[1]);
+    }
+    rms = std::sqrt(sum2 / out->GetNumberOfPoints());
+    meanRadius = sum / out->GetNumberOfPoints();
+  };
+  double rough, roughRadius, smooth, smoothRadius;
+  graph->SetBranchSmoothing(0);
+  spread(rough, roughRadius);
+  graph->SetBranchSmoothing(3); // the default
+  spread(smooth, smoothRadius);
+  EXPECT_EQ(Analyze(graph->GetOutput()).Loops, 1);
+  EXPECT_LT(smooth, 0.9 * rough); // measured: 0.13 against 0.17 voxel
+  EXPECT_LT(std::abs(smoothRadius - 20), std::abs(roughRadius - 20) + 0.02);
+}

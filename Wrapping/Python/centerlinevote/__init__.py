@@ -115,7 +115,7 @@ def extract_centerline(surface, accumulation_distance=0.0, **parameters):
     from the data). Other keyword arguments set the filter's parameters by name, in
     snake case (voxel_size, sampling_density, orientation_mode, confidence_threshold,
     dilation_radius, geodesic_step, minimum_component_size, minimum_accumulation,
-    maximum_number_of_voxels, spur_length, gap_length). Returns (graph, confidence image, filter). Raises
+    maximum_number_of_voxels, spur_length, gap_length, branch_smoothing). Returns (graph, confidence image, filter). Raises
     RuntimeError with the filter's message when it fails.
     """
     extract = vtkCenterlineExtraction()
