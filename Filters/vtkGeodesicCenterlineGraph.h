@@ -14,11 +14,14 @@
  * connected piece of a band is one vertex of the graph, at the barycentre of its
  * voxels weighted by their votes; two pieces of consecutive bands that touch are
  * joined by an edge. Where a tube closes a loop the bands meet and the graph closes
- * it too. Ends that no ray voted for (the dilation's tips) and side branches
- * shorter than SpurLength radii are pruned; pieces of
- * one axis broken by a gap shorter than GapLength radii are joined. With the surface on port 1, vertices then
- * move onto the rays that voted for them (sub-voxel, on the axis; ends at the centre
- * of the end caps) and junctions to where their branches' axes meet.
+ * it too. With the surface on port 1, vertices then move onto the rays that voted
+ * for them (sub-voxel, on the axis; ends at the centre of the end caps). Pieces of
+ * one axis broken by a gap shorter than GapLength radii are joined (a ring broken
+ * by a hole closes again); junctions joined by short edges, and loops shorter than
+ * the tube's circumference, become one vertex; ends that no ray voted for (the
+ * dilation's tips) and side branches shorter than SpurLength radii are pruned;
+ * junctions go where their branches' axes meet, and the vertices inside branches
+ * are smoothed (BranchSmoothing).
  *
  * Input: the image of vtkAccumulationConfidence, with point-data `Confidence`,
  * `Accumulation` and `Radius` and the rays in its field data; optionally, on port 1,
