@@ -201,6 +201,19 @@ struct NodeSums
   bool LostSpur = false;
 };
 
+// Each vertex's neighbours along `edges`.
+std::vector<std::vector<int32_t>> Neighbours(
+  size_t n, const std::vector<std::pair<int32_t, int32_t>>& edges)
+{
+  std::vector<std::vector<int32_t>> neighbours(n);
+  for (const auto& e : edges)
+  {
+    neighbours[e.first].push_back(e.second);
+    neighbours[e.second].push_back(e.first);
+  }
+  return neighbours;
+}
+
 // Drops the `removed` vertices and their edges, numbering the others in order.
 std::vector<int32_t> RemoveNodes(std::vector<NodeSums>& sums,
   std::vector<std::pair<int32_t, int32_t>>& edges, const std::vector<char>& removed)
@@ -237,12 +250,7 @@ std::vector<int32_t> PruneUnvotedLeaves(
   std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int32_t>>& edges)
 {
   const size_t n = sums.size();
-  std::vector<std::vector<int32_t>> neighbours(n);
-  for (const auto& e : edges)
-  {
-    neighbours[e.first].push_back(e.second);
-    neighbours[e.second].push_back(e.first);
-  }
+  const std::vector<std::vector<int32_t>> neighbours = Neighbours(n, edges);
   std::vector<size_t> degree(n);
   std::vector<char> removed(n, 0);
   std::vector<int32_t> queue;
@@ -402,12 +410,7 @@ void PlaceJunctions(std::vector<NodeSums>& sums, const std::vector<std::pair<int
   using Matrix = Eigen::Matrix3d;
   using Vector = Eigen::Vector3d;
   const size_t n = sums.size();
-  std::vector<std::vector<int32_t>> neighbours(n);
-  for (const auto& e : edges)
-  {
-    neighbours[e.first].push_back(e.second);
-    neighbours[e.second].push_back(e.first);
-  }
+  const std::vector<std::vector<int32_t>> neighbours = Neighbours(n, edges);
   auto position = [&](int32_t v) {
     double x[3];
     NodePosition(sums[v], x);
@@ -472,6 +475,33 @@ void PlaceJunctions(std::vector<NodeSums>& sums, const std::vector<std::pair<int
 
 using WeightedAdjacency = std::vector<std::vector<std::pair<int32_t, double>>>;
 
+// Each vertex's neighbours with the lengths of the edges to them; `length`, if
+// given, gets the length of every edge.
+WeightedAdjacency EdgeLengths(const std::vector<NodeSums>& sums,
+  const std::vector<std::pair<int32_t, int32_t>>& edges, std::vector<double>* length = nullptr)
+{
+  WeightedAdjacency adjacency(sums.size());
+  if (length)
+  {
+    length->resize(edges.size());
+  }
+  for (size_t e = 0; e < edges.size(); ++e)
+  {
+    const auto [a, b] = edges[e];
+    double pa[3], pb[3];
+    NodePosition(sums[a], pa);
+    NodePosition(sums[b], pb);
+    const double d = std::sqrt(vtkMath::Distance2BetweenPoints(pa, pb));
+    adjacency[a].emplace_back(b, d);
+    adjacency[b].emplace_back(a, d);
+    if (length)
+    {
+      (*length)[e] = d;
+    }
+  }
+  return adjacency;
+}
+
 // The length of the shortest path from a to b along the graph (without the edge
 // (a, b) if `detour`), if shorter than `limit`, infinity otherwise: Dijkstra,
 // stopped at the limit.
@@ -529,15 +559,13 @@ void JoinBrokenEnds(const std::vector<NodeSums>& sums,
   {
     return;
   }
-  std::vector<std::vector<int32_t>> neighbours(n);
+  const std::vector<std::vector<int32_t>> neighbours = Neighbours(n, edges);
   UnionFind pieces(n);
   for (const auto& e : edges)
   {
-    neighbours[e.first].push_back(e.second);
-    neighbours[e.second].push_back(e.first);
     pieces.Union(e.first, e.second);
   }
-  WeightedAdjacency adjacency(n); // for the length of a loop that a gap would close
+  const WeightedAdjacency adjacency = EdgeLengths(sums, edges); // loops a gap would close
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(n));
@@ -548,15 +576,6 @@ void JoinBrokenEnds(const std::vector<NodeSums>& sums,
     NodePosition(sums[v], x);
     points->SetPoint(static_cast<vtkIdType>(v), x);
     widest = std::max(widest, NodeRadius(sums[v]));
-  }
-  for (const auto& [a, b] : edges)
-  {
-    double pa[3], pb[3];
-    points->GetPoint(a, pa);
-    points->GetPoint(b, pb);
-    const double length = std::sqrt(vtkMath::Distance2BetweenPoints(pa, pb));
-    adjacency[a].emplace_back(b, length);
-    adjacency[b].emplace_back(a, length);
   }
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(points);
@@ -668,18 +687,8 @@ void MergeJunctions(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, 
     around[e.first] = std::max(around[e.first], NodeRadius(sums[e.second]));
     around[e.second] = std::max(around[e.second], NodeRadius(sums[e.first]));
   }
-  std::vector<double> length(edges.size());
-  WeightedAdjacency adjacency(n);
-  for (size_t e = 0; e < edges.size(); ++e)
-  {
-    const auto [a, b] = edges[e];
-    double pa[3], pb[3];
-    NodePosition(sums[a], pa);
-    NodePosition(sums[b], pb);
-    length[e] = std::sqrt(vtkMath::Distance2BetweenPoints(pa, pb));
-    adjacency[a].emplace_back(b, length[e]);
-    adjacency[b].emplace_back(a, length[e]);
-  }
+  std::vector<double> length;
+  const WeightedAdjacency adjacency = EdgeLengths(sums, edges, &length);
   UnionFind groups(n);
   bool merged = false;
   for (size_t e = 0; e < edges.size(); ++e)
@@ -752,12 +761,7 @@ void PruneSpurs(std::vector<NodeSums>& sums, std::vector<std::pair<int32_t, int3
     return;
   }
   const size_t n = sums.size();
-  std::vector<std::vector<int32_t>> neighbours(n);
-  for (const auto& e : edges)
-  {
-    neighbours[e.first].push_back(e.second);
-    neighbours[e.second].push_back(e.first);
-  }
+  const std::vector<std::vector<int32_t>> neighbours = Neighbours(n, edges);
   std::vector<char> removed(n, 0);
   std::vector<size_t> degree(n);
   for (size_t v = 0; v < n; ++v)
@@ -828,12 +832,7 @@ void StraightenFormerJunctions(
   std::vector<NodeSums>& sums, const std::vector<std::pair<int32_t, int32_t>>& edges)
 {
   const size_t n = sums.size();
-  std::vector<std::vector<int32_t>> neighbours(n);
-  for (const auto& e : edges)
-  {
-    neighbours[e.first].push_back(e.second);
-    neighbours[e.second].push_back(e.first);
-  }
+  const std::vector<std::vector<int32_t>> neighbours = Neighbours(n, edges);
   std::vector<std::array<double, 4>> placed(n); // from the positions before any move
   for (size_t v = 0; v < n; ++v)
   {
@@ -870,12 +869,7 @@ void SmoothBranches(
   std::vector<NodeSums>& sums, const std::vector<std::pair<int32_t, int32_t>>& edges, int passes)
 {
   const size_t n = sums.size();
-  std::vector<std::vector<int32_t>> neighbours(n);
-  for (const auto& e : edges)
-  {
-    neighbours[e.first].push_back(e.second);
-    neighbours[e.second].push_back(e.first);
-  }
+  const std::vector<std::vector<int32_t>> neighbours = Neighbours(n, edges);
   std::vector<std::array<double, 3>> x(n), moved(n);
   for (size_t v = 0; v < n; ++v)
   {
