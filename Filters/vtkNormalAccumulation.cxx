@@ -38,10 +38,10 @@ vtkCxxSetObjectMacro(vtkNormalAccumulation, Controller, vtkMultiProcessControlle
 namespace
 {
 // The default normal smoothing radius, as a share of the accumulation distance
-// (about a quarter of the widest tube's radius): large enough for the plane fit
-// to average vertex noise of 10% of the radius away, small enough to stay on one
-// side of a tube and not to tilt at the edges of a partial scan. Chosen on the
-// accuracy benchmark: 0.12, 0.15, 0.18, 0.21 pass 22/35 (subset), 56, 60, 58 of 70.
+// (about a quarter of the widest tube's radius): large enough for the fit to
+// average vertex noise of 10% of the radius away, small enough to stay on one
+// side of a tube. Chosen on the accuracy benchmark with the plane fit: 0.12, 0.15,
+// 0.18, 0.21 passed 22/35 (subset), 56, 60, 58 of 70; not re-tuned for the quadric.
 constexpr double DefaultSmoothingShare = 0.18;
 
 using centerlinevote::RaySamples;

@@ -84,8 +84,10 @@ bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
 
 /**
  * Re-estimate every sample's normal from its neighbours within `radius` (world
- * units): the normal of the plane they lie on (the direction of least spread of
- * their positions, PCA), turned to agree with the sample's own normal; with fewer
+ * units): the normal at the sample of the quadric fitted to their positions in
+ * the frame of their plane (PCA), its slopes shrunk towards the plane's by their
+ * signal to noise (a plane alone is tilted where the neighbours lie on one side,
+ * at a scan's edge), turned to agree with the sample's own normal; with fewer
  * than 8 neighbours, the average of their normals (each turned to agree first).
  * Vertex noise on a scan tilts face normals by tens of degrees, and tilted rays
  * meet off the axis (the confident voxels then form a ring around it, and on a
