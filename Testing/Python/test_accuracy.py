@@ -22,17 +22,9 @@ CASES = [("Y", "arc 126"), ("Y", "30% holes"), ("Y", "20% reversed"), ("loop", "
 CLOUDS = [("straight", 13), ("bent", 11), ("bent", 12)]
 
 
-def shape_case(shape):
-    """The shape's surface as the benchmark meshes it, its truth and view direction."""
-    make, view = bench.SHAPES[shape]
-    axis = make()
-    truth = bench.Truth(axis)
-    return bench.shapes.tube_surface(axis, min(0.8, 0.2 * min(min(s[2], s[3]) for s in axis))), truth, view
-
-
 @pytest.mark.parametrize("shape,variant", CASES)
 def test_case_passes(shape, variant):
-    surface, truth, view = shape_case(shape)
+    surface, truth, view = bench.shape_case(shape)
     for name, data, scale in bench.variants(surface, truth, view):
         if name == variant:
             score = bench.run_case(data, truth, scale)
@@ -43,7 +35,7 @@ def test_case_passes(shape, variant):
 
 @pytest.mark.parametrize("shape,seed", CLOUDS)
 def test_noisy_cloud_passes(shape, seed):
-    surface, truth, view = shape_case(shape)
-    cloud = bench.point_cloud(bench.noise(bench.one_sided(surface, view), 0.1, truth, seed=seed))
+    surface, truth, view = bench.shape_case(shape)
+    cloud = bench.noisy_cloud(surface, truth, view, seed)
     score = bench.run_case(cloud, truth, 1.0)
     assert bench.passes(score, truth), score

@@ -61,11 +61,8 @@ def main():
     import centerlinevote as cv
 
     rows = []
-    for name, (make, view) in accuracy.SHAPES.items():
-        axis = make()
-        truth = accuracy.Truth(axis)
-        edge = min(0.8, 0.2 * min(min(s[2], s[3]) for s in axis))
-        surface = accuracy.shapes.tube_surface(axis, edge)
+    for name in accuracy.SHAPES:
+        surface, truth, view = accuracy.shape_case(name)
         for variant, data, scale in accuracy.variants(surface, truth, view):
             if variant not in VARIANTS:
                 continue

@@ -224,6 +224,20 @@ def point_cloud(mesh):
     return cloud
 
 
+def shape_case(name):
+    """Shape `name` of SHAPES as the benchmark meshes it: (surface, truth, view)."""
+    make, view = SHAPES[name]
+    axis = make()
+    truth = Truth(axis)
+    edge = min(0.8, 0.2 * min(min(s[2], s[3]) for s in axis))
+    return shapes.tube_surface(axis, edge), truth, view
+
+
+def noisy_cloud(surface, truth, view, seed=5):
+    """The noisy one-sided oriented point cloud of a surface (noise of 10% of the radius)."""
+    return point_cloud(noise(one_sided(surface, view), 0.1, truth, seed=seed))
+
+
 def variants(surface, truth, view):
     """(name, input, scale): scale is the unit factor of the input (metres: 0.001)."""
     yield "closed", surface, 1.0
@@ -245,7 +259,7 @@ def variants(surface, truth, view):
     f.Update()
     yield "metres", f.GetOutput(), 0.001
     yield "decimated 5%", decimated(surface), 1.0
-    yield "noisy one-sided cloud", point_cloud(noise(one_sided(surface, view), 0.1, truth)), 1.0
+    yield "noisy one-sided cloud", noisy_cloud(surface, truth, view), 1.0
 
 
 # ---------------------------------------------------------------- scoring
@@ -324,13 +338,10 @@ def main():
     os.makedirs(RESULTS, exist_ok=True)
     rows = []
     seeded = []
-    for name, (make, view) in SHAPES.items():
-        axis = make()
-        truth = Truth(axis)
-        edge = min(0.8, 0.2 * min(min(s[2], s[3]) for s in axis))
-        surface = shapes.tube_surface(axis, edge)
+    for name in SHAPES:
+        surface, truth, view = shape_case(name)
         for seed in () if quick else CLOUD_SEEDS:
-            s = run_case(point_cloud(noise(one_sided(surface, view), 0.1, truth, seed=seed)), truth, 1.0)
+            s = run_case(noisy_cloud(surface, truth, view, seed), truth, 1.0)
             s.update(shape=name, seed=seed, passed=passes(s, truth))
             seeded.append(s)
             print("%-10s cloud, noise seed %d   p95 %5.2f comp %d ends %d junc %d  %s" % (
