@@ -73,7 +73,7 @@ def parser():
     g.add_argument("--sampling-density", type=positive, default=4.0, metavar="N",
                    help="rays per voxel face area of surface (default 4; point clouds: one per point)")
     g.add_argument("--normal-smoothing-radius", type=non_negative, default=0.0, metavar="LENGTH",
-                   help="radius of the plane fitted to the ray origins around each ray for its "
+                   help="radius of the quadric fitted to the ray origins around each ray for its "
                    "normal, against scan noise (default 0: 0.18 x the accumulation distance)")
     g.add_argument("--no-normal-smoothing", action="store_true",
                    help="use the face (or point) normals as they are")
