@@ -44,6 +44,36 @@ struct VoxelGrid
     return static_cast<vtkIdType>(this->Dimensions[0]) * this->Dimensions[1] *
       this->Dimensions[2];
   }
+  /** Whether (i, j, k) is a voxel of the grid. */
+  bool Contains(int i, int j, int k) const
+  {
+    return i >= 0 && j >= 0 && k >= 0 && i < this->Dimensions[0] && j < this->Dimensions[1] &&
+      k < this->Dimensions[2];
+  }
+  /** The id of voxel (i, j, k): i + nx (j + ny k). */
+  vtkIdType Id(int i, int j, int k) const
+  {
+    const vtkIdType nx = this->Dimensions[0];
+    return i + nx * j + nx * this->Dimensions[1] * k;
+  }
+  /** The (i, j, k) of voxel v. */
+  void Coordinates(vtkIdType v, int c[3]) const
+  {
+    const vtkIdType nx = this->Dimensions[0], ny = this->Dimensions[1];
+    c[0] = static_cast<int>(v % nx);
+    c[1] = static_cast<int>((v / nx) % ny);
+    c[2] = static_cast<int>(v / (nx * ny));
+  }
+  /** The centre of voxel v, in world units. */
+  void Centre(vtkIdType v, double x[3]) const
+  {
+    int c[3];
+    this->Coordinates(v, c);
+    for (int a = 0; a < 3; ++a)
+    {
+      x[a] = this->Origin[a] + c[a] * this->Spacing;
+    }
+  }
 };
 
 /** Where rays start and the normal they were given there (unit, not yet oriented). */

@@ -6,6 +6,7 @@ add_executable(CenterlineVoteTests
   TestNormalAccumulation.cxx
   TestAccumulationConfidence.cxx
   TestGeodesicCenterlineGraph.cxx
+  TestGraphStages.cxx
   TestCenterlineExtraction.cxx
   TestOFFReader.cxx
   TestBadInput.cxx
@@ -14,6 +15,8 @@ target_link_libraries(CenterlineVoteTests PRIVATE
   CenterlineVote::Filters
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::IOXML
   GTest::gtest GTest::gtest_main)
+# The stage tests reach the graph's stages (Filters/Private, not installed).
+target_include_directories(CenterlineVoteTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
 target_compile_definitions(CenterlineVoteTests PRIVATE
   CENTERLINEVOTE_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
   CENTERLINEVOTE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * Internal to CenterlineVote::Filters (not installed, not wrapped).
+ *
+ * Steps 1 and 2 of the graph (vtkGeodesicCenterlineGraph): the voxels of
+ * confidence at least the threshold, and their dilation by a ball, kept sparse
+ * (the set is thin: the tubes' axes), with each voxel's neighbours in the set and
+ * the values of the maps there, for the steps that follow.
+ */
+#ifndef CenterlineVoteConfidentSet_h
+#define CenterlineVoteConfidentSet_h
+
+#include "Private/vtkCenterlineVoteRays.h" // for VoxelGrid, VoxelLayout
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+class vtkDataArray;
+
+namespace centerlinevote
+{
+namespace graph
+{
+
+/** The maps of an image of vtkAccumulationConfidence, and where they hold each voxel. */
+struct Maps
+{
+  VoxelGrid Grid;
+  VoxelLayout Layout;
+  vtkDataArray* Accumulation = nullptr;
+  vtkDataArray* Confidence = nullptr;
+  vtkDataArray* Radius = nullptr;
+
+  /** The value of `map` at voxel v (0 where a grid held in blocks holds nothing). */
+  double Value(vtkDataArray* map, vtkIdType v) const;
+};
+
+/** A sparse set of voxels of a grid. */
+struct VoxelSet
+{
+  std::vector<vtkIdType> Voxels;                // sorted voxel ids
+  std::vector<int32_t> Neighbours;              // 26 per voxel (the first 6 share a face): place or -1
+  std::unordered_map<vtkIdType, int32_t> Index; // voxel id -> place in the set
+  std::vector<char> Confident;                  // 1 for the voxels that were confident
+  std::vector<double> Accumulation, Confidence, Radius; // the maps' values at each voxel
+
+  size_t GetNumberOfVoxels() const { return this->Voxels.size(); }
+  /** The place of voxel v in the set, or -1. */
+  int32_t Find(vtkIdType v) const
+  {
+    auto it = this->Index.find(v);
+    return it == this->Index.end() ? -1 : it->second;
+  }
+};
+
+/** Step 1: the voxels of confidence at least `threshold` (and above 0: voted), sorted. */
+std::vector<vtkIdType> ThresholdConfidence(const Maps& maps, double threshold);
+
+/**
+ * Step 2: the `confident` voxels dilated by a ball of `radius` voxels (at least 1),
+ * with neighbours and map values. False, with `error` set, when the set would have
+ * too many voxels to number with 32 bits.
+ */
+bool Dilate(const std::vector<vtkIdType>& confident, const Maps& maps, double radius,
+  VoxelSet& set, std::string& error);
+
+} // namespace graph
+} // namespace centerlinevote
+
+#endif

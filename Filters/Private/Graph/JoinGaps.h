@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * Internal to CenterlineVote::Filters (not installed, not wrapped).
+ *
+ * A repair of the graph (vtkGeodesicCenterlineGraph).
+ */
+#ifndef CenterlineVoteJoinGaps_h
+#define CenterlineVoteJoinGaps_h
+
+#include "Private/Graph/Graph.h"
+
+namespace centerlinevote
+{
+namespace graph
+{
+
+/**
+ * Holes in a scan, or confidence that thins out for a few voxels, break one tube's
+ * axis into pieces, each with free ends facing the gap. Join a free end to a vertex
+ * that it points at (within 60 degrees), closer than `factor` times the scale
+ * there: the larger radius of the two (a branch broken off where it leaves a wider
+ * tube ends at least that tube's radius from its axis), or `minimumScale` (the band
+ * step) where tubes are thinner than the graph resolves. The vertex is on another
+ * piece, or on the same piece if the loop this closes is longer than the tube's
+ * circumference (a ring broken by a hole). Gaps are taken shortest first; a vertex
+ * without edges has no direction and joins the nearest piece in reach.
+ */
+void JoinGaps(Graph& graph, double factor, double minimumScale);
+
+} // namespace graph
+} // namespace centerlinevote
+
+#endif

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * Internal to CenterlineVote::Filters (not installed, not wrapped).
+ *
+ * A placement of the graph (vtkGeodesicCenterlineGraph), when the surface is given.
+ */
+#ifndef CenterlineVotePlaceOnRays_h
+#define CenterlineVotePlaceOnRays_h
+
+#include "Private/Graph/ConfidentSet.h"
+#include "Private/Graph/Graph.h"
+
+namespace centerlinevote
+{
+class Ranks;
+struct RayCasting;
+
+namespace graph
+{
+
+/**
+ * Sub-voxel vertices. The rays that voted for the voxels of a vertex on a branch
+ * or at an end all pass near one point of the axis: move the vertex to the point
+ * nearest their lines (least squares: sum of (I - d d^T) over the rays), kept at
+ * the barycentre along the directions the lines leave free (along the tube) by a
+ * small pull towards it, unless that is farther than `maximumMove` from it. The
+ * radius becomes the mean distance from that point to the rays' origins.
+ * Junctions are left at their barycentre: there the rays of several tubes meet on
+ * several axes, not at one point. A ray belongs to the vertex of the voxel it votes
+ * for (`vertexOfVoxel`, per voxel of `set`). Sums run over rays in order, so the
+ * result does not depend on the threads; with several processes, each sums its own
+ * rays and the sums are added up (collective over `ranks`).
+ */
+void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
+  const std::vector<int32_t>& vertexOfVoxel, double maximumMove, const Ranks& ranks);
+
+} // namespace graph
+} // namespace centerlinevote
+
+#endif

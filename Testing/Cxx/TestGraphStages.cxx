@@ -1,0 +1,300 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+//
+// The graph's stages one at a time, on small graphs made by hand whose answer is
+// plain: what each stage must remove, join, merge or move, and what it must leave.
+#include "Private/Graph/ConfidentSet.h"
+#include "Private/Graph/FastMarching.h"
+#include "Private/Graph/Graph.h"
+#include "Private/Graph/JoinGaps.h"
+#include "Private/Graph/MergeJunctions.h"
+#include "Private/Graph/PruneSpurs.h"
+#include "Private/Graph/PruneUnvotedTips.h"
+#include "Private/Graph/SmoothBranches.h"
+#include "Private/Graph/TraceBranches.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <initializer_list>
+
+using namespace centerlinevote::graph;
+
+namespace
+{
+// A vertex at x with this radius and some votes (0: a piece no ray voted for).
+Vertex At(double x, double y, double z, double radius = 1, double votes = 1)
+{
+  Vertex v;
+  const double p[3] = { x, y, z };
+  v.Place(p, radius);
+  v.Votes = votes;
+  return v;
+}
+
+// A path through `points` along x, spaced by `step`, starting at vertex `first`.
+void AddPath(Graph& g, int count, double x0, double step, double y = 0, double radius = 1)
+{
+  const int32_t first = static_cast<int32_t>(g.Vertices.size());
+  for (int k = 0; k < count; ++k)
+  {
+    g.Vertices.push_back(At(x0 + k * step, y, 0, radius));
+    if (k > 0)
+    {
+      g.Edges.emplace_back(first + k - 1, first + k);
+    }
+  }
+}
+
+int CountDegree(const Graph& g, size_t degree)
+{
+  int n = 0;
+  for (size_t d : g.Degrees())
+  {
+    n += d == degree;
+  }
+  return n;
+}
+
+// A T: a path of 11 vertices along x, and a side branch of `side` vertices along
+// y from its middle vertex (5), spaced by 1.
+Graph Tee(int side, double radius = 1)
+{
+  Graph g;
+  AddPath(g, 11, 0, 1, 0, radius);
+  for (int k = 1; k <= side; ++k)
+  {
+    g.Vertices.push_back(At(5, k, 0, radius));
+    const int32_t v = static_cast<int32_t>(g.Vertices.size()) - 1;
+    g.Edges.emplace_back(k == 1 ? 5 : v - 1, v);
+  }
+  g.SortEdges();
+  return g;
+}
+} // namespace
+
+TEST(GraphStages, VertexMergeAddsSumsAndForgetsPlacement)
+{
+  Vertex a, b;
+  a.Votes = 1;
+  a.VotedCentres[0] = 0;
+  a.Voxels = 1;
+  b.Votes = 3;
+  b.VotedCentres[0] = 3 * 4.0;
+  b.Voxels = 1;
+  a.Place(b.VotedCentres, 7);
+  a.Merge(b);
+  double x[3];
+  a.Position(x);
+  EXPECT_FALSE(a.Placed);
+  EXPECT_DOUBLE_EQ(x[0], 3.0); // (0 * 1 + 4 * 3) / 4
+}
+
+TEST(GraphStages, PathLengthStopsAtTheLimitAndCanAvoidTheDirectEdge)
+{
+  Graph g;
+  AddPath(g, 4, 0, 1); // 0-1-2-3
+  g.Edges.emplace_back(0, 3);
+  g.SortEdges();
+  const WeightedAdjacency adjacency = g.Adjacency();
+  EXPECT_DOUBLE_EQ(PathLength(adjacency, 0, 3, 10, false), 3.0); // the edge (0, 3), 3 long
+  EXPECT_DOUBLE_EQ(PathLength(adjacency, 0, 3, 10, true), 3.0);  // around: 0-1-2-3
+  EXPECT_TRUE(std::isinf(PathLength(adjacency, 0, 2, 1.5, false)));
+}
+
+TEST(GraphStages, PruneUnvotedTipsRemovesUnvotedEndsButKeepsUnvotedLinks)
+{
+  Graph g;
+  AddPath(g, 6, 0, 1);
+  g.Vertices[0].Votes = 0; // an unvoted tip
+  g.Vertices[5].Votes = 0; // two unvoted vertices at the other end
+  g.Vertices[4].Votes = 0;
+  g.Vertices[2].Votes = 0; // an unvoted link between voted vertices
+  const std::vector<int32_t> renumber = PruneUnvotedTips(g);
+  EXPECT_EQ(g.GetNumberOfVertices(), 3u);
+  EXPECT_EQ(g.Edges.size(), 2u);
+  const std::vector<int32_t> expected{ -1, 0, 1, 2, -1, -1 };
+  EXPECT_EQ(renumber, expected);
+}
+
+TEST(GraphStages, PruneSpursRemovesShortSideBranchesOnly)
+{
+  Graph shortSpur = Tee(1); // a side branch 1 long, radius 1: shorter than 2 radii
+  const std::vector<int32_t> former = PruneSpurs(shortSpur, 2, 0.1);
+  EXPECT_EQ(shortSpur.GetNumberOfVertices(), 11u);
+  EXPECT_EQ(CountDegree(shortSpur, 3), 0);
+  EXPECT_EQ(former, std::vector<int32_t>{ 5 });
+
+  Graph longBranch = Tee(4); // 4 long: a branch
+  EXPECT_TRUE(PruneSpurs(longBranch, 2, 0.1).empty());
+  EXPECT_EQ(longBranch.GetNumberOfVertices(), 15u);
+  EXPECT_EQ(CountDegree(longBranch, 3), 1);
+
+  Graph thin = Tee(2, 0.1); // radius 0.1, but a branch 2 long is under 2 band steps of 1.5
+  PruneSpurs(thin, 2, 1.5);
+  EXPECT_EQ(CountDegree(thin, 3), 0);
+
+  Graph none = Tee(1);
+  PruneSpurs(none, 0, 0.1); // 0 keeps all
+  EXPECT_EQ(CountDegree(none, 3), 1);
+}
+
+TEST(GraphStages, StraightenFormerJunctionsPutsThemBackOnTheBranch)
+{
+  Graph g = Tee(1);
+  g.Vertices[5].Place(std::array<double, 3>{ 5, 0.4, 0 }.data(), 1); // pulled towards the spur
+  const std::vector<int32_t> former = PruneSpurs(g, 2, 0.1);
+  StraightenFormerJunctions(g, former);
+  double x[3];
+  g.Vertices[5].Position(x);
+  EXPECT_DOUBLE_EQ(x[1], 0.0);
+  EXPECT_DOUBLE_EQ(x[0], 5.0);
+}
+
+TEST(GraphStages, JoinGapsJoinsFacingEndsWithinTheGapLength)
+{
+  Graph g;
+  AddPath(g, 5, 0, 1);   // 0..4
+  AddPath(g, 5, 6.5, 1); // 6.5..10.5: a gap of 2.5, radius 1
+  g.SortEdges();
+  Graph far = g;
+  JoinGaps(g, 3, 0.1); // 3 radii reach past the gap
+  EXPECT_EQ(g.Edges.size(), 9u);
+  EXPECT_EQ(CountDegree(g, 1), 2);
+  JoinGaps(far, 2, 0.1); // 2 radii do not
+  EXPECT_EQ(far.Edges.size(), 8u);
+}
+
+TEST(GraphStages, JoinGapsTakesLoneVerticesButNotEndsThatPointAway)
+{
+  Graph lone;
+  AddPath(lone, 5, 0, 1);                  // 0..4 along x
+  lone.Vertices.push_back(At(4.0, 2.0, 0)); // alone, 2 beside the end: no direction
+  lone.SortEdges();
+  JoinGaps(lone, 3, 0.1);
+  EXPECT_EQ(lone.Edges.size(), 5u);
+
+  Graph side;
+  AddPath(side, 5, 0, 1);
+  AddPath(side, 5, 0, 1, 1.5); // beside it, 1.5 away: no end points at the other path
+  side.SortEdges();
+  JoinGaps(side, 1.9, 0.1);
+  EXPECT_EQ(side.Edges.size(), 8u);
+}
+
+TEST(GraphStages, MergeJunctionsMergesShortJunctionEdgesAndSmallLoops)
+{
+  // Two junctions 0.5 apart, each with two branches of 3: an X cut in two.
+  Graph g;
+  g.Vertices.push_back(At(0, 0, 0));
+  g.Vertices.push_back(At(0.5, 0, 0));
+  g.Edges.emplace_back(0, 1);
+  for (int side = 0; side < 2; ++side)
+  {
+    for (double dy : { -1.0, 1.0 })
+    {
+      int32_t previous = side;
+      for (int k = 1; k <= 3; ++k)
+      {
+        g.Vertices.push_back(At(side == 0 ? -k : 0.5 + k, dy * k, 0));
+        const int32_t v = static_cast<int32_t>(g.Vertices.size()) - 1;
+        g.Edges.emplace_back(previous, v);
+        previous = v;
+      }
+    }
+  }
+  g.SortEdges();
+  MergeJunctions(g);
+  EXPECT_EQ(g.GetNumberOfVertices(), 13u);
+  EXPECT_EQ(CountDegree(g, 4), 1);
+
+  // A square loop of side 1 in a tube of radius 1 (circumference 6.3): one vertex.
+  Graph loop;
+  loop.Vertices = { At(0, 0, 0), At(1, 0, 0), At(1, 1, 0), At(0, 1, 0) };
+  loop.Edges = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 0, 3 } };
+  loop.SortEdges();
+  Graph wide = loop;
+  for (Vertex& v : wide.Vertices)
+  {
+    v.PointRadius = 0.1; // circumference 0.63: a loop of the shape
+  }
+  MergeJunctions(loop);
+  EXPECT_EQ(loop.GetNumberOfVertices(), 1u);
+  MergeJunctions(wide);
+  EXPECT_EQ(wide.GetNumberOfVertices(), 4u);
+}
+
+TEST(GraphStages, SmoothBranchesKeepsEndsAndJunctionsAndFlattensZigzags)
+{
+  Graph g;
+  AddPath(g, 9, 0, 1);
+  for (size_t v = 1; v + 1 < 9; ++v)
+  {
+    g.Vertices[v].Point[1] = v % 2 ? 0.2 : -0.2;
+  }
+  g.Vertices[0].Point[1] = 0.3;
+  SmoothBranches(g, 3);
+  double x[3];
+  g.Vertices[0].Position(x);
+  EXPECT_DOUBLE_EQ(x[1], 0.3); // an end stays
+  for (size_t v = 2; v + 2 < 9; ++v)
+  {
+    g.Vertices[v].Position(x);
+    EXPECT_LT(std::abs(x[1]), 0.1) << v;
+  }
+}
+
+TEST(GraphStages, TraceBranchesSplitsAtJunctionsAndKeepsRingsWhole)
+{
+  const Graph tee = Tee(3);
+  const auto branches = TraceBranches(tee);
+  ASSERT_EQ(branches.size(), 3u); // 0..5, 5..10, 5..side
+  size_t edges = 0;
+  for (const auto& b : branches)
+  {
+    edges += b.size() - 1;
+    EXPECT_TRUE(b.front() == 5 || b.back() == 5);
+  }
+  EXPECT_EQ(edges, tee.Edges.size());
+
+  Graph ring;
+  for (int k = 0; k < 6; ++k)
+  {
+    ring.Vertices.push_back(At(std::cos(k), std::sin(k), 0));
+    ring.Edges.emplace_back(k, (k + 1) % 6);
+  }
+  for (Edge& e : ring.Edges)
+  {
+    e = { std::min(e.first, e.second), std::max(e.first, e.second) };
+  }
+  ring.SortEdges();
+  const auto loops = TraceBranches(ring);
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_EQ(loops[0].size(), 7u);
+  EXPECT_EQ(loops[0].front(), loops[0].back());
+}
+
+TEST(GraphStages, FastMarchingOnAStraightRowIsTheDistanceInVoxels)
+{
+  Maps maps;
+  maps.Grid.Dimensions[0] = 20;
+  maps.Grid.Dimensions[1] = maps.Grid.Dimensions[2] = 1;
+  maps.Layout.Whole(maps.Grid);
+  VoxelSet set;
+  // No maps: build the set by hand, a row of 20 voxels along x.
+  for (int i = 0; i < 20; ++i)
+  {
+    set.Voxels.push_back(i);
+  }
+  set.Neighbours.assign(26 * 20, -1);
+  for (int i = 0; i < 20; ++i)
+  {
+    set.Neighbours[26 * i + 0] = i > 0 ? i - 1 : -1;
+    set.Neighbours[26 * i + 1] = i < 19 ? i + 1 : -1;
+  }
+  const std::vector<double> t = FastMarching(set, { 3 });
+  for (int i = 0; i < 20; ++i)
+  {
+    EXPECT_DOUBLE_EQ(t[i], std::abs(i - 3));
+  }
+}
