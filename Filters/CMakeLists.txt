@@ -5,35 +5,42 @@ set(classes
   vtkNormalAccumulation
   vtkOFFReader)
 
-# Shared by the filters: the ray samples and the voxel walk, what the processes
-# of a parallel run agree on, the inner filters' messages. Not part of the public API.
-# The graph's stages (see vtkGeodesicCenterlineGraph.cxx for their order).
-set(graph_stages
-  Bands
-  ConfidentSet
-  FastMarching
-  Graph
-  JoinGaps
-  MergeJunctions
-  PlaceJunctions
-  PlaceOnRays
-  PruneSpurs
-  PruneUnvotedTips
-  Seeds
-  SmoothBranches
-  TraceBranches)
-
+# Shared by the filters, not part of the public API (not installed). One folder a
+# topic (see DEVELOPERS.md):
+#   Rays/      the rays: grid and blocks, samples, normal fitting, walk and vote, casting again
+#   Graph/     the graph type and the graph's stages, one a file
+#   Pipeline/  what flows between filters (the image protocol) and processes (Ranks),
+#              pipeline requests, inner filters' messages
+set(private
+  Graph/Bands
+  Graph/ConfidentSet
+  Graph/FastMarching
+  Graph/Graph
+  Graph/JoinGaps
+  Graph/MergeJunctions
+  Graph/PlaceJunctions
+  Graph/PlaceOnRays
+  Graph/PruneSpurs
+  Graph/PruneUnvotedTips
+  Graph/Seeds
+  Graph/SmoothBranches
+  Graph/TraceBranches
+  Pipeline/ImageProtocol
+  Pipeline/Ranks
+  Pipeline/Requests
+  Rays/NormalFitting
+  Rays/RayCasting
+  Rays/RaySamples
+  Rays/VoxelGrid)
 set(private_headers
+  Private/Geometry.h
   Private/Graph/Scales.h
-  Private/vtkCenterlineVoteErrors.h
-  Private/vtkCenterlineVoteRanks.h
-  Private/vtkCenterlineVoteRays.h)
-set(sources
-  Private/vtkCenterlineVoteRanks.cxx
-  Private/vtkCenterlineVoteRays.cxx)
-foreach (stage IN LISTS graph_stages)
-  list(APPEND private_headers Private/Graph/${stage}.h)
-  list(APPEND sources Private/Graph/${stage}.cxx)
+  Private/Pipeline/InnerErrors.h
+  Private/Rays/RayWalk.h)
+set(sources)
+foreach (file IN LISTS private)
+  list(APPEND private_headers Private/${file}.h)
+  list(APPEND sources Private/${file}.cxx)
 endforeach ()
 
 vtk_module_add_module(CenterlineVote::Filters

@@ -2,8 +2,12 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkAccumulationConfidence.h"
 
-#include "Private/vtkCenterlineVoteRanks.h"
-#include "Private/vtkCenterlineVoteRays.h"
+#include "Private/Pipeline/Ranks.h"
+#include "Private/Pipeline/ImageProtocol.h"
+#include "Private/Pipeline/Requests.h"
+#include "Private/Rays/RayCasting.h"
+#include "Private/Rays/RaySamples.h"
+#include "Private/Rays/VoxelGrid.h"
 
 #include "vtkBitArray.h"
 #include "vtkDataArray.h"
@@ -83,15 +87,12 @@ std::vector<Tally> TallyVotes(const VoxelGrid& grid, const RaySamples& samples,
   }
   starts.push_back(n);
   std::vector<Tally> tallies(starts.size() - 1);
-  const vtkIdType nx = grid.Dimensions[0];
-  const vtkIdType nxy = nx * grid.Dimensions[1];
   vtkSMPTools::For(0, static_cast<vtkIdType>(tallies.size()), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType r = begin; r < end; ++r)
     {
       const vtkIdType v = static_cast<vtkIdType>(keys[starts[r]] >> 32);
-      const double c[3] = { grid.Origin[0] + grid.Spacing * (v % nx),
-        grid.Origin[1] + grid.Spacing * ((v / nx) % grid.Dimensions[1]),
-        grid.Origin[2] + grid.Spacing * (v / nxy) };
+      double c[3];
+      grid.Centre(v, c);
       double sum = 0;
       for (vtkIdType j = starts[r]; j < starts[r + 1]; ++j)
       {
@@ -256,11 +257,7 @@ int vtkAccumulationConfidence::RequestData(
   output->GetPointData()->PassData(image->GetPointData());
   output->GetFieldData()->PassData(image->GetFieldData());
   // The graph filter casts the same rays again to place its vertices.
-  vtkNew<vtkDoubleArray> minimum;
-  minimum->SetName(names::MinimumAccumulation);
-  minimum->SetNumberOfTuples(1);
-  minimum->SetValue(0, this->MinimumAccumulation);
-  output->GetFieldData()->AddArray(minimum);
+  centerlinevote::WriteMinimumAccumulation(output, this->MinimumAccumulation);
   // Added, then activated: SetScalars would replace the passed Accumulation array.
   centerlinevote::AddMap(output, radius, layout, false);
   centerlinevote::AddMap(output, confidence, layout, true);

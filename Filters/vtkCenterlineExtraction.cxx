@@ -2,8 +2,8 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkCenterlineExtraction.h"
 
-#include "Private/vtkCenterlineVoteErrors.h"
-#include "Private/vtkCenterlineVoteRanks.h"
+#include "Private/Pipeline/InnerErrors.h"
+#include "Private/Pipeline/Ranks.h"
 #include "vtkAccumulationConfidence.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkStreamingDemandDrivenPipeline.h"

@@ -17,8 +17,12 @@
 #include "Private/Graph/TraceBranches.h"    // 7
 #include "Private/Graph/Scales.h"
 
-#include "Private/vtkCenterlineVoteRanks.h"
-#include "Private/vtkCenterlineVoteRays.h"
+#include "Private/Pipeline/Ranks.h"
+#include "Private/Pipeline/ImageProtocol.h"
+#include "Private/Pipeline/Requests.h"
+#include "Private/Rays/RayCasting.h"
+#include "Private/Rays/RaySamples.h"
+#include "Private/Rays/VoxelGrid.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

@@ -2,9 +2,13 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkNormalAccumulation.h"
 
-#include "Private/vtkCenterlineVoteErrors.h"
-#include "Private/vtkCenterlineVoteRanks.h"
-#include "Private/vtkCenterlineVoteRays.h"
+#include "Private/Pipeline/InnerErrors.h"
+#include "Private/Pipeline/Ranks.h"
+#include "Private/Pipeline/ImageProtocol.h"
+#include "Private/Pipeline/Requests.h"
+#include "Private/Rays/RayCasting.h"
+#include "Private/Rays/RaySamples.h"
+#include "Private/Rays/VoxelGrid.h"
 #include "vtkAccumulationConfidence.h"
 #include "vtkDataArray.h"
 
@@ -181,14 +185,6 @@ struct MarkBlocks
   }
 };
 
-void AddFieldValue(vtkFieldData* fd, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(1);
-  a->SetValue(0, value);
-  fd->AddArray(a);
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -477,48 +473,8 @@ int vtkNormalAccumulation::RequestData(
   output->SetExtent(0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0, grid.Dimensions[2] - 1);
   output->SetOrigin(grid.Origin);
   output->SetSpacing(h, h, h);
-  vtkFieldData* fd = output->GetFieldData();
-  if (layout.InBlocks)
-  {
-    vtkNew<vtkIdTypeArray> blocks;
-    blocks->SetName(centerlinevote::names::Blocks);
-    blocks->SetNumberOfTuples(static_cast<vtkIdType>(layout.BlockOfSlot.size()));
-    std::copy(layout.BlockOfSlot.begin(), layout.BlockOfSlot.end(), blocks->GetPointer(0));
-    fd->AddArray(blocks);
-  }
-  centerlinevote::AddMap(output, counts, layout, true);
-
-  AddFieldValue(fd, centerlinevote::names::AccumulationDistance, dacc);
-  AddFieldValue(fd, centerlinevote::names::SamplingDensity, this->SamplingDensity);
-  AddFieldValue(fd, centerlinevote::names::NormalSmoothingRadius, smoothing);
-  vtkNew<vtkBitArray> bits;
-  bits->SetName(centerlinevote::names::RayInward);
-  bits->SetNumberOfTuples(nRays);
-  for (vtkIdType s = 0; s < nRays; ++s)
-  {
-    bits->SetValue(s, alongNormal[s]);
-  }
-  fd->AddArray(bits);
-  // The rays themselves, so that the next filters need not sample the surface
-  // again, and the size of the surface, to check they are given the same one.
-  vtkNew<vtkDoubleArray> origins;
-  origins->SetName(centerlinevote::names::RayOrigins);
-  origins->SetNumberOfComponents(3);
-  origins->SetNumberOfTuples(nRays);
-  std::copy(samples.Origins.begin(), samples.Origins.end(), origins->GetPointer(0));
-  fd->AddArray(origins);
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName(centerlinevote::names::RayNormals);
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(nRays);
-  std::copy(samples.Normals.begin(), samples.Normals.end(), normals->GetPointer(0));
-  fd->AddArray(normals);
-  vtkNew<vtkIdTypeArray> size;
-  size->SetName(centerlinevote::names::AccumulatedSurface);
-  size->SetNumberOfTuples(2);
-  size->SetValue(0, input ? input->GetNumberOfPoints() : 0);
-  size->SetValue(1, input ? input->GetNumberOfCells() : 0);
-  fd->AddArray(size);
+  centerlinevote::WriteAccumulation(
+    output, layout, counts, samples, alongNormal, dacc, this->SamplingDensity, smoothing, input);
   return 1;
 }
 

@@ -11,7 +11,7 @@
 #ifndef CenterlineVoteConfidentSet_h
 #define CenterlineVoteConfidentSet_h
 
-#include "Private/vtkCenterlineVoteRays.h" // for VoxelGrid, VoxelLayout
+#include "Private/Rays/VoxelGrid.h"
 
 #include <cstdint>
 #include <string>

@@ -2,8 +2,7 @@
 // Copyright (c) CenterlineVote developers
 #include "Private/Graph/PlaceJunctions.h"
 
-#include "vtk_eigen.h"
-#include VTK_EIGEN(Dense)
+#include "Private/Geometry.h"
 
 namespace centerlinevote
 {
@@ -13,7 +12,6 @@ namespace graph
 void PlaceJunctions(Graph& graph, double maximumMove)
 {
   std::vector<Vertex>& vertices = graph.Vertices;
-  using Matrix = Eigen::Matrix3d;
   using Vector = Eigen::Vector3d;
   const size_t n = vertices.size();
   const std::vector<std::vector<int32_t>> neighbours = graph.Neighbours();
@@ -29,8 +27,7 @@ void PlaceJunctions(Graph& graph, double maximumMove)
     {
       continue;
     }
-    Matrix a = Matrix::Zero();
-    Vector b = Vector::Zero();
+    LinesMeet axes;
     size_t lines = 0;
     for (int32_t w1 : neighbours[j])
     {
@@ -49,9 +46,7 @@ void PlaceJunctions(Graph& graph, double maximumMove)
       {
         continue;
       }
-      const Matrix q = Matrix::Identity() - d * d.transpose();
-      a += q;
-      b += q * p1;
+      axes.Add(p1, d);
       ++lines;
     }
     if (lines < 3)
@@ -59,8 +54,7 @@ void PlaceJunctions(Graph& graph, double maximumMove)
       continue;
     }
     const Vector centre = position(static_cast<int32_t>(j));
-    const double pull = 1e-3 * a.trace() / 3;
-    const Vector x = (a + pull * Matrix::Identity()).ldlt().solve(b + pull * centre);
+    const Vector x = axes.Solve(centre);
     if (x.allFinite() && (x - centre).norm() <= maximumMove)
     {
       moves.emplace_back(j, x);

@@ -2,13 +2,16 @@
 // Copyright (c) CenterlineVote developers
 #include "Private/Graph/PlaceOnRays.h"
 
-#include "Private/vtkCenterlineVoteRanks.h"
-#include "Private/vtkCenterlineVoteRays.h"
+#include "Private/Geometry.h"
+#include "Private/Pipeline/Ranks.h"
+#include "Private/Pipeline/ImageProtocol.h"
+#include "Private/Pipeline/Requests.h"
+#include "Private/Rays/RayCasting.h"
+#include "Private/Rays/RaySamples.h"
+#include "Private/Rays/VoxelGrid.h"
 
 #include "vtkMath.h"
 #include "vtkSMPTools.h"
-#include "vtk_eigen.h"
-#include VTK_EIGEN(Dense)
 
 #include <algorithm>
 #include <cmath>
@@ -39,11 +42,9 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
     placeable[k] = degree[k] <= 2;
   }
 
-  using Matrix = Eigen::Matrix3d;
   using Vector = Eigen::Vector3d;
   const size_t n = vertices.size();
-  std::vector<Matrix> a(n, Matrix::Zero());
-  std::vector<Vector> b(n, Vector::Zero());
+  std::vector<LinesMeet> lines(n);
   std::vector<vtkIdType> voters(n, 0);
   const vtkIdType nRays = static_cast<vtkIdType>(rayVertex.size());
   for (vtkIdType s = 0; s < nRays; ++s)
@@ -58,9 +59,7 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
     const Vector d(df[0], df[1], df[2]);
     const Vector o(casting.Samples.Origins[3 * s], casting.Samples.Origins[3 * s + 1],
       casting.Samples.Origins[3 * s + 2]);
-    const Matrix p = Matrix::Identity() - d * d.transpose();
-    a[k] += p;
-    b[k] += p * o;
+    lines[k].Add(o, d);
     ++voters[k];
   }
   if (ranks.Parallel())
@@ -68,15 +67,15 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
     std::vector<double> flat(13 * n);
     for (size_t k = 0; k < n; ++k)
     {
-      std::copy(a[k].data(), a[k].data() + 9, &flat[13 * k]);
-      std::copy(b[k].data(), b[k].data() + 3, &flat[13 * k + 9]);
+      std::copy(lines[k].A.data(), lines[k].A.data() + 9, &flat[13 * k]);
+      std::copy(lines[k].B.data(), lines[k].B.data() + 3, &flat[13 * k + 9]);
       flat[13 * k + 12] = static_cast<double>(voters[k]);
     }
     ranks.Sum(flat.data(), static_cast<vtkIdType>(flat.size()));
     for (size_t k = 0; k < n; ++k)
     {
-      std::copy(&flat[13 * k], &flat[13 * k] + 9, a[k].data());
-      std::copy(&flat[13 * k + 9], &flat[13 * k] + 12, b[k].data());
+      std::copy(&flat[13 * k], &flat[13 * k] + 9, lines[k].A.data());
+      std::copy(&flat[13 * k + 9], &flat[13 * k] + 12, lines[k].B.data());
       voters[k] = static_cast<vtkIdType>(flat[13 * k + 12]);
     }
   }
@@ -89,8 +88,7 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
     double c[3];
     vertices[k].Barycentre(c);
     const Vector centre(c[0], c[1], c[2]);
-    const double pull = 1e-3 * a[k].trace() / 3;
-    const Vector x = (a[k] + pull * Matrix::Identity()).ldlt().solve(b[k] + pull * centre);
+    const Vector x = lines[k].Solve(centre);
     if (x.allFinite() && (x - centre).norm() <= maximumMove)
     {
       vertices[k].Placed = true;

@@ -12,8 +12,8 @@
  * (so a filter never returns early on one process on its local data alone: it
  * first agrees with the others, with Any, Sum or FirstError).
  */
-#ifndef vtkCenterlineVoteRanks_h
-#define vtkCenterlineVoteRanks_h
+#ifndef CenterlineVoteRanks_h
+#define CenterlineVoteRanks_h
 
 #include "vtkType.h"
 

@@ -7,8 +7,8 @@
  * warning messages (so that the outer one reports them once, as its own) and keep their
  * executives' "returned failure" lines out of the output window.
  */
-#ifndef vtkCenterlineVoteErrors_h
-#define vtkCenterlineVoteErrors_h
+#ifndef CenterlineVoteInnerErrors_h
+#define CenterlineVoteInnerErrors_h
 
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"

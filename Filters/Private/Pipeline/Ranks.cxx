@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Copyright (c) CenterlineVote developers
-#include "vtkCenterlineVoteRanks.h"
+#include "Private/Pipeline/Ranks.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkAlgorithmOutput.h"

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * Internal to CenterlineVote::Filters (not installed, not wrapped).
+ *
+ * The normals of the ray samples, fitted to the samples around each.
+ */
+#ifndef CenterlineVoteNormalFitting_h
+#define CenterlineVoteNormalFitting_h
+
+#include "Private/Rays/RaySamples.h"
+
+namespace centerlinevote
+{
+
+/**
+ * Re-estimate every sample's normal from its neighbours within `radius` (world
+ * units): the normal at the sample of the quadric fitted to their positions in
+ * the frame of their plane (PCA), its slopes shrunk towards the plane's by their
+ * signal to noise (a plane alone is tilted where the neighbours lie on one side,
+ * at a scan's edge), turned to agree with the sample's own normal; with fewer
+ * than 8 neighbours, the average of their normals (each turned to agree first).
+ * Vertex noise on a scan tilts face normals by tens of degrees, and tilted rays
+ * meet off the axis (the confident voxels then form a ring around it, and on a
+ * partial scan move towards the scanned side); the positions of many samples pin
+ * the plane down far better than their normals. With several processes, the
+ * samples of the other pieces within `radius` of this one's are fetched first
+ * (ghosts), so that the result is the same however the surface is split.
+ */
+void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks);
+
+} // namespace centerlinevote
+
+#endif

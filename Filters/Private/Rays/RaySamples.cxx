@@ -1,0 +1,468 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+#include "Private/Rays/RaySamples.h"
+
+#include "Private/Geometry.h"
+#include "Private/Pipeline/Ranks.h"
+#include "Private/Rays/NormalFitting.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+
+namespace centerlinevote
+{
+namespace
+{
+
+vtkDataArray* FindNormals(vtkDataSetAttributes* attributes)
+{
+  vtkDataArray* normals = attributes->GetNormals();
+  if (!normals)
+  {
+    normals = attributes->GetArray("Normals");
+  }
+  return (normals && normals->GetNumberOfComponents() == 3) ? normals : nullptr;
+}
+
+// Reads points straight from float or double arrays (most meshes), through the
+// virtual vtkPoints::GetPoint otherwise: the per-face passes are dominated by it.
+struct PointReader
+{
+  const float* Floats = nullptr;
+  const double* Doubles = nullptr;
+  vtkPoints* Points;
+
+  explicit PointReader(vtkPoints* points)
+    : Points(points)
+  {
+    if (auto* f = vtkFloatArray::FastDownCast(points->GetData()))
+    {
+      this->Floats = f->GetPointer(0);
+    }
+    else if (auto* d = vtkDoubleArray::FastDownCast(points->GetData()))
+    {
+      this->Doubles = d->GetPointer(0);
+    }
+  }
+  void Get(vtkIdType id, double x[3]) const
+  {
+    if (this->Floats)
+    {
+      std::copy(this->Floats + 3 * id, this->Floats + 3 * id + 3, x);
+    }
+    else if (this->Doubles)
+    {
+      std::copy(this->Doubles + 3 * id, this->Doubles + 3 * id + 3, x);
+    }
+    else
+    {
+      this->Points->GetPoint(id, x);
+    }
+  }
+};
+
+vtkIdType CountNonFinitePoints(vtkPoints* points)
+{
+  std::atomic<vtkIdType> bad(0);
+  const PointReader reader(points);
+  vtkSMPTools::For(0, points->GetNumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType local = 0;
+    double p[3];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      reader.Get(i, p);
+      local += !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]));
+    }
+    bad += local;
+  });
+  return bad.load();
+}
+
+
+bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string& error)
+{
+  vtkDataArray* normals = FindNormals(input->GetPointData());
+  if (!normals)
+  {
+    error = "the input has no faces and no point normals: a point cloud needs a "
+            "3-component point-data normals array to cast rays from";
+    return false;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  std::vector<char> valid(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    double v[3];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      normals->GetTuple(i, v);
+      valid[i] = Normalize(v);
+    }
+  });
+  // Prefix sum, sequential so that sample order never depends on the thread count.
+  std::vector<vtkIdType> offset(n + 1, 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    offset[i + 1] = offset[i] + valid[i];
+  }
+  const vtkIdType count = offset[n];
+  samples.FromPointCloud = true;
+  samples.Skipped = n - count;
+  samples.Origins.resize(3 * count);
+  samples.Normals.resize(3 * count);
+  vtkPoints* points = input->GetPoints();
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    double v[3];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      if (!valid[i])
+      {
+        continue;
+      }
+      const vtkIdType s = offset[i];
+      points->GetPoint(i, &samples.Origins[3 * s]);
+      normals->GetTuple(i, v);
+      Normalize(v);
+      for (int a = 0; a < 3; ++a)
+      {
+        samples.Normals[3 * s + a] = static_cast<float>(v[a]);
+      }
+    }
+  });
+  return true;
+}
+
+// The triangles of a surface: the cell array itself when it holds only triangles
+// (no copy), else a fan triangulation that remembers each triangle's cell.
+struct Triangles
+{
+  const vtkIdType* Ids = nullptr; // 3 per triangle
+  vtkIdType Count = 0;
+  vtkIdType FirstCell = 0; // cell id of triangle 0 when Cell is empty
+  std::vector<vtkIdType> Built;
+  std::vector<vtkIdType> Cell;
+
+  explicit Triangles(vtkPolyData* surface)
+  {
+    vtkCellArray* polys = surface->GetPolys();
+    this->FirstCell = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
+#ifdef VTK_USE_64BIT_IDS
+    if (polys->IsStorage64Bit() && polys->IsHomogeneous() == 3)
+    {
+      this->Ids = reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
+      this->Count = polys->GetNumberOfCells();
+      return;
+    }
+#endif
+    this->Built.reserve(3 * polys->GetNumberOfCells());
+    this->Cell.reserve(polys->GetNumberOfCells());
+    auto it = vtk::TakeSmartPointer(polys->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      it->GetCurrentCell(npts, pts);
+      for (vtkIdType k = 1; k + 1 < npts; ++k)
+      {
+        this->Built.insert(this->Built.end(), { pts[0], pts[k], pts[k + 1] });
+        this->Cell.push_back(this->FirstCell + it->GetCurrentCellId());
+      }
+    }
+    this->Ids = this->Built.data();
+    this->Count = static_cast<vtkIdType>(this->Cell.size());
+  }
+
+  vtkIdType CellOf(vtkIdType t) const { return this->Cell.empty() ? this->FirstCell + t : this->Cell[t]; }
+};
+
+// Twice the area and the unit normal (winding, or the cell-normals array) of a
+// triangle; false when it has no usable normal (degenerate, or a zero normal).
+bool TriangleGeometry(const PointReader& points, vtkDataArray* cellNormals, const Triangles& tri,
+  vtkIdType t, double a[3], double b[3], double c[3], double& twiceArea, double n[3])
+{
+  points.Get(tri.Ids[3 * t], a);
+  points.Get(tri.Ids[3 * t + 1], b);
+  points.Get(tri.Ids[3 * t + 2], c);
+  const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+  n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+  n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+  twiceArea = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(std::isfinite(twiceArea) && twiceArea > 0 && Normalize(n)))
+  {
+    return false;
+  }
+  if (cellNormals)
+  {
+    cellNormals->GetTuple(tri.CellOf(t), n);
+    return Normalize(n);
+  }
+  return true;
+}
+
+// A point of the triangle from a point of the unit square, folded so that the
+// square's uniform measure maps to the triangle's.
+inline void PointInTriangle(
+  const double a[3], const double b[3], const double c[3], double u, double v, double out[3])
+{
+  if (u + v > 1)
+  {
+    u = 1 - u;
+    v = 1 - v;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = a[k] + u * (b[k] - a[k]) + v * (c[k] - a[k]);
+  }
+}
+
+// A face's own numbers, from where it is only: the same whatever the face's
+// place in the cell array, its first vertex, the process holding it, or the
+// units (positions are taken in voxels from the grid's corner). Puts the
+// vertices in a canonical order, in which the samples are then placed.
+//
+// The dither that rounds the face's expected number of samples is the cell of
+// the face's centre (1/32 voxel) in the R3 sequence (Roberts 2018) used as a
+// threshold pattern: nearby cells get thresholds spread evenly over [0, 1), so
+// that a patch of faces smaller than a voxel gets close to as many samples as
+// its area asks. The samples' places in the face come from a hash of the cell.
+struct FaceHash
+{
+  /** The dither, from the face centre's cell (any vertex order gives the same). */
+  static double Dither(const double a[3], const double b[3], const double c[3], const double corner[3],
+    double cellsPerUnit)
+  {
+    constexpr double g[3] = { 0.8191725133961648, 0.6710436067037898, 0.5497004779019711 };
+    double dither = 0.5;
+    for (int q = 0; q < 3; ++q)
+    {
+      dither += g[q] * static_cast<double>(Cell(a, b, c, q, corner, cellsPerUnit) % (vtkTypeInt64(1) << 24));
+    }
+    return dither - std::floor(dither);
+  }
+
+  /** The offset of the face's samples (in [0, 1)^2); sorts a, b, c into their canonical order. */
+  static void Offset(double a[3], double b[3], double c[3], const double corner[3], double cellsPerUnit,
+    double offset[2])
+  {
+    auto less = [](const double* p, const double* q) { return std::lexicographical_compare(p, p + 3, q, q + 3); };
+    double* v[3] = { a, b, c };
+    std::sort(v, v + 3, less);
+    double sorted[9];
+    for (int k = 0; k < 3; ++k)
+    {
+      std::copy(v[k], v[k] + 3, sorted + 3 * k);
+    }
+    std::copy(sorted, sorted + 3, a);
+    std::copy(sorted + 3, sorted + 6, b);
+    std::copy(sorted + 6, sorted + 9, c);
+    vtkTypeUInt64 h = 0x9E3779B97F4A7C15ull;
+    for (int q = 0; q < 3; ++q)
+    {
+      h = Mix(h ^ static_cast<vtkTypeUInt64>(Cell(a, b, c, q, corner, cellsPerUnit)));
+    }
+    offset[0] = Unit(h);
+    offset[1] = Unit(Mix(h));
+  }
+
+  static vtkTypeInt64 Cell(const double a[3], const double b[3], const double c[3], int q,
+    const double corner[3], double cellsPerUnit)
+  {
+    // Summed smallest first, so that the vertex order cannot change the rounding.
+    const double lo = std::min({ a[q], b[q], c[q] }), hi = std::max({ a[q], b[q], c[q] });
+    const double mid = std::max(std::min(a[q], b[q]), std::min(std::max(a[q], b[q]), c[q]));
+    const double centre = (lo + mid + hi) / 3;
+    return static_cast<vtkTypeInt64>(std::floor((centre - corner[q]) * cellsPerUnit));
+  }
+
+  // SplitMix64's finaliser (Steele, Lea and Flood 2014).
+  static vtkTypeUInt64 Mix(vtkTypeUInt64 z)
+  {
+    z += 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  static double Unit(vtkTypeUInt64 h) { return static_cast<double>(h >> 11) * 0x1.0p-53; }
+};
+
+bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double density,
+  vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error)
+{
+  vtkSmartPointer<vtkPolyData> surface = input;
+  if (input->GetNumberOfStrips() > 0)
+  {
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(input);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    surface = triangulate->GetOutput();
+  }
+  const Triangles tri(surface);
+  const vtkIdType nTri = tri.Count;
+  const PointReader points(surface->GetPoints());
+  vtkDataArray* cellNormals = FindNormals(surface->GetCellData());
+  if (cellNormals && cellNormals->GetNumberOfTuples() != surface->GetNumberOfCells())
+  {
+    cellNormals = nullptr;
+  }
+
+  // Each face is sampled from its own geometry alone, so that the rays do not
+  // depend on the order of the faces, on their first vertex, or on how the
+  // surface is split among processes. Face t expects m = area x density / voxel
+  // area samples and gets floor(m + dither) (see FaceHash): m on average, to
+  // within one on every face. They sit at the points of an R2 low-discrepancy
+  // sequence (Roberts 2018) started at the face's offset.
+  const double perArea = density / (grid.Spacing * grid.Spacing);
+  const double cellsPerUnit = 32 / grid.Spacing;
+  // Counts per face, then their sums per block of faces and the blocks' offsets:
+  // integers, so the same sums whatever the threads; all passes parallel.
+  constexpr vtkIdType block = 4096;
+  constexpr vtkTypeUInt32 tooMany = std::numeric_limits<vtkTypeUInt32>::max();
+  const vtkIdType nBlocks = (nTri + block - 1) / block;
+  std::unique_ptr<vtkTypeUInt32[]> count(new vtkTypeUInt32[nTri]); // every entry written below
+  std::vector<vtkIdType> first(nBlocks + 1, 0);
+  std::atomic<vtkIdType> skipped(0);
+  vtkSMPThreadLocal<double> localArea;
+  vtkSMPTools::For(0, nBlocks, [&](vtkIdType b0, vtkIdType b1) {
+    double a[3], b[3], c[3], n[3], twice;
+    vtkIdType localSkipped = 0;
+    double& area = localArea.Local();
+    for (vtkIdType k = b0; k < b1; ++k)
+    {
+      vtkIdType sum = 0;
+      for (vtkIdType t = k * block; t < std::min(nTri, (k + 1) * block); ++t)
+      {
+        const bool ok = TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
+        // A face without area has no surface to sample: not worth a warning.
+        localSkipped += !ok && std::isfinite(twice) && twice > 0;
+        const double wanted = ok ? 0.5 * twice * perArea : 0.0;
+        area += ok ? 0.5 * twice : 0.0;
+        count[t] = !ok ? 0
+          : wanted < 1e9 ? static_cast<vtkTypeUInt32>(std::floor(wanted + FaceHash::Dither(a, b, c, grid.Origin, cellsPerUnit)))
+          : tooMany; // refused below
+        sum += count[t];
+      }
+      first[k + 1] = sum;
+    }
+    skipped += localSkipped;
+  });
+  samples.SurfaceArea = 0; // for messages only
+  for (double area : localArea)
+  {
+    samples.SurfaceArea += area;
+  }
+  for (vtkIdType k = 0; k < nBlocks; ++k)
+  {
+    first[k + 1] = std::min<vtkIdType>(first[k] + first[k + 1], vtkIdType(1) << 50);
+  }
+  const vtkIdType total = first[nBlocks];
+  if (total > maximumNumberOfSamples)
+  {
+    std::ostringstream msg;
+    msg << "the surface would need " << (total < (vtkIdType(1) << 50) ? std::to_string(total) : "too many")
+        << " rays at SamplingDensity " << density << " and VoxelSize " << grid.Spacing
+        << ", more than the " << maximumNumberOfSamples
+        << " allowed: raise VoxelSize or lower SamplingDensity";
+    error = msg.str();
+    return false;
+  }
+
+  samples.FromPointCloud = false;
+  samples.Skipped = skipped.load();
+  samples.Origins.resize(3 * total);
+  samples.Normals.resize(3 * total);
+  constexpr double alpha1 = 0.7548776662466927;
+  constexpr double alpha2 = 0.5698402909980532;
+  vtkSMPTools::For(0, nBlocks, [&](vtkIdType b0, vtkIdType b1) {
+    double a[3], b[3], c[3], n[3], twice, offset[2];
+    for (vtkIdType k = b0; k < b1; ++k)
+    {
+      vtkIdType s = first[k];
+      for (vtkIdType t = k * block; t < std::min(nTri, (k + 1) * block); ++t)
+      {
+        if (count[t] == 0)
+        {
+          continue;
+        }
+        TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
+        FaceHash::Offset(a, b, c, grid.Origin, cellsPerUnit, offset); // a, b, c in canonical order
+        for (vtkTypeUInt32 j = 0; j < count[t]; ++j, ++s)
+        {
+          const double u = offset[0] + alpha1 * j;
+          const double v = offset[1] + alpha2 * j;
+          PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), &samples.Origins[3 * s]);
+          for (int q = 0; q < 3; ++q)
+          {
+            samples.Normals[3 * s + q] = static_cast<float>(n[q]);
+          }
+        }
+      }
+    }
+  });
+  return true;
+}
+
+} // namespace
+
+bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
+  double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples,
+  std::string& error, const Ranks& ranks)
+{
+  samples = RaySamples();
+  bool built = true;
+  if (input && input->GetPoints() && input->GetNumberOfPoints() > 0)
+  {
+    built = input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0
+      ? BuildSurfaceSamples(input, grid, density, maximumNumberOfSamples, samples, error)
+      : BuildPointCloudSamples(input, samples, error);
+  }
+  // (Nothing to sample: no rays, not an error.)
+  if (ranks.Any(!built))
+  {
+    return false;
+  }
+  SmoothNormals(samples, smoothingRadius, ranks);
+  return true;
+}
+
+bool CheckPoints(vtkPolyData* input, std::string& error)
+{
+  if (!input || !input->GetPoints())
+  {
+    return true;
+  }
+  const vtkIdType bad = CountNonFinitePoints(input->GetPoints());
+  if (bad > 0)
+  {
+    error = std::to_string(bad) + " of the input's " +
+      std::to_string(input->GetNumberOfPoints()) +
+      " points have non-finite coordinates (NaN or infinity); remove them first";
+    return false;
+  }
+  return true;
+}
+
+} // namespace centerlinevote

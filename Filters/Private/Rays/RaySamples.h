@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * Internal to CenterlineVote::Filters (not installed, not wrapped).
+ *
+ * Where the rays start: samples spread evenly over a surface (each face from its
+ * own geometry), or the points of an oriented point cloud, with their normals.
+ */
+#ifndef CenterlineVoteRaySamples_h
+#define CenterlineVoteRaySamples_h
+
+#include "Private/Rays/VoxelGrid.h"
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace centerlinevote
+{
+class Ranks;
+
+/** Where rays start and the normal they were given there (unit, not yet oriented). */
+struct RaySamples
+{
+  std::vector<double> Origins; // 3 per sample
+  std::vector<float> Normals;  // 3 per sample, unit length
+  /** The area of the surface sampled (0 for a point cloud). */
+  double SurfaceArea = 0;
+  /** True when the samples are the points of an oriented point cloud. */
+  bool FromPointCloud = false;
+  /** Input elements (faces or points) skipped for a zero or non-finite normal. */
+  vtkIdType Skipped = 0;
+
+  vtkIdType GetNumberOfSamples() const
+  {
+    return static_cast<vtkIdType>(this->Normals.size() / 3);
+  }
+};
+
+/**
+ * Build the ray samples of `input`, their normals smoothed over `smoothingRadius`
+ * (0: not smoothed; see SmoothNormals). A surface (polygons or strips) is sampled with
+ * `density` samples per voxel face area (`grid.Spacing` squared), spread evenly over
+ * its area whatever its triangulation, each face from its own geometry (in voxels
+ * from `grid.Origin`) so that the samples do not depend on the order of the faces or
+ * on how the surface is split among processes; the normal is the cell-normals array when
+ * the input has one, else the face winding (v1 - v0) x (v2 - v0). Without faces,
+ * every point with a valid point normal is one sample. The points must be finite
+ * (callers check them once with CheckPoints). Returns false and sets `error` to a
+ * sentence for the user when the input cannot give rays. Collective over `ranks`
+ * (each with its piece of the surface): false on every process when one fails,
+ * `error` set on that one.
+ */
+bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
+  double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples,
+  std::string& error, const Ranks& ranks);
+
+/**
+ * False, with `error` set, when some points of `input` have non-finite coordinates
+ * (NaN or infinity): no bounds, grid or ray can be made from them.
+ */
+bool CheckPoints(vtkPolyData* input, std::string& error);
+
+} // namespace centerlinevote
+
+#endif

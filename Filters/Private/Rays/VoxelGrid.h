@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * Internal to CenterlineVote::Filters (not installed, not wrapped).
+ *
+ * The voxel grid the rays are walked on, and where the maps hold its voxels:
+ * whole, or in blocks of 16^3 where rays go.
+ */
+#ifndef CenterlineVoteVoxelGrid_h
+#define CenterlineVoteVoxelGrid_h
+
+#include "vtkType.h"
+
+#include <vector>
+
+namespace centerlinevote
+{
+
+/** An axis-aligned voxel grid: voxel (i, j, k) is centred on Origin + (i, j, k) Spacing. */
+struct VoxelGrid
+{
+  double Origin[3] = { 0, 0, 0 };
+  double Spacing = 1;
+  int Dimensions[3] = { 0, 0, 0 };
+
+  vtkIdType GetNumberOfVoxels() const
+  {
+    return static_cast<vtkIdType>(this->Dimensions[0]) * this->Dimensions[1] *
+      this->Dimensions[2];
+  }
+  /** Whether (i, j, k) is a voxel of the grid. */
+  bool Contains(int i, int j, int k) const
+  {
+    return i >= 0 && j >= 0 && k >= 0 && i < this->Dimensions[0] && j < this->Dimensions[1] &&
+      k < this->Dimensions[2];
+  }
+  /** The id of voxel (i, j, k): i + nx (j + ny k). */
+  vtkIdType Id(int i, int j, int k) const
+  {
+    const vtkIdType nx = this->Dimensions[0];
+    return i + nx * j + nx * this->Dimensions[1] * k;
+  }
+  /** The (i, j, k) of voxel v. */
+  void Coordinates(vtkIdType v, int c[3]) const
+  {
+    const vtkIdType nx = this->Dimensions[0], ny = this->Dimensions[1];
+    c[0] = static_cast<int>(v % nx);
+    c[1] = static_cast<int>((v / nx) % ny);
+    c[2] = static_cast<int>(v / (nx * ny));
+  }
+  /** The centre of voxel v, in world units. */
+  void Centre(vtkIdType v, double x[3]) const
+  {
+    int c[3];
+    this->Coordinates(v, c);
+    for (int a = 0; a < 3; ++a)
+    {
+      x[a] = this->Origin[a] + c[a] * this->Spacing;
+    }
+  }
+};
+
+/**
+ * Where the maps of a grid (counts, confidence, radius) keep the value of voxel v:
+ * at v, for a grid held whole; or, for a grid too large for that, in blocks of
+ * 16^3 voxels, only those some ray crosses (a tube network touches a small share
+ * of its bounding box), at slot * 4096 + the voxel's place in its block.
+ */
+struct VoxelLayout
+{
+  static constexpr int Shift = 4; // blocks of 2^4 = 16 voxels a side
+  static constexpr vtkIdType BlockVoxels = vtkIdType(1) << (3 * Shift);
+
+  bool InBlocks = false;
+  int Dimensions[3] = { 0, 0, 0 };      // the grid's
+  int BlockDimensions[3] = { 0, 0, 0 }; // blocks a side
+  std::vector<vtkTypeInt32> Slot;       // per block: its slot, -1 when no ray crosses it
+  std::vector<vtkIdType> BlockOfSlot;   // per slot: its block, in increasing order
+  vtkIdType NumberOfValues = 0;         // held: voxels (whole) or slots x 4096
+
+  /** The whole grid. */
+  void Whole(const VoxelGrid& grid);
+  /** Blocks of `grid`, none held yet: enough for BlockOf. */
+  void Shape(const VoxelGrid& grid);
+  /** The number of blocks that cover `grid` (as a double: it may be huge). */
+  static double CountBlocks(const VoxelGrid& grid);
+  /** Blocks of `grid`: the blocks whose `touched` entry is not 0 get slots, in order. */
+  void Blocks(const VoxelGrid& grid, const std::vector<vtkTypeUInt32>& touched);
+  /** Blocks listed by `blockOfSlot` (as stored in an image's field data). */
+  bool Blocks(const VoxelGrid& grid, const vtkIdType* blockOfSlot, vtkIdType slots);
+
+  vtkIdType BlockOf(int i, int j, int k) const
+  {
+    return (i >> Shift) +
+      this->BlockDimensions[0] * ((j >> Shift) + static_cast<vtkIdType>(this->BlockDimensions[1]) * (k >> Shift));
+  }
+  /** Where voxel v = (i, j, k) is held, or -1 (not held: its value is 0). */
+  vtkIdType Index(vtkIdType v, int i, int j, int k) const
+  {
+    if (!this->InBlocks)
+    {
+      return v;
+    }
+    const vtkTypeInt32 slot = this->Slot[this->BlockOf(i, j, k)];
+    constexpr int m = (1 << Shift) - 1;
+    return slot < 0 ? -1
+                    : (static_cast<vtkIdType>(slot) << (3 * Shift)) + (i & m) + ((j & m) << Shift) +
+        ((k & m) << (2 * Shift));
+  }
+  vtkIdType Index(vtkIdType v) const
+  {
+    const vtkIdType nx = this->Dimensions[0], ny = this->Dimensions[1];
+    return this->Index(v, static_cast<int>(v % nx), static_cast<int>((v / nx) % ny), static_cast<int>(v / (nx * ny)));
+  }
+  /** The voxel held at `index`, or -1 when that place of a block is outside the grid. */
+  vtkIdType VoxelAt(vtkIdType index) const;
+};
+
+/**
+ * The grid over `bounds` padded by `padding` on every side (rays of that length
+ * stay inside). Returns the number of voxels it would have as a double, so that a
+ * caller can refuse a grid too large to index before building it.
+ */
+double PlanVoxelGrid(const double bounds[6], double spacing, double padding, VoxelGrid& grid);
+
+} // namespace centerlinevote
+
+#endif
