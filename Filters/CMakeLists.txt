@@ -7,7 +7,7 @@ set(classes
 
 # Shared by the filters, not part of the public API (not installed). One folder a
 # topic (see DEVELOPERS.md):
-#   Rays/      the rays: grid and blocks, samples, normal fitting, walk and vote, casting again
+#   Rays/      the rays: grid and blocks, samples, normal fitting, walk, casting again, votes
 #   Graph/     the graph type and the graph's stages, one a file
 #   Pipeline/  what flows between filters (the image protocol) and processes (Ranks),
 #              pipeline requests, inner filters' messages
@@ -28,9 +28,11 @@ set(private
   Pipeline/ImageProtocol
   Pipeline/Ranks
   Pipeline/Requests
+  Rays/Counts
   Rays/NormalFitting
   Rays/RayCasting
   Rays/RaySamples
+  Rays/Votes
   Rays/VoxelGrid)
 set(private_headers
   Private/Geometry.h

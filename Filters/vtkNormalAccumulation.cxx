@@ -7,9 +7,10 @@
 #include "Private/Pipeline/ImageProtocol.h"
 #include "Private/Pipeline/Requests.h"
 #include "Private/Rays/RayCasting.h"
+#include "Private/Rays/Counts.h"
 #include "Private/Rays/RaySamples.h"
+#include "Private/Rays/Votes.h"
 #include "Private/Rays/VoxelGrid.h"
-#include "vtkAccumulationConfidence.h"
 #include "vtkDataArray.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -51,7 +52,6 @@ constexpr double DefaultSmoothingShare = 0.18;
 using centerlinevote::RaySamples;
 using centerlinevote::VoxelGrid;
 using centerlinevote::VoxelLayout;
-using centerlinevote::WalkRay;
 
 // Whether a planned grid of `voxels` can be made: held whole within `limit`, or
 // in blocks when its list of blocks stays small (1/64 of the limit); never more
@@ -67,123 +67,6 @@ double Diagonal(const double b[6])
   return std::sqrt(
     (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
 }
-
-static_assert(sizeof(std::atomic<vtkTypeUInt32>) == sizeof(vtkTypeUInt32) &&
-    std::atomic<vtkTypeUInt32>::is_always_lock_free,
-  "the accumulation is counted with lock-free atomics in place");
-
-// Walks sample s's ray along its normal, against it, or both ways when
-// `alongNormal` is null (1 per sample: along, 0: against).
-template <typename Visitor>
-void WalkSample(const VoxelGrid& grid, const RaySamples& samples, double length,
-  const std::vector<char>* alongNormal, vtkIdType s, Visitor&& visit)
-{
-  const float* n = &samples.Normals[3 * s];
-  const double* o = &samples.Origins[3 * s];
-  if (!alongNormal || (*alongNormal)[s])
-  {
-    WalkRay(grid, o, n, length, visit);
-  }
-  if (!alongNormal || !(*alongNormal)[s])
-  {
-    const float against[3] = { -n[0], -n[1], -n[2] };
-    WalkRay(grid, o, against, length, visit);
-  }
-}
-
-// Counts every ray once in each voxel it crosses. Increments commute, so the
-// image is the same whatever the number of threads or the order of rays.
-struct AccumulateRays
-{
-  const VoxelGrid& Grid;
-  const VoxelLayout& Layout;
-  const RaySamples& Samples;
-  const double Length;
-  // Per sample, 1 when the ray goes along the normal, 0 against it; null: both.
-  const std::vector<char>* AlongNormal;
-  std::atomic<vtkTypeUInt32>* Counts;
-
-  void operator()(vtkIdType begin, vtkIdType end) const
-  {
-    auto count = [this](vtkIdType v, int i, int j, int k) {
-      const vtkIdType at = this->Layout.Index(v, i, j, k);
-      if (at >= 0) // always, once the blocks rays cross are held
-      {
-        this->Counts[at].fetch_add(1, std::memory_order_relaxed);
-      }
-      return true;
-    };
-    for (vtkIdType s = begin; s < end; ++s)
-    {
-      WalkSample(this->Grid, this->Samples, this->Length, this->AlongNormal, s, count);
-    }
-  }
-};
-
-// For the automatic orientation: a tube's rays converge inside it and diverge
-// outside, so of a sample's two rays the inward one meets the larger count.
-struct ChooseDirection
-{
-  const VoxelGrid& Grid;
-  const VoxelLayout& Layout;
-  const RaySamples& Samples;
-  const double Length;
-  const std::atomic<vtkTypeUInt32>* Counts;
-  std::vector<char>& AlongNormal;
-
-  vtkTypeUInt32 MaximumOnRay(const double* o, const float* d) const
-  {
-    vtkTypeUInt32 best = 0;
-    WalkRay(this->Grid, o, d, this->Length, [&](vtkIdType v, int i, int j, int k) {
-      const vtkIdType at = this->Layout.Index(v, i, j, k);
-      best = std::max(best, at < 0 ? 0u : this->Counts[at].load(std::memory_order_relaxed));
-      return true;
-    });
-    return best;
-  }
-
-  void operator()(vtkIdType begin, vtkIdType end) const
-  {
-    for (vtkIdType s = begin; s < end; ++s)
-    {
-      const float* n = &this->Samples.Normals[3 * s];
-      const float against[3] = { -n[0], -n[1], -n[2] };
-      const double* o = &this->Samples.Origins[3 * s];
-      // A tie keeps the usual convention of meshes: normals point outward.
-      this->AlongNormal[s] = this->MaximumOnRay(o, n) > this->MaximumOnRay(o, against);
-    }
-  }
-};
-
-// For a grid held in blocks: marks the blocks the rays cross (both ways unless
-// the orientation is given). Stores of 1 commute: the same for any threads.
-struct MarkBlocks
-{
-  const VoxelGrid& Grid;
-  const VoxelLayout& Layout; // its block dimensions
-  const RaySamples& Samples;
-  const double Length;
-  const std::vector<char>* AlongNormal; // null: both ways
-  std::atomic<vtkTypeUInt32>* Touched;
-
-  void operator()(vtkIdType begin, vtkIdType end) const
-  {
-    for (vtkIdType s = begin; s < end; ++s)
-    {
-      vtkIdType last = -1; // consecutive voxels are mostly in one block
-      WalkSample(this->Grid, this->Samples, this->Length, this->AlongNormal, s,
-        [&](vtkIdType, int i, int j, int k) {
-          const vtkIdType b = this->Layout.BlockOf(i, j, k);
-          if (b != last)
-          {
-            this->Touched[b].store(1, std::memory_order_relaxed);
-            last = b;
-          }
-          return true;
-        });
-    }
-  }
-};
 
 } // namespace
 
@@ -427,10 +310,8 @@ int vtkNormalAccumulation::RequestData(
   {
     layout.Shape(grid);
     std::vector<vtkTypeUInt32> touched(static_cast<size_t>(VoxelLayout::CountBlocks(grid)), 0);
-    vtkSMPTools::For(0, nRays,
-      MarkBlocks{ grid, layout, samples, dacc,
-        this->OrientationMode == AUTOMATIC ? nullptr : &alongNormal,
-        reinterpret_cast<std::atomic<vtkTypeUInt32>*>(touched.data()) });
+    centerlinevote::MarkBlocks(grid, layout, samples, dacc,
+      this->OrientationMode == AUTOMATIC ? nullptr : &alongNormal, touched);
     ranks.Sum(touched.data(), static_cast<vtkIdType>(touched.size())); // blocks any process needs
     layout.Blocks(grid, touched);
     if (layout.NumberOfValues > this->MaximumNumberOfVoxels)
@@ -448,25 +329,21 @@ int vtkNormalAccumulation::RequestData(
   counts->SetName(centerlinevote::names::Accumulation);
   counts->SetNumberOfTuples(nValues);
   counts->FillValue(0);
-  auto* atomicCounts = reinterpret_cast<std::atomic<vtkTypeUInt32>*>(counts->GetPointer(0));
 
   if (this->OrientationMode == AUTOMATIC)
   {
-    vtkSMPTools::For(0, nRays,
-      AccumulateRays{ grid, layout, samples, dacc, nullptr, atomicCounts });
+    centerlinevote::AccumulateRays(grid, layout, samples, dacc, nullptr, counts->GetPointer(0));
     ranks.Sum(counts->GetPointer(0), nValues);
     this->UpdateProgress(0.4);
     if (ranks.Any(centerlinevote::AbortRequested(this)))
     {
       return 1; // aborted: the output stays empty
     }
-    vtkSMPTools::For(0, nRays,
-      ChooseDirection{ grid, layout, samples, dacc, atomicCounts, alongNormal });
+    centerlinevote::ChooseDirections(grid, layout, samples, dacc, counts->GetPointer(0), alongNormal);
     counts->FillValue(0);
     this->UpdateProgress(0.6);
   }
-  vtkSMPTools::For(0, nRays,
-    AccumulateRays{ grid, layout, samples, dacc, &alongNormal, atomicCounts });
+  centerlinevote::AccumulateRays(grid, layout, samples, dacc, &alongNormal, counts->GetPointer(0));
   ranks.Sum(counts->GetPointer(0), nValues); // every process holds the whole image
   this->UpdateProgress(0.95);
 
@@ -515,40 +392,41 @@ double vtkNormalAccumulation::Estimate(
   // Its rays are much longer than the tubes are wide: smooth over one voxel only,
   // not a share of the ray length (that would span whole tubes).
   accumulate->SetNormalSmoothingRadius(diagonal / 128);
-  vtkNew<vtkAccumulationConfidence> vote;
-  vote->SetController(controller);
-  vote->SetInputConnection(accumulate->GetOutputPort());
-  vote->SetSurfaceData(copy);
   centerlinevote::InnerErrors errors;
   errors.Watch(accumulate);
-  errors.Watch(vote);
-  vote->Update();
+  accumulate->Update();
   error = errors.Messages;
-  vtkImageData* image = vote->GetOutput();
-  VoxelGrid grid;
-  VoxelLayout layout;
-  std::string ignored;
-  if (image->GetNumberOfPoints() == 0 || !centerlinevote::ReadLayout(image, grid, layout, ignored))
+  vtkImageData* image = accumulate->GetOutput();
+  if (image->GetNumberOfPoints() == 0)
   {
     return 0;
   }
-  namespace names = centerlinevote::names;
-  vtkDataArray* confidence = centerlinevote::FindMap(image, names::Confidence, layout);
-  vtkDataArray* counts = centerlinevote::FindMap(image, names::Accumulation, layout);
-  vtkDataArray* radius = centerlinevote::FindMap(image, names::Radius, layout);
-  if (!confidence || !counts || !radius)
+  // The coarse vote, as vtkAccumulationConfidence would cast it (with its default
+  // minimum count, 2): the radius of the confident voxels.
+  centerlinevote::RayCasting casting;
+  std::string voteError;
+  centerlinevote::PrepareRayCasting(image, copy, casting, voteError, ranks);
+  voteError = ranks.FirstError(voteError);
+  if (!voteError.empty())
   {
+    error += "Cannot vote: " + voteError + ".";
     return 0;
   }
+  casting.MinimumCount = 2;
+  std::vector<vtkTypeUInt64> keys = centerlinevote::FindVotes(casting);
+  const std::vector<centerlinevote::Tally> tallies = centerlinevote::TallyVotes(casting, keys, ranks);
+  const VoxelLayout& layout = casting.Layout;
+  std::vector<float> confidence(layout.NumberOfValues), radius(layout.NumberOfValues);
+  centerlinevote::VoteMaps(casting, tallies, confidence.data(), radius.data());
   std::vector<std::pair<double, double>> votes; // (radius, votes)
   double total = 0;
   for (vtkIdType v = 0; v < layout.NumberOfValues; ++v) // held values: 0 elsewhere
   {
-    const double c = confidence->GetComponent(v, 0);
+    const double c = confidence[v];
     if (c >= 0.5)
     {
-      const double w = c * counts->GetComponent(v, 0);
-      votes.emplace_back(radius->GetComponent(v, 0), w);
+      const double w = c * static_cast<double>(casting.Counts[v]);
+      votes.emplace_back(static_cast<double>(radius[v]), w);
       total += w;
     }
   }

@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+#include "Private/Rays/Votes.h"
+
+#include "Private/Pipeline/Ranks.h"
+#include "Private/Rays/RayCasting.h"
+
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace centerlinevote
+{
+namespace
+{
+
+// Each ray finds the voxel of largest accumulation on it and writes its vote as a key (voxel << 32 | ray): no shared writes, and
+// sorting the keys groups the votes of a voxel in an order that does not depend
+// on the number of threads.
+struct FindVotesFunctor
+{
+  const RayCasting& Casting;
+  std::vector<vtkTypeUInt64>& Keys;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    thread_local std::vector<vtkIdType> visited;
+    for (vtkIdType s = begin; s < end; ++s)
+    {
+      const vtkIdType winner = this->Casting.Vote(s, visited);
+      this->Keys[s] = winner >= 0
+        ? (static_cast<vtkTypeUInt64>(winner) << 32) | static_cast<vtkTypeUInt64>(s)
+        : NoVote;
+    }
+  }
+};
+
+
+// Turns each run of keys of one voxel (sorted keys: runs start where the voxel
+// changes) into its tally; sums run over the voters in ray order.
+std::vector<Tally> TallyKeys(const VoxelGrid& grid, const RaySamples& samples,
+  const std::vector<vtkTypeUInt64>& keys)
+{
+  const vtkIdType n = static_cast<vtkIdType>(
+    std::lower_bound(keys.begin(), keys.end(), NoVote) - keys.begin());
+  std::vector<vtkIdType> starts;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (i == 0 || (keys[i - 1] >> 32) != (keys[i] >> 32))
+    {
+      starts.push_back(i);
+    }
+  }
+  starts.push_back(n);
+  std::vector<Tally> tallies(starts.size() - 1);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tallies.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType r = begin; r < end; ++r)
+    {
+      const vtkIdType v = static_cast<vtkIdType>(keys[starts[r]] >> 32);
+      double c[3];
+      grid.Centre(v, c);
+      double sum = 0;
+      for (vtkIdType j = starts[r]; j < starts[r + 1]; ++j)
+      {
+        const double* o = &samples.Origins[3 * (keys[j] & 0xffffffffu)];
+        sum += std::sqrt((c[0] - o[0]) * (c[0] - o[0]) + (c[1] - o[1]) * (c[1] - o[1]) +
+          (c[2] - o[2]) * (c[2] - o[2]));
+      }
+      tallies[r] = { v, starts[r + 1] - starts[r], sum };
+    }
+  });
+  return tallies;
+}
+
+// The tallies of all processes (each voted with its own rays) added up, voxel
+// by voxel, in rank order.
+std::vector<Tally> MergeTallies(const std::vector<Tally>& mine, const Ranks& ranks)
+{
+  if (!ranks.Parallel())
+  {
+    return mine;
+  }
+  std::vector<double> flat;
+  flat.reserve(3 * mine.size());
+  for (const Tally& t : mine)
+  {
+    flat.insert(flat.end(), { static_cast<double>(t.Voxel), static_cast<double>(t.Votes), t.Distance });
+  }
+  const std::vector<double> all = ranks.Gather(flat);
+  std::vector<Tally> tallies(all.size() / 3);
+  for (size_t k = 0; k < tallies.size(); ++k)
+  {
+    tallies[k] = { static_cast<vtkIdType>(all[3 * k]), static_cast<vtkIdType>(all[3 * k + 1]), all[3 * k + 2] };
+  }
+  std::stable_sort(tallies.begin(), tallies.end(), [](const Tally& a, const Tally& b) { return a.Voxel < b.Voxel; });
+  std::vector<Tally> merged;
+  for (const Tally& t : tallies)
+  {
+    if (!merged.empty() && merged.back().Voxel == t.Voxel)
+    {
+      merged.back().Votes += t.Votes;
+      merged.back().Distance += t.Distance;
+    }
+    else
+    {
+      merged.push_back(t);
+    }
+  }
+  return merged;
+}
+
+} // namespace
+
+std::vector<vtkTypeUInt64> FindVotes(const RayCasting& casting)
+{
+  std::vector<vtkTypeUInt64> keys(casting.Samples.GetNumberOfSamples());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(keys.size()), FindVotesFunctor{ casting, keys });
+  return keys;
+}
+
+std::vector<Tally> TallyVotes(
+  const RayCasting& casting, std::vector<vtkTypeUInt64>& keys, const Ranks& ranks)
+{
+  vtkSMPTools::Sort(keys.begin(), keys.end());
+  return MergeTallies(TallyKeys(casting.Grid, casting.Samples, keys), ranks);
+}
+
+void VoteMaps(const RayCasting& casting, const std::vector<Tally>& tallies, float* confidence,
+  float* radius)
+{
+  const VoxelLayout& layout = casting.Layout;
+  std::fill(confidence, confidence + layout.NumberOfValues, 0.f);
+  std::fill(radius, radius + layout.NumberOfValues, 0.f);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tallies.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType k = begin; k < end; ++k)
+    {
+      const Tally& t = tallies[k];
+      const vtkIdType at = layout.Index(t.Voxel); // held: a ray voted there, it crossed it
+      confidence[at] = static_cast<float>(static_cast<double>(t.Votes) / casting.Counts[at]);
+      radius[at] = static_cast<float>(t.Distance / t.Votes);
+    }
+  });
+}
+
+} // namespace centerlinevote
