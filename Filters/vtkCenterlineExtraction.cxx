@@ -30,7 +30,6 @@
 #include <string>
 
 vtkStandardNewMacro(vtkCenterlineExtraction);
-vtkCxxSetObjectMacro(vtkCenterlineExtraction, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -55,21 +54,95 @@ struct StageProgress
   }
   void Watch(vtkAlgorithm* algorithm)
   {
-    algorithm->AddObserver(vtkCommand::ProgressEvent, this->Command);
+    this->Watched = algorithm;
+    this->Tag = algorithm->AddObserver(vtkCommand::ProgressEvent, this->Command);
   }
+  ~StageProgress()
+  {
+    if (this->Watched)
+    {
+      this->Watched->RemoveObserver(this->Tag);
+    }
+  }
+  StageProgress(const StageProgress&) = delete;
+  StageProgress& operator=(const StageProgress&) = delete;
+  vtkSmartPointer<vtkAlgorithm> Watched;
+  unsigned long Tag = 0;
 };
 } // namespace
+
+//------------------------------------------------------------------------------
+// Each parameter is its filter's: set there (which clamps it), and this filter is
+// modified only when the value changed.
+#define FORWARD(Stage, Name, Type)                                                                 \
+  void vtkCenterlineExtraction::Set##Name(Type value)                                              \
+  {                                                                                                \
+    const vtkMTimeType before = this->Stage->GetMTime();                                           \
+    this->Stage->Set##Name(value);                                                                 \
+    if (this->Stage->GetMTime() != before)                                                         \
+    {                                                                                              \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }                                                                                                \
+  Type vtkCenterlineExtraction::Get##Name() { return this->Stage->Get##Name(); }
+FORWARD(Accumulation, AccumulationDistance, double)
+FORWARD(Accumulation, VoxelSize, double)
+FORWARD(Accumulation, SamplingDensity, double)
+FORWARD(Accumulation, SmoothNormals, bool)
+FORWARD(Accumulation, NormalSmoothingRadius, double)
+FORWARD(Accumulation, OrientationMode, int)
+FORWARD(Accumulation, MaximumNumberOfVoxels, vtkIdType)
+FORWARD(Confidence, MinimumAccumulation, int)
+FORWARD(Graph, ConfidenceThreshold, double)
+FORWARD(Graph, DilationRadius, double)
+FORWARD(Graph, GeodesicStep, double)
+FORWARD(Graph, MinimumComponentSize, int)
+FORWARD(Graph, SpurLength, double)
+FORWARD(Graph, GapLength, double)
+FORWARD(Graph, BranchSmoothing, int)
+#undef FORWARD
 
 //------------------------------------------------------------------------------
 vtkCenterlineExtraction::vtkCenterlineExtraction()
 {
   this->SetController(vtkMultiProcessController::GetGlobalController());
   this->SetNumberOfOutputPorts(2);
+  // The inner pipeline runs on a shallow copy so that it never reaches upstream.
+  this->Accumulation->SetInputData(this->Surface);
+  this->Confidence->SetInputConnection(this->Accumulation->GetOutputPort());
+  this->Confidence->SetSurfaceData(this->Surface);
+  this->Graph->SetInputConnection(this->Confidence->GetOutputPort());
+  this->Graph->SetSurfaceData(this->Surface);
 }
 
 vtkCenterlineExtraction::~vtkCenterlineExtraction()
 {
   this->SetController(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkCenterlineExtraction::SetController(vtkMultiProcessController* controller)
+{
+  if (this->Controller != controller)
+  {
+    vtkSetObjectBodyMacro(Controller, vtkMultiProcessController, controller);
+    this->Accumulation->SetController(controller);
+    this->Confidence->SetController(controller);
+    this->Graph->SetController(controller);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkCenterlineExtraction::GetMTime()
+{
+  return std::max({ this->Superclass::GetMTime(), this->Accumulation->GetMTime(),
+    this->Confidence->GetMTime(), this->Graph->GetMTime() });
+}
+
+//------------------------------------------------------------------------------
+double vtkCenterlineExtraction::GetEffectiveAccumulationDistance()
+{
+  return this->Accumulation->GetEffectiveAccumulationDistance();
 }
 
 //------------------------------------------------------------------------------
@@ -93,23 +166,23 @@ int vtkCenterlineExtraction::FillOutputPortInformation(int port, vtkInformation*
 }
 
 //------------------------------------------------------------------------------
-void vtkCenterlineExtraction::SetUpAccumulation(
-  vtkNormalAccumulation* accumulate, vtkPolyData* input, vtkPolyData* surface)
+void vtkCenterlineExtraction::UpdateSurface(vtkPolyData* input)
 {
-  // The inner pipeline runs on a shallow copy so that it never reaches upstream.
-  if (input)
+  if (!input)
   {
-    surface->ShallowCopy(input);
+    if (this->SurfaceOf || this->Surface->GetNumberOfPoints() > 0)
+    {
+      this->Surface->Initialize();
+      this->SurfaceOf = nullptr;
+    }
+    return;
   }
-  accumulate->SetController(this->Controller);
-  accumulate->SetInputData(surface);
-  accumulate->SetAccumulationDistance(this->AccumulationDistance);
-  accumulate->SetVoxelSize(this->VoxelSize);
-  accumulate->SetSamplingDensity(this->SamplingDensity);
-  accumulate->SetSmoothNormals(this->SmoothNormals);
-  accumulate->SetNormalSmoothingRadius(this->NormalSmoothingRadius);
-  accumulate->SetOrientationMode(this->OrientationMode);
-  accumulate->SetMaximumNumberOfVoxels(this->MaximumNumberOfVoxels);
+  if (input != this->SurfaceOf || input->GetMTime() > this->SurfaceTime)
+  {
+    this->Surface->ShallowCopy(input);
+    this->SurfaceOf = input;
+    this->SurfaceTime.Modified();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -124,13 +197,11 @@ int vtkCenterlineExtraction::RequestInformation(
     return 1;
   }
   auto* input = vtkPolyData::SafeDownCast(centerlinevote::Ranks(this->Controller).UpdateInput(this, 0));
-  vtkNew<vtkPolyData> surface;
-  vtkNew<vtkNormalAccumulation> plan;
-  this->SetUpAccumulation(plan, input, surface);
+  this->UpdateSurface(input);
   centerlinevote::InnerErrors errors; // RequestData reports them
-  errors.Watch(plan);
-  plan->UpdateInformation();
-  vtkInformation* planned = plan->GetOutputInformation(0);
+  errors.Watch(this->Accumulation);
+  this->Accumulation->UpdateInformation();
+  vtkInformation* planned = this->Accumulation->GetOutputInformation(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(1);
   if (planned->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
@@ -160,39 +231,23 @@ int vtkCenterlineExtraction::RequestData(
   image->Initialize();
   // (No early return on an empty piece: with several processes the inner filters
   // decide together; on one, they give an empty output for an empty input.)
-  vtkNew<vtkPolyData> surface;
-  vtkNew<vtkNormalAccumulation> accumulate;
-  this->SetUpAccumulation(accumulate, input, surface);
-
-  vtkNew<vtkAccumulationConfidence> vote;
-  vote->SetController(this->Controller);
-  vote->SetInputConnection(accumulate->GetOutputPort());
-  vote->SetSurfaceData(surface);
-  vote->SetMinimumAccumulation(this->MinimumAccumulation);
-
-  vtkNew<vtkGeodesicCenterlineGraph> extract;
-  extract->SetController(this->Controller);
-  extract->SetInputConnection(vote->GetOutputPort());
-  extract->SetSurfaceData(surface);
-  extract->SetConfidenceThreshold(this->ConfidenceThreshold);
-  extract->SetDilationRadius(this->DilationRadius);
-  extract->SetGeodesicStep(this->GeodesicStep);
-  extract->SetMinimumComponentSize(this->MinimumComponentSize);
-  extract->SetSpurLength(this->SpurLength);
-  extract->SetGapLength(this->GapLength);
-  extract->SetBranchSmoothing(this->BranchSmoothing);
+  this->UpdateSurface(input);
+  if (this->InnerFailed)
+  {
+    this->Accumulation->Modified(); // run again, and say again why it fails
+  }
 
   centerlinevote::InnerErrors errors;
   StageProgress p1(this, 0.0, 0.4), p2(this, 0.4, 0.4), p3(this, 0.8, 0.2);
-  errors.Watch(accumulate);
-  errors.Watch(vote);
-  errors.Watch(extract);
-  p1.Watch(accumulate);
-  p2.Watch(vote);
-  p3.Watch(extract);
+  errors.Watch(this->Accumulation);
+  errors.Watch(this->Confidence);
+  errors.Watch(this->Graph);
+  p1.Watch(this->Accumulation);
+  p2.Watch(this->Confidence);
+  p3.Watch(this->Graph);
 
-  extract->Update();
-  this->EffectiveAccumulationDistance = accumulate->GetEffectiveAccumulationDistance();
+  this->Graph->Update();
+  this->InnerFailed = !errors.Messages.empty();
   if (!errors.Warnings.empty())
   {
     vtkWarningMacro(<< errors.Warnings);
@@ -206,8 +261,8 @@ int vtkCenterlineExtraction::RequestData(
   {
     return 1;
   }
-  graph->ShallowCopy(extract->GetOutput());
-  image->ShallowCopy(vote->GetOutput());
+  graph->ShallowCopy(this->Graph->GetOutput());
+  image->ShallowCopy(this->Confidence->GetOutput());
   return 1;
 }
 
@@ -216,19 +271,10 @@ void vtkCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Controller: " << this->Controller << "\n";
-  os << indent << "AccumulationDistance: " << this->AccumulationDistance << "\n";
-  os << indent << "VoxelSize: " << this->VoxelSize << "\n";
-  os << indent << "SamplingDensity: " << this->SamplingDensity << "\n";
-  os << indent << "SmoothNormals: " << this->SmoothNormals << "\n";
-  os << indent << "NormalSmoothingRadius: " << this->NormalSmoothingRadius << "\n";
-  os << indent << "OrientationMode: " << this->OrientationMode << "\n";
-  os << indent << "MaximumNumberOfVoxels: " << this->MaximumNumberOfVoxels << "\n";
-  os << indent << "MinimumAccumulation: " << this->MinimumAccumulation << "\n";
-  os << indent << "ConfidenceThreshold: " << this->ConfidenceThreshold << "\n";
-  os << indent << "DilationRadius: " << this->DilationRadius << "\n";
-  os << indent << "GeodesicStep: " << this->GeodesicStep << "\n";
-  os << indent << "MinimumComponentSize: " << this->MinimumComponentSize << "\n";
-  os << indent << "SpurLength: " << this->SpurLength << "\n";
-  os << indent << "GapLength: " << this->GapLength << "\n";
-  os << indent << "BranchSmoothing: " << this->BranchSmoothing << "\n";
+  os << indent << "Accumulation:\n";
+  this->Accumulation->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Confidence:\n";
+  this->Confidence->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Graph:\n";
+  this->Graph->PrintSelf(os, indent.GetNextIndent());
 }

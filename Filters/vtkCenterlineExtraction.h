@@ -22,13 +22,14 @@
 #define vtkCenterlineExtraction_h
 
 #include "CenterlineVoteFiltersModule.h" // for export macro
-#include "vtkNew.h"                      // for members
+#include "vtkAccumulationConfidence.h"    // for members
+#include "vtkGeodesicCenterlineGraph.h"   // for members
+#include "vtkNew.h"                       // for members
+#include "vtkNormalAccumulation.h"        // for members
+#include "vtkPolyData.h"                  // for members
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkImageData;
-class vtkNormalAccumulation;
-class vtkAccumulationConfidence;
-class vtkGeodesicCenterlineGraph;
 
 class vtkMultiProcessController;
 
@@ -39,94 +40,102 @@ public:
   vtkTypeMacro(vtkCenterlineExtraction, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  // The parameters are those of the three filters, forwarded: each keeps its
+  // range and default in one place, the filter it belongs to.
   ///@{
-  /**
-   * Ray length, world units (see vtkNormalAccumulation). 0 (the default) estimates
-   * it from the data (vtkNormalAccumulation::EstimateAccumulationDistance).
-   */
-  vtkSetClampMacro(AccumulationDistance, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(AccumulationDistance, double);
+  /** Ray length, world units; 0: estimated from the data. See vtkNormalAccumulation::SetAccumulationDistance (range, default). */
+  void SetAccumulationDistance(double value);
+  double GetAccumulationDistance();
   ///@}
   ///@{
-  /** Voxel edge, world units; 0 (default) = AccumulationDistance / 8. */
-  vtkSetClampMacro(VoxelSize, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(VoxelSize, double);
+  /** Voxel edge, world units; 0: AccumulationDistance / 8. See vtkNormalAccumulation::SetVoxelSize (range, default). */
+  void SetVoxelSize(double value);
+  double GetVoxelSize();
   ///@}
   ///@{
-  /** Rays per voxel face area of surface, in [0.01, 1000]; default 4. */
-  vtkSetClampMacro(SamplingDensity, double, 0.01, 1000.0);
-  vtkGetMacro(SamplingDensity, double);
+  /** Rays per voxel face area of surface. See vtkNormalAccumulation::SetSamplingDensity (range, default). */
+  void SetSamplingDensity(double value);
+  double GetSamplingDensity();
   ///@}
   ///@{
-  /**
-   * Re-estimate the ray normals from the ray origins within NormalSmoothingRadius
-   * (0 = 0.18 x the accumulation distance); on by default.
-   */
-  vtkSetMacro(SmoothNormals, bool);
-  vtkGetMacro(SmoothNormals, bool);
-  vtkBooleanMacro(SmoothNormals, bool);
-  vtkSetClampMacro(NormalSmoothingRadius, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(NormalSmoothingRadius, double);
+  /** Whether ray normals are fitted to the ray origins around each. See vtkNormalAccumulation::SetSmoothNormals (range, default). */
+  void SetSmoothNormals(bool value);
+  bool GetSmoothNormals();
+  void SmoothNormalsOn() { this->SetSmoothNormals(true); }
+  void SmoothNormalsOff() { this->SetSmoothNormals(false); }
   ///@}
   ///@{
-  /** vtkNormalAccumulation::INWARD, OUTWARD or AUTOMATIC (default). */
-  vtkSetClampMacro(OrientationMode, int, 0, 2);
-  vtkGetMacro(OrientationMode, int);
+  /** Radius of that fit, world units; 0: a share of the ray length. See vtkNormalAccumulation::SetNormalSmoothingRadius (range, default). */
+  void SetNormalSmoothingRadius(double value);
+  double GetNormalSmoothingRadius();
   ///@}
   ///@{
-  /**
-   * The most voxels the maps hold; default 268435456. A larger grid is held in
-   * blocks where rays go (see vtkNormalAccumulation::SetMaximumNumberOfVoxels).
-   */
-  vtkSetClampMacro(MaximumNumberOfVoxels, vtkIdType, 1, VTK_ID_MAX);
-  vtkGetMacro(MaximumNumberOfVoxels, vtkIdType);
+  /** vtkNormalAccumulation::INWARD, OUTWARD or AUTOMATIC. See vtkNormalAccumulation::SetOrientationMode (range, default). */
+  void SetOrientationMode(int value);
+  int GetOrientationMode();
   ///@}
   ///@{
-  /** Voxels crossed by fewer rays get confidence 0; default 2. */
-  vtkSetClampMacro(MinimumAccumulation, int, 1, VTK_INT_MAX);
-  vtkGetMacro(MinimumAccumulation, int);
+  /** The most voxels the maps hold whole; a larger grid is held in blocks. See vtkNormalAccumulation::SetMaximumNumberOfVoxels (range, default). */
+  void SetMaximumNumberOfVoxels(vtkIdType value);
+  vtkIdType GetMaximumNumberOfVoxels();
   ///@}
   ///@{
-  /** Confidence threshold of the axis set, in [0, 1]; default 0.5. */
-  vtkSetClampMacro(ConfidenceThreshold, double, 0.0, 1.0);
-  vtkGetMacro(ConfidenceThreshold, double);
+  /** Voxels crossed by fewer rays get no vote. See vtkAccumulationConfidence::SetMinimumAccumulation (range, default). */
+  void SetMinimumAccumulation(int value);
+  int GetMinimumAccumulation();
   ///@}
   ///@{
-  /** Dilation radius, world units; 0 (default) = 2 voxels. */
-  vtkSetClampMacro(DilationRadius, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(DilationRadius, double);
+  /** Confidence of the axis set. See vtkGeodesicCenterlineGraph::SetConfidenceThreshold (range, default). */
+  void SetConfidenceThreshold(double value);
+  double GetConfidenceThreshold();
   ///@}
   ///@{
-  /** Geodesic band width, world units; 0 (default) = 3 voxels. */
-  vtkSetClampMacro(GeodesicStep, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(GeodesicStep, double);
+  /** Dilation radius, world units; 0: 2 voxels. See vtkGeodesicCenterlineGraph::SetDilationRadius (range, default). */
+  void SetDilationRadius(double value);
+  double GetDilationRadius();
   ///@}
   ///@{
-  /** Parts with fewer confident voxels are dropped; default 8. */
-  vtkSetClampMacro(MinimumComponentSize, int, 1, VTK_INT_MAX);
-  vtkGetMacro(MinimumComponentSize, int);
+  /** Geodesic band width, world units; 0: 3 voxels. See vtkGeodesicCenterlineGraph::SetGeodesicStep (range, default). */
+  void SetGeodesicStep(double value);
+  double GetGeodesicStep();
   ///@}
-
   ///@{
-  /** Free side branches shorter than this many radii are pruned; default 2. */
-  vtkSetClampMacro(SpurLength, double, 0.0, 100.0);
-  vtkGetMacro(SpurLength, double);
+  /** Parts with fewer confident voxels are dropped. See vtkGeodesicCenterlineGraph::SetMinimumComponentSize (range, default). */
+  void SetMinimumComponentSize(int value);
+  int GetMinimumComponentSize();
   ///@}
-
   ///@{
-  /** Pieces of one axis broken by a gap shorter than this many radii are joined; default 2. */
-  vtkSetClampMacro(GapLength, double, 0.0, 100.0);
-  vtkGetMacro(GapLength, double);
+  /** Free side branches shorter than this many radii are pruned. See vtkGeodesicCenterlineGraph::SetSpurLength (range, default). */
+  void SetSpurLength(double value);
+  double GetSpurLength();
   ///@}
-
   ///@{
-  /** Passes of (non-shrinking) smoothing of the vertices inside branches; default 3. */
-  vtkSetClampMacro(BranchSmoothing, int, 0, 100);
-  vtkGetMacro(BranchSmoothing, int);
+  /** Gaps shorter than this many radii are joined. See vtkGeodesicCenterlineGraph::SetGapLength (range, default). */
+  void SetGapLength(double value);
+  double GetGapLength();
+  ///@}
+  ///@{
+  /** Passes of smoothing of the vertices inside branches. See vtkGeodesicCenterlineGraph::SetBranchSmoothing (range, default). */
+  void SetBranchSmoothing(int value);
+  int GetBranchSmoothing();
   ///@}
 
   /** The ray length used by the last run: AccumulationDistance or its estimate. */
-  vtkGetMacro(EffectiveAccumulationDistance, double);
+  double GetEffectiveAccumulationDistance();
+
+  ///@{
+  /**
+   * The three inner filters, to read what they hold (the accumulation image of
+   * the last run, for one). Parameters set on them directly are this filter's
+   * parameters too (GetMTime follows them).
+   */
+  vtkNormalAccumulation* GetAccumulationFilter() { return this->Accumulation; }
+  vtkAccumulationConfidence* GetConfidenceFilter() { return this->Confidence; }
+  vtkGeodesicCenterlineGraph* GetGraphFilter() { return this->Graph; }
+  ///@}
+
+  /** The latest modification of this filter or of its inner filters' parameters. */
+  vtkMTimeType GetMTime() override;
 
   /** The confidence image of the last run (output port 1). */
   vtkImageData* GetConfidenceImage();
@@ -151,27 +160,19 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  /** The inner accumulation on a shallow copy (`surface`) of `input`, with this filter's parameters. */
-  void SetUpAccumulation(vtkNormalAccumulation* accumulate, vtkPolyData* input, vtkPolyData* surface);
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /** The inner filters' input: a shallow copy of `input`, made again only when it changed. */
+  void UpdateSurface(vtkPolyData* input);
 
-  double AccumulationDistance = 0.0;
-  double VoxelSize = 0.0;
-  double SamplingDensity = 4.0;
-  bool SmoothNormals = true;
-  double NormalSmoothingRadius = 0.0;
-  int OrientationMode = 2;
-  vtkIdType MaximumNumberOfVoxels = vtkIdType(1) << 28;
-  int MinimumAccumulation = 2;
-  double ConfidenceThreshold = 0.5;
-  double DilationRadius = 0.0;
-  double GeodesicStep = 0.0;
-  int MinimumComponentSize = 8;
-  double SpurLength = 2.0;
-  double GapLength = 2.0;
-  int BranchSmoothing = 3;
-  double EffectiveAccumulationDistance = 0.0;
-
+  // The three steps, kept between runs: an unchanged step does not run again (a
+  // change of a graph parameter does not sample the surface again).
+  vtkNew<vtkNormalAccumulation> Accumulation;
+  vtkNew<vtkAccumulationConfidence> Confidence;
+  vtkNew<vtkGeodesicCenterlineGraph> Graph;
+  vtkNew<vtkPolyData> Surface;
+  vtkPolyData* SurfaceOf = nullptr; // the input Surface was copied from, when
+  vtkTimeStamp SurfaceTime;
+  bool InnerFailed = false;
   vtkMultiProcessController* Controller = nullptr;
 
 private:

@@ -12,6 +12,7 @@
 #include "vtkNormalAccumulation.h"
 #include "vtkOFFReader.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <gtest/gtest.h>
@@ -85,6 +86,31 @@ TEST(CenterlineExtraction, ParametersReachTheInnerFilters)
   EXPECT_DOUBLE_EQ(spacing[0], 0.5);
 }
 
+TEST(CenterlineExtraction, AGraphParameterDoesNotSampleTheSurfaceAgain)
+{
+  auto surface = TubeSurface(StraightAxis(5, 40), 0.5);
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputData(surface);
+  extract->Update(); // the ray length estimated
+  vtkDataObject* counts = extract->GetAccumulationFilter()->GetOutputDataObject(0);
+  vtkDataObject* votes = extract->GetConfidenceFilter()->GetOutputDataObject(0);
+  const vtkMTimeType countsTime = counts->GetMTime(), votesTime = votes->GetMTime();
+  const vtkMTimeType graphTime = extract->GetOutput()->GetMTime();
+  extract->SetSpurLength(3);
+  extract->Update();
+  EXPECT_EQ(counts->GetMTime(), countsTime);
+  EXPECT_EQ(votes->GetMTime(), votesTime);
+  EXPECT_GT(extract->GetOutput()->GetMTime(), graphTime);
+  // Set on the inner filter, it is the composite's parameter all the same.
+  extract->GetGraphFilter()->SetSpurLength(4);
+  EXPECT_GT(extract->GetMTime(), extract->GetOutput()->GetMTime());
+  EXPECT_DOUBLE_EQ(extract->GetSpurLength(), 4);
+  // A change of the input's points samples it again.
+  surface->GetPoints()->Modified();
+  extract->Update();
+  EXPECT_GT(counts->GetMTime(), countsTime);
+}
+
 TEST(CenterlineExtraction, AccumulationDistanceIsEstimatedWhenNotSet)
 {
   // 1.5 times the radius, from a coarse first pass: within 15% for these tubes.
@@ -122,6 +148,14 @@ TEST(CenterlineExtraction, InnerErrorsAreReportedAndLeaveEmptyOutputs)
   EXPECT_NE(log.Errors().find("vtkCenterlineExtraction"), std::string::npos) << log.Errors();
   EXPECT_EQ(extract->GetOutput()->GetNumberOfPoints(), 0);
   EXPECT_EQ(extract->GetConfidenceImage()->GetNumberOfPoints(), 0);
+  // Run again with a graph parameter changed: the inner filters are kept, and
+  // the same error is said again.
+  MessageLog again;
+  again.Watch(extract);
+  extract->SetSpurLength(3);
+  extract->Update();
+  EXPECT_NE(again.Errors().find("MaximumNumberOfVoxels"), std::string::npos) << again.Errors();
+  EXPECT_EQ(extract->GetOutput()->GetNumberOfPoints(), 0);
 }
 
 TEST(CenterlineExtraction, SampleInDataLiesOnItsAxis)

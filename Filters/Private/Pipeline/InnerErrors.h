@@ -17,7 +17,11 @@
 #include "vtkNew.h"
 
 #include <cctype>
+#include "vtkSmartPointer.h"
+
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace centerlinevote
 {
@@ -47,13 +51,27 @@ struct InnerErrors
       messages += (messages.empty() ? "" : " ") + text;
     });
   }
+  /** Collect `algorithm`'s messages while this lives (the observers go with it). */
   void Watch(vtkAlgorithm* algorithm)
   {
-    algorithm->AddObserver(vtkCommand::ErrorEvent, this->Command);
-    algorithm->AddObserver(vtkCommand::WarningEvent, this->Command);
+    this->Observed.push_back(
+      { algorithm, algorithm->AddObserver(vtkCommand::ErrorEvent, this->Command) });
+    this->Observed.push_back(
+      { algorithm, algorithm->AddObserver(vtkCommand::WarningEvent, this->Command) });
     // The executive then says the algorithm "returned failure": nothing to add.
-    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Silence);
+    this->Observed.push_back({ algorithm->GetExecutive(),
+      algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Silence) });
   }
+  ~InnerErrors()
+  {
+    for (const auto& [object, tag] : this->Observed)
+    {
+      object->RemoveObserver(tag);
+    }
+  }
+  InnerErrors(const InnerErrors&) = delete;
+  InnerErrors& operator=(const InnerErrors&) = delete;
+  std::vector<std::pair<vtkSmartPointer<vtkObject>, unsigned long>> Observed;
   vtkNew<vtkCallbackCommand> Silence;
 };
 } // namespace centerlinevote
