@@ -10,8 +10,11 @@ looking down the z axis sees it: only the faces turned towards +z, with vertex
 noise of 2% of the radius. Its centerline is the three segments from the origin.
 """
 import os
+import sys
 
-from centerlinevote import shapes
+# The test shapes live with the tests (Testing/Python/shapes.py), not in the package.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing", "Python"))
+import shapes  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 RADIUS, ARM, EDGE = 5.0, 30.0, 0.6

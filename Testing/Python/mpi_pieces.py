@@ -21,7 +21,7 @@ from vtkmodules.vtkParallelCore import vtkMultiProcessController
 from vtkmodules.vtkParallelMPI import vtkMPIController
 
 import centerlinevote as cv
-from centerlinevote import shapes
+import shapes  # Testing/Python
 
 controller = vtkMPIController()
 controller.Initialize()
@@ -57,7 +57,7 @@ def composite(mesh, controller, maximum_voxels=None):
     f.SetInputData(mesh)
     if maximum_voxels:
         f.SetMaximumNumberOfVoxels(maximum_voxels)
-    log = cv._ErrorLog(f)
+    log = cv.ErrorLog(f)
     f.Update()
     composite.image_points = f.GetConfidenceImage().GetNumberOfPoints()
     return f.GetOutput(), log

@@ -27,6 +27,14 @@ def test_help_gives_units_and_defaults():
                  "--dilation-radius", "--geodesic-step", "--orientation", "--threads",
                  "--json", "--maps", "--png", "input units", "default 0.5", "exit codes"):
         assert text in out, text
+    # Every parameter of the three filters has an option.
+    from centerlinevote import parameters
+    from centerlinevote.cli import FLAGS
+    from centerlinevote.pipeline import snake_case
+
+    for p in parameters.parameters():
+        flag = FLAGS.get(p.name, ("--" + snake_case(p.name).replace("_", "-"),))[-1]
+        assert flag in out, p.name
 
 
 def test_writes_every_output(tmp_path):
@@ -70,6 +78,21 @@ def test_estimates_the_accumulation_distance_when_not_given(tmp_path):
     assert code == 0, err
     assert "3 ends, 1 junctions" in out
     assert "accumulation distance" in out
+    code, again, err = run(SAMPLE, "-o", str(tmp_path / "g.vtp"), "-R", "0")  # 0: estimated, as documented
+    assert code == 0, err
+    assert again.split("(")[1] == out.split("(")[1]
+
+
+def test_every_parameter_reaches_the_filters(tmp_path):
+    doc = str(tmp_path / "g.json")
+    code, _, err = run(SAMPLE, "-o", str(tmp_path / "g.vtp"), "-R", "8", "--json", doc,
+                       "--spur-length", "3", "--gap-length", "1.5", "--branch-smoothing", "0",
+                       "--minimum-accumulation", "3", "--no-normal-smoothing", "--orientation", "inward")
+    assert code == 0, err
+    with open(doc) as f:
+        used = json.load(f)["parameters"]
+    assert (used["spur_length"], used["gap_length"], used["branch_smoothing"]) == (3, 1.5, 0)
+    assert (used["minimum_accumulation"], used["smooth_normals"], used["orientation_mode"]) == (3, False, 0)
 
 
 @pytest.mark.parametrize("content,name,code,message", [
@@ -99,7 +122,7 @@ def test_bad_input_gives_one_line_and_an_exit_code(tmp_path, content, name, code
 
 
 def test_bad_parameters_are_usage_errors(tmp_path):
-    for args in (["-t", "1.5"], ["-R", "-1"], ["-R", "0"], ["--threads", "0"], ["--orientation", "up"]):
+    for args in (["-t", "1.5"], ["-R", "-1"], ["--spur-length", "101"], ["--threads", "0"], ["--orientation", "up"]):
         code, _, err = run(SAMPLE, "-o", str(tmp_path / "g.vtp"), *args)
         assert code == 2, args
         assert "Traceback" not in err

@@ -73,7 +73,7 @@ def test_read_surface_reads_every_format_the_cli_takes(tmp_path, sample, extensi
     from vtkmodules.vtkIOGeometry import vtkOBJWriter
     from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
 
-    from centerlinevote import shapes
+    import shapes  # Testing/Python
 
     path = str(tmp_path / ("sample" + extension))
     if extension == ".off":

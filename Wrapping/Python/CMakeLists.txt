@@ -24,8 +24,12 @@ set(_python_files
   centerlinevote/__init__.py
   centerlinevote/__main__.py
   centerlinevote/cli.py
+  centerlinevote/errors.py
+  centerlinevote/export.py
+  centerlinevote/parameters.py
+  centerlinevote/pipeline.py
   centerlinevote/preview.py
-  centerlinevote/shapes.py)
+  centerlinevote/reading.py)
 set(_package_dir "${CMAKE_BINARY_DIR}/${CENTERLINEVOTE_PYTHON_DESTINATION}/centerlinevote")
 set(_copied)
 foreach (_file IN LISTS _python_files)
@@ -38,9 +42,26 @@ foreach (_file IN LISTS _python_files)
     COMMENT "Copying ${_file}")
   list(APPEND _copied "${_package_dir}/${_name}")
 endforeach ()
+# The parameters' names, documentation and ranges (centerlinevote.parameters): the
+# plugin's property files, one source for ParaView, Python and the command line.
+set(_property_files Accumulation.xml Confidence.xml Graph.xml)
+set(_properties)
+foreach (_file IN LISTS _property_files)
+  set(_source "${PROJECT_SOURCE_DIR}/ParaViewPlugin/Properties/${_file}")
+  add_custom_command(
+    OUTPUT  "${_package_dir}/Properties/${_file}"
+    COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${_source}" "${_package_dir}/Properties/${_file}"
+    DEPENDS "${_source}"
+    COMMENT "Copying Properties/${_file}")
+  list(APPEND _copied "${_package_dir}/Properties/${_file}")
+  list(APPEND _properties "${_source}")
+endforeach ()
 add_custom_target(centerlinevote_python_package ALL DEPENDS ${_copied})
 install(FILES ${_python_files}
   DESTINATION "${CENTERLINEVOTE_PYTHON_DESTINATION}/centerlinevote"
+  COMPONENT   python)
+install(FILES ${_properties}
+  DESTINATION "${CENTERLINEVOTE_PYTHON_DESTINATION}/centerlinevote/Properties"
   COMPONENT   python)
 
 # `centerlinevote` in the build tree's bin/, for running from a build without installing.

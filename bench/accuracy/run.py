@@ -24,7 +24,9 @@ import sys
 import numpy as np
 
 import centerlinevote as cv
-from centerlinevote import shapes
+# The test shapes live with the tests (Testing/Python/shapes.py), not in the package.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing", "Python"))
+import shapes  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(HERE, "..", "results")

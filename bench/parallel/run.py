@@ -99,7 +99,8 @@ def make_pieces(folder):
     from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
     from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
-    from centerlinevote import shapes
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing", "Python"))
+    import shapes  # the test shapes (Testing/Python/shapes.py)
 
     f = vtkLinearSubdivisionFilter()
     f.SetInputData(shapes.tube_surface(shapes.tree(5.0, 40.0, 3), 1.0))

@@ -5,7 +5,7 @@
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/performance/run.py
 
 Meshes: a branching tree (trunk radius 5, 15 branches down to radius 1.7,
-centerlinevote.shapes.tree), contoured at edge 1.0, then linearly subdivided, so
+Testing/Python/shapes.py's tree), contoured at edge 1.0, then linearly subdivided, so
 that the surface and the grid stay the same while the faces grow from 14 500 to
 3.7 million; and the same tree at edge 0.71 subdivided twice (465 000 faces, like
 the 468 000-face branching tree the original implementation takes 9.4 s on).
@@ -23,6 +23,8 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+# The test shapes live with the tests (Testing/Python/shapes.py), not in the package.
+sys.path.insert(0, os.path.join(HERE, "..", "..", "Testing", "Python"))
 RESULTS = os.path.join(HERE, "..", "results")
 DACC = 8.0
 REPEATS = 5
@@ -112,7 +114,7 @@ def open_pipe(length, radius, around, along):
     """An open cylinder along the diagonal (1, 1, 1) from the origin: 2 x around x along faces."""
     import numpy as np
 
-    from centerlinevote import shapes
+    import shapes  # Testing/Python/shapes.py
 
     d = np.ones(3) / np.sqrt(3)
     u = np.array([1.0, -1.0, 0.0]) / np.sqrt(2)
@@ -134,7 +136,7 @@ def open_pipe(length, radius, around, along):
 def make_meshes(folder):
     from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
 
-    from centerlinevote import shapes
+    import shapes  # Testing/Python/shapes.py
 
     meshes = []
     tree = shapes.tree(5.0, 40.0, 3)

@@ -6,44 +6,70 @@ import os
 import sys
 import tempfile
 
+from . import parameters as _parameters
+from .pipeline import snake_case
+
 EXIT_OK = 0
 EXIT_USAGE = 2  # argparse's own
 EXIT_INPUT = 3  # the input file cannot be used
 EXIT_FAILED = 4  # the method refused the input or the parameters
 EXIT_EMPTY = 5  # it ran, but found no centerline
 
-ORIENTATIONS = {"inward": 0, "outward": 1, "automatic": 2}
-
 EPILOG = """\
-lengths are in the units of the input file. Output: a VTK PolyData (.vtp) whose
-points are the graph vertices (point data Radius, Confidence, Degree) and whose
-lines are its branches (cell data BranchId, Length).
+lengths are in the units of the input file; defaults are the filters' own. Output:
+a VTK PolyData (.vtp) whose points are the graph vertices (point data Radius,
+Confidence, Degree) and whose lines are its branches (cell data BranchId, Length).
 
 exit codes: 0 done, 2 bad arguments, 3 input file missing or unreadable,
 4 the input or the parameters were refused (the message says why),
 5 no centerline found.
 """
 
-
-def positive(text):
-    value = float(text)
-    if not value > 0:
-        raise argparse.ArgumentTypeError("must be > 0, not %s" % text)
-    return value
-
-
-def non_negative(text):
-    value = float(text)
-    if not value >= 0:
-        raise argparse.ArgumentTypeError("must be >= 0, not %s" % text)
-    return value
+#: Short and earlier names of some parameters' options; the others are --kebab-case of the name.
+FLAGS = {
+    "AccumulationDistance": ("-R", "--accumulation-distance"),
+    "ConfidenceThreshold": ("-t", "--confidence-threshold"),
+    "GeodesicStep": ("-g", "--geodesic-step"),
+    "OrientationMode": ("--orientation", "--orientation-mode"),
+    "SmoothNormals": ("--no-normal-smoothing", "--no-smooth-normals"),
+    "MaximumNumberOfVoxels": ("--max-voxels", "--maximum-number-of-voxels"),
+}
 
 
-def unit_interval(text):
-    value = float(text)
-    if not 0 <= value <= 1:
-        raise argparse.ArgumentTypeError("must be in [0, 1], not %s" % text)
-    return value
+def in_range(kind, minimum, maximum):
+    """An argparse type: a number of `kind` within [minimum, maximum] (None: unbounded)."""
+    cast = float if kind == "double" else int
+
+    def check(text):
+        try:
+            value = cast(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError("not a%s number: %s" % ("n integer" if cast is int else "", text))
+        if (minimum is not None and not value >= minimum) or (maximum is not None and not value <= maximum):
+            bounds = "[%s, %s]" % (minimum, maximum) if maximum is not None else ">= %s" % minimum
+            raise argparse.ArgumentTypeError("must be %s, not %s" % (
+                "in " + bounds if maximum is not None else bounds, text))
+        return value
+
+    return check
+
+
+def add_parameter(group, p):
+    """The option of parameter p: its range and choices from its property file, its default from C++."""
+    flags = FLAGS.get(p.name, ("--" + snake_case(p.name).replace("_", "-"),))
+    default = p.default()
+    if p.boolean:
+        # Only an option that turns the default off.
+        group.add_argument(*flags, dest=p.name, action="store_const", const=not default, default=None,
+                           help="%s (default: %s)" % (p.summary, "on" if default else "off"))
+    elif p.choices:
+        names = {v: k for k, v in p.choices.items()}
+        group.add_argument(*flags, dest=p.name, choices=sorted(p.choices), default=None,
+                           help="%s (default %s)" % (p.summary, names[default]))
+    else:
+        group.add_argument(*flags, dest=p.name, type=in_range(p.kind, p.minimum, p.maximum), default=None,
+                           metavar="X" if p.kind == "double" else "N",
+                           help="%s (default %s)" % (p.summary, "%g" % default))
 
 
 def thread_count(text):
@@ -64,34 +90,13 @@ def parser():
     )
     p.add_argument("input", metavar="INPUT", help="mesh or oriented point cloud: OFF, PLY, STL, OBJ, VTP or VTK")
     p.add_argument("-o", "--output", metavar="OUTPUT.vtp", required=True, help="the centerline graph (VTK XML PolyData)")
-    g = p.add_argument_group("method parameters (lengths in input units)")
-    g.add_argument("-R", "--accumulation-distance", type=positive, default=0.0, metavar="LENGTH",
-                   help="ray length: larger than the radius of the widest tube "
-                   "(default: estimated from the data, printed; set it for real work)")
-    g.add_argument("--voxel-size", type=non_negative, default=0.0, metavar="LENGTH",
-                   help="voxel edge (default 0: accumulation distance / 8)")
-    g.add_argument("--sampling-density", type=positive, default=4.0, metavar="N",
-                   help="rays per voxel face area of surface (default 4; point clouds: one per point)")
-    g.add_argument("--normal-smoothing-radius", type=non_negative, default=0.0, metavar="LENGTH",
-                   help="radius of the quadric fitted to the ray origins around each ray for its "
-                   "normal, against scan noise (default 0: 0.18 x the accumulation distance)")
-    g.add_argument("--no-normal-smoothing", action="store_true",
-                   help="use the face (or point) normals as they are")
-    g.add_argument("--orientation", choices=sorted(ORIENTATIONS), default="automatic",
-                   help="which way the normals point (default automatic: decided for every ray)")
-    g.add_argument("-t", "--confidence-threshold", type=unit_interval, default=0.5, metavar="T",
-                   help="confidence of the axis voxels, in [0, 1] (default 0.5)")
-    g.add_argument("--dilation-radius", type=non_negative, default=0.0, metavar="LENGTH",
-                   help="dilation of the confident voxels (default 0: 2 voxels)")
-    g.add_argument("-g", "--geodesic-step", type=non_negative, default=0.0, metavar="LENGTH",
-                   help="width of the geodesic bands, about the vertex spacing (default 0: 3 voxels)")
-    g.add_argument("--minimum-component-size", type=int, default=8, metavar="N",
-                   help="drop parts with fewer confident voxels (default 8)")
-    g.add_argument("--max-voxels", type=int, default=1 << 28, metavar="N",
-                   help="memory guard: the most voxels the maps hold (default 268435456, 1 GiB); "
-                        "a larger grid is held in blocks where rays go")
+    titles = {"Accumulation": "step 1, accumulation", "Confidence": "step 2, vote", "Graph": "step 3, graph"}
+    for stage, _ in _parameters.STAGES:
+        group = p.add_argument_group("%s (lengths in input units)" % titles[stage])
+        for parameter in _parameters.parameters(stage):
+            add_parameter(group, parameter)
     o = p.add_argument_group("more outputs")
-    o.add_argument("--json", metavar="FILE", help="the graph as JSON: nodes, edges, branches, radii")
+    o.add_argument("--json", metavar="FILE", help="the graph as JSON: nodes, edges, branches, radii, parameters")
     o.add_argument("--maps", metavar="FILE.vti", help="the accumulation, confidence and radius images")
     o.add_argument("--png", metavar="FILE", help="a preview: the surface, and the centerline as tubes coloured by radius")
     p.add_argument("--threads", type=thread_count, metavar="N", help="threads to use (default: all cores)")
@@ -157,72 +162,45 @@ def fail(code, message):
     return code
 
 
-def main(argv=None):
-    args = parser().parse_args(argv)
-
-    # VTK's messages go through observers and become the one-line errors below.
-    from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkSMPTools, vtkStringOutputWindow
-
-    sink = vtkStringOutputWindow()
-    vtkOutputWindow.SetInstance(sink)
-    if args.threads:
-        vtkSMPTools.Initialize(args.threads)
-
-    import centerlinevote as cv
-
+def check_outputs(args):
+    """A usage error for an output the run could not write, before it runs."""
     for path in (args.output, args.json, args.maps, args.png):
         if path and not os.path.isdir(os.path.dirname(os.path.abspath(path))):
-            return fail(EXIT_USAGE, "the folder of %s does not exist" % path)
+            return "the folder of %s does not exist" % path
     if not args.output.lower().endswith(".vtp"):
-        return fail(EXIT_USAGE, "the output must be a .vtp file, not %s" % args.output)
+        return "the output must be a .vtp file, not %s" % args.output
+    return None
 
-    try:
-        surface = cv.read_surface(args.input)
-    except cv.InputError as error:
-        return fail(EXIT_INPUT, str(error))
 
-    extract = cv.vtkCenterlineExtraction()
-    extract.SetInputData(surface)
-    extract.SetAccumulationDistance(args.accumulation_distance)
-    extract.SetVoxelSize(args.voxel_size)
-    extract.SetSamplingDensity(args.sampling_density)
-    extract.SetSmoothNormals(not args.no_normal_smoothing)
-    extract.SetNormalSmoothingRadius(args.normal_smoothing_radius)
-    extract.SetOrientationMode(ORIENTATIONS[args.orientation])
-    extract.SetConfidenceThreshold(args.confidence_threshold)
-    extract.SetDilationRadius(args.dilation_radius)
-    extract.SetGeodesicStep(args.geodesic_step)
-    extract.SetMinimumComponentSize(max(1, args.minimum_component_size))
-    extract.SetMaximumNumberOfVoxels(max(1, args.max_voxels))
-    errors = cv._ErrorLog(extract)
-    progress = Progress(not args.quiet)
-    extract.AddObserver("ProgressEvent", progress)
-    extract.Update()
-    progress.close()
-    for warning in errors.warnings:
-        sys.stderr.write("centerlinevote: warning: %s\n" % warning)
-    if errors.messages:
-        return fail(EXIT_FAILED, errors.messages[0])
+def configure(extract, args):
+    """Set the parameters given on the command line; the others keep the filters' defaults."""
+    for p in _parameters.parameters():
+        value = getattr(args, p.name)
+        if value is not None:
+            getattr(extract, "Set" + p.name)(p.choices[value] if p.choices else value)
 
-    graph = extract.GetOutput()
-    if graph.GetNumberOfPoints() == 0:
-        return fail(EXIT_EMPTY, "no centerline found in %s: check the accumulation distance "
-                    "(%g, must exceed the widest radius) and the normals"
-                    % (args.input, extract.GetEffectiveAccumulationDistance()))
 
+def used_parameters(extract):
+    """Every parameter of the run, by its snake-case name, and the ray length and voxel used."""
+    used = {snake_case(p.name): getattr(extract, "Get" + p.name)() for p in _parameters.parameters()}
+    used["accumulation_distance"] = extract.GetEffectiveAccumulationDistance()
+    used["voxel_size"] = extract.GetConfidenceImage().GetSpacing()[0]
+    return used
+
+
+def write_outputs(args, surface, extract):
+    """The graph, then the other outputs asked for. Returns an error message or None."""
     from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataWriter
 
+    from .export import graph_to_dict
+
+    graph = extract.GetOutput()
     write_vtk(vtkXMLPolyDataWriter, graph, args.output)
     if args.maps:
         write_vtk(vtkXMLImageDataWriter, extract.GetConfidenceImage(), args.maps)
     if args.json:
-        document = cv.graph_to_dict(graph)
-        document["parameters"] = {
-            "accumulation_distance": extract.GetEffectiveAccumulationDistance(),
-            "voxel_size": extract.GetConfidenceImage().GetSpacing()[0],
-            "confidence_threshold": args.confidence_threshold,
-            "orientation": args.orientation,
-        }
+        document = graph_to_dict(graph)
+        document["parameters"] = used_parameters(extract)
         document["input"] = os.path.abspath(args.input)
 
         def write_json(temporary):
@@ -236,13 +214,64 @@ def main(argv=None):
         try:
             write_atomically(args.png, lambda temporary: preview.render_png(surface, graph, temporary))
         except RuntimeError as error:
-            return fail(EXIT_FAILED, "cannot write the preview: %s" % error)
+            return "cannot write the preview: %s" % error
+    return None
 
+
+def summary(args, extract):
+    from .export import graph_to_dict
+
+    stats = graph_to_dict(extract.GetOutput())
+    ends = sum(1 for n in stats["nodes"] if n["degree"] == 1)
+    junctions = sum(1 for n in stats["nodes"] if n["degree"] >= 3)
+    return "%s: %d vertices, %d branches, %d ends, %d junctions (accumulation distance %g, voxel %g)" % (
+        args.output, len(stats["nodes"]), len(stats["branches"]), ends, junctions,
+        extract.GetEffectiveAccumulationDistance(), extract.GetConfidenceImage().GetSpacing()[0])
+
+
+def main(argv=None):
+    args = parser().parse_args(argv)
+
+    # VTK's messages go through observers and become the one-line errors below.
+    from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkSMPTools, vtkStringOutputWindow
+
+    sink = vtkStringOutputWindow()
+    vtkOutputWindow.SetInstance(sink)
+    if args.threads:
+        vtkSMPTools.Initialize(args.threads)
+
+    from .CenterlineVoteFilters import vtkCenterlineExtraction
+    from .errors import ErrorLog
+    from .reading import InputError, read_surface
+
+    problem = check_outputs(args)
+    if problem:
+        return fail(EXIT_USAGE, problem)
+    try:
+        surface = read_surface(args.input)
+    except InputError as error:
+        return fail(EXIT_INPUT, str(error))
+
+    extract = vtkCenterlineExtraction()
+    extract.SetInputData(surface)
+    configure(extract, args)
+    errors = ErrorLog(extract)
+    progress = Progress(not args.quiet)
+    extract.AddObserver("ProgressEvent", progress)
+    extract.Update()
+    progress.close()
+    for warning in errors.warnings:
+        sys.stderr.write("centerlinevote: warning: %s\n" % warning)
+    if errors.messages:
+        return fail(EXIT_FAILED, errors.messages[0])
+    if extract.GetOutput().GetNumberOfPoints() == 0:
+        return fail(EXIT_EMPTY, "no centerline found in %s: check the accumulation distance "
+                    "(%g, must exceed the widest radius) and the normals"
+                    % (args.input, extract.GetEffectiveAccumulationDistance()))
+
+    problem = write_outputs(args, surface, extract)
+    if problem:
+        return fail(EXIT_FAILED, problem)
     if not args.quiet:
-        stats = cv.graph_to_dict(graph)
-        ends = sum(1 for n in stats["nodes"] if n["degree"] == 1)
-        junctions = sum(1 for n in stats["nodes"] if n["degree"] >= 3)
-        print("%s: %d vertices, %d branches, %d ends, %d junctions (accumulation distance %g, voxel %g)"
-              % (args.output, len(stats["nodes"]), len(stats["branches"]), ends, junctions,
-                 extract.GetEffectiveAccumulationDistance(), extract.GetConfidenceImage().GetSpacing()[0]))
+        print(summary(args, extract))
     return EXIT_OK

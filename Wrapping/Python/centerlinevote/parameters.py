@@ -1,0 +1,87 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The method's parameters, from one source each.
+
+Names, units, documentation and ranges come from the ParaView plugin's property
+files (``ParaViewPlugin/Properties/*.xml``, shipped in this package), which the
+tests check against the C++ setters; defaults come from the C++ filters
+themselves. The command line tool builds its options from this list.
+"""
+import os
+import xml.etree.ElementTree as ElementTree
+
+#: The three steps: their property file and their filter class.
+STAGES = (
+    ("Accumulation", "vtkNormalAccumulation"),
+    ("Confidence", "vtkAccumulationConfidence"),
+    ("Graph", "vtkGeodesicCenterlineGraph"),
+)
+
+_KINDS = {
+    "DoubleVectorProperty": "double",
+    "IntVectorProperty": "int",
+    "IdTypeVectorProperty": "int",
+}
+
+
+def properties_folder():
+    """Where the property files are: beside this module (the build and install copy them there)."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    folder = os.path.join(here, "Properties")
+    if not os.path.isdir(folder):
+        raise FileNotFoundError("the parameter files (Properties/*.xml) are not installed beside %s" % here)
+    return folder
+
+
+class Parameter:
+    """One parameter of one filter, as its property file and its C++ class describe it."""
+
+    def __init__(self, stage, element):
+        self.stage = stage
+        self.name = element.get("name")
+        self.kind = _KINDS[element.tag]
+        self.xml_default = element.get("default_values")
+        self.advanced = element.get("panel_visibility") == "advanced"
+        doc = element.find("Documentation")
+        self.documentation = " ".join((doc.text or "").split()) if doc is not None else ""
+        self.minimum = self.maximum = None
+        self.choices = {}
+        self.boolean = element.find("BooleanDomain") is not None
+        for domain in element:
+            if domain.tag in ("DoubleRangeDomain", "IntRangeDomain"):
+                cast = float if domain.tag == "DoubleRangeDomain" else int
+                if domain.get("min") is not None:
+                    self.minimum = cast(domain.get("min"))
+                if domain.get("max") is not None:
+                    self.maximum = cast(domain.get("max"))
+            elif domain.tag == "EnumerationDomain":
+                self.choices = {e.get("text").lower(): int(e.get("value")) for e in domain}
+
+    @property
+    def summary(self):
+        """The first sentence of the documentation."""
+        text = self.documentation
+        end = text.find(". ")
+        return text if end < 0 else text[: end + 1]
+
+    def default(self):
+        """The C++ default: what a new filter of its class holds."""
+        import centerlinevote
+
+        value = getattr(getattr(centerlinevote, dict(STAGES)[self.stage])(), "Get" + self.name)()
+        return bool(value) if self.boolean else value
+
+    def __repr__(self):
+        return "Parameter(%s.%s)" % (self.stage, self.name)
+
+
+def parameters(stage=None):
+    """The parameters of one step ("Accumulation", "Confidence", "Graph"), or of all three in order."""
+    found = []
+    for name, _ in STAGES:
+        if stage not in (None, name):
+            continue
+        with open(os.path.join(properties_folder(), name + ".xml")) as f:
+            # A fragment (several elements), included as it is in the proxies' XML.
+            root = ElementTree.fromstring("<Properties>" + f.read() + "</Properties>")
+        found.extend(Parameter(name, e) for e in root if e.tag in _KINDS)
+    return found
