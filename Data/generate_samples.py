@@ -13,7 +13,9 @@ import os
 import sys
 
 # The test shapes live with the tests (Testing/Python/shapes.py), not in the package.
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing", "Python"))
+sys.path.insert(
+    0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing", "Python")
+)
 import shapes  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -24,9 +26,13 @@ def main():
     surface = shapes.tube_surface(shapes.y_branch(RADIUS, ARM), EDGE)
     scan = shapes.add_noise(shapes.one_sided(surface, (0, 0, 1)), 0.02 * RADIUS)
     path = os.path.join(HERE, "y-branch-partial.off")
-    shapes.write_off(scan, path, "One-sided noisy scan of a Y of tubes, radius 5, arms 30: "
-                     "see Data/README.md")
-    print("wrote %s: %d vertices, %d faces" % (path, scan.GetNumberOfPoints(), scan.GetNumberOfPolys()))
+    shapes.write_off(
+        scan, path, "One-sided noisy scan of a Y of tubes, radius 5, arms 30: " "see Data/README.md"
+    )
+    print(
+        "wrote %s: %d vertices, %d faces"
+        % (path, scan.GetNumberOfPoints(), scan.GetNumberOfPolys())
+    )
 
 
 if __name__ == "__main__":

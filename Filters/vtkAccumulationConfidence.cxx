@@ -2,8 +2,8 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkAccumulationConfidence.h"
 
-#include "Private/Pipeline/Ranks.h"
 #include "Private/Pipeline/ImageProtocol.h"
+#include "Private/Pipeline/Ranks.h"
 #include "Private/Pipeline/Requests.h"
 #include "Private/Rays/RayCasting.h"
 #include "Private/Rays/RaySamples.h"
@@ -62,8 +62,7 @@ int vtkAccumulationConfidence::RequestInformation(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   this->Superclass::RequestInformation(request, inputVector, outputVector);
-  vtkDataObject::SetPointDataActiveScalarInfo(
-    outputVector->GetInformationObject(0), VTK_FLOAT, 1);
+  vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0), VTK_FLOAT, 1);
   return 1;
 }
 
@@ -115,7 +114,8 @@ int vtkAccumulationConfidence::RequestData(
   {
     return 1;
   }
-  const std::vector<centerlinevote::Tally> tallies = centerlinevote::TallyVotes(casting, keys, ranks);
+  const std::vector<centerlinevote::Tally> tallies =
+    centerlinevote::TallyVotes(casting, keys, ranks);
   std::vector<vtkTypeUInt64>().swap(keys);
   this->UpdateProgress(0.7);
 

@@ -6,28 +6,28 @@
 #include "Private/Pipeline/Ranks.h"
 #include "vtkAccumulationConfidence.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
-#include "vtkPointData.h"
 #include "vtkGeodesicCenterlineGraph.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkNormalAccumulation.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNormalAccumulation.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <string>
 #include <utility>
 #include <vector>
-#include <string>
 
 vtkStandardNewMacro(vtkCenterlineExtraction);
 
@@ -46,11 +46,13 @@ struct StageProgress
     , Width(width)
   {
     this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
-      auto* stage = static_cast<StageProgress*>(self);
-      stage->Owner->UpdateProgress(
-        stage->Begin + stage->Width * static_cast<vtkAlgorithm*>(caller)->GetProgress());
-    });
+    this->Command->SetCallback(
+      [](vtkObject* caller, unsigned long, void* self, void*)
+      {
+        auto* stage = static_cast<StageProgress*>(self);
+        stage->Owner->UpdateProgress(
+          stage->Begin + stage->Width * static_cast<vtkAlgorithm*>(caller)->GetProgress());
+      });
   }
   void Watch(vtkAlgorithm* algorithm)
   {
@@ -84,7 +86,10 @@ struct StageProgress
       this->Modified();                                                                            \
     }                                                                                              \
   }                                                                                                \
-  Type vtkCenterlineExtraction::Get##Name() { return this->Stage->Get##Name(); }
+  Type vtkCenterlineExtraction::Get##Name()                                                        \
+  {                                                                                                \
+    return this->Stage->Get##Name();                                                               \
+  }
 FORWARD(Accumulation, AccumulationDistance, double)
 FORWARD(Accumulation, VoxelSize, double)
 FORWARD(Accumulation, SamplingDensity, double)
@@ -196,7 +201,8 @@ int vtkCenterlineExtraction::RequestInformation(
   {
     return 1;
   }
-  auto* input = vtkPolyData::SafeDownCast(centerlinevote::Ranks(this->Controller).UpdateInput(this, 0));
+  auto* input =
+    vtkPolyData::SafeDownCast(centerlinevote::Ranks(this->Controller).UpdateInput(this, 0));
   this->UpdateSurface(input);
   centerlinevote::InnerErrors errors; // RequestData reports them
   errors.Watch(this->Accumulation);

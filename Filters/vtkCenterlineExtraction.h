@@ -22,11 +22,11 @@
 #define vtkCenterlineExtraction_h
 
 #include "CenterlineVoteFiltersModule.h" // for export macro
-#include "vtkAccumulationConfidence.h"    // for members
-#include "vtkGeodesicCenterlineGraph.h"   // for members
-#include "vtkNew.h"                       // for members
-#include "vtkNormalAccumulation.h"        // for members
-#include "vtkPolyData.h"                  // for members
+#include "vtkAccumulationConfidence.h"   // for members
+#include "vtkGeodesicCenterlineGraph.h"  // for members
+#include "vtkNew.h"                      // for members
+#include "vtkNormalAccumulation.h"       // for members
+#include "vtkPolyData.h"                 // for members
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkImageData;
@@ -43,79 +43,94 @@ public:
   // The parameters are those of the three filters, forwarded: each keeps its
   // range and default in one place, the filter it belongs to.
   ///@{
-  /** Ray length, world units; 0: estimated from the data. See vtkNormalAccumulation::SetAccumulationDistance (range, default). */
+  /** Ray length, world units; 0: estimated from the data. See
+   * vtkNormalAccumulation::SetAccumulationDistance (range, default). */
   void SetAccumulationDistance(double value);
   double GetAccumulationDistance();
   ///@}
   ///@{
-  /** Voxel edge, world units; 0: AccumulationDistance / 8. See vtkNormalAccumulation::SetVoxelSize (range, default). */
+  /** Voxel edge, world units; 0: AccumulationDistance / 8. See vtkNormalAccumulation::SetVoxelSize
+   * (range, default). */
   void SetVoxelSize(double value);
   double GetVoxelSize();
   ///@}
   ///@{
-  /** Rays per voxel face area of surface. See vtkNormalAccumulation::SetSamplingDensity (range, default). */
+  /** Rays per voxel face area of surface. See vtkNormalAccumulation::SetSamplingDensity (range,
+   * default). */
   void SetSamplingDensity(double value);
   double GetSamplingDensity();
   ///@}
   ///@{
-  /** Whether ray normals are fitted to the ray origins around each. See vtkNormalAccumulation::SetSmoothNormals (range, default). */
+  /** Whether ray normals are fitted to the ray origins around each. See
+   * vtkNormalAccumulation::SetSmoothNormals (range, default). */
   void SetSmoothNormals(bool value);
   bool GetSmoothNormals();
   void SmoothNormalsOn() { this->SetSmoothNormals(true); }
   void SmoothNormalsOff() { this->SetSmoothNormals(false); }
   ///@}
   ///@{
-  /** Radius of that fit, world units; 0: a share of the ray length. See vtkNormalAccumulation::SetNormalSmoothingRadius (range, default). */
+  /** Radius of that fit, world units; 0: a share of the ray length. See
+   * vtkNormalAccumulation::SetNormalSmoothingRadius (range, default). */
   void SetNormalSmoothingRadius(double value);
   double GetNormalSmoothingRadius();
   ///@}
   ///@{
-  /** vtkNormalAccumulation::INWARD, OUTWARD or AUTOMATIC. See vtkNormalAccumulation::SetOrientationMode (range, default). */
+  /** vtkNormalAccumulation::INWARD, OUTWARD or AUTOMATIC. See
+   * vtkNormalAccumulation::SetOrientationMode (range, default). */
   void SetOrientationMode(int value);
   int GetOrientationMode();
   ///@}
   ///@{
-  /** The most voxels the maps hold whole; a larger grid is held in blocks. See vtkNormalAccumulation::SetMaximumNumberOfVoxels (range, default). */
+  /** The most voxels the maps hold whole; a larger grid is held in blocks. See
+   * vtkNormalAccumulation::SetMaximumNumberOfVoxels (range, default). */
   void SetMaximumNumberOfVoxels(vtkIdType value);
   vtkIdType GetMaximumNumberOfVoxels();
   ///@}
   ///@{
-  /** Voxels crossed by fewer rays get no vote. See vtkAccumulationConfidence::SetMinimumAccumulation (range, default). */
+  /** Voxels crossed by fewer rays get no vote. See
+   * vtkAccumulationConfidence::SetMinimumAccumulation (range, default). */
   void SetMinimumAccumulation(int value);
   int GetMinimumAccumulation();
   ///@}
   ///@{
-  /** Confidence of the axis set. See vtkGeodesicCenterlineGraph::SetConfidenceThreshold (range, default). */
+  /** Confidence of the axis set. See vtkGeodesicCenterlineGraph::SetConfidenceThreshold (range,
+   * default). */
   void SetConfidenceThreshold(double value);
   double GetConfidenceThreshold();
   ///@}
   ///@{
-  /** Dilation radius, world units; 0: 2 voxels. See vtkGeodesicCenterlineGraph::SetDilationRadius (range, default). */
+  /** Dilation radius, world units; 0: 2 voxels. See vtkGeodesicCenterlineGraph::SetDilationRadius
+   * (range, default). */
   void SetDilationRadius(double value);
   double GetDilationRadius();
   ///@}
   ///@{
-  /** Geodesic band width, world units; 0: 3 voxels. See vtkGeodesicCenterlineGraph::SetGeodesicStep (range, default). */
+  /** Geodesic band width, world units; 0: 3 voxels. See vtkGeodesicCenterlineGraph::SetGeodesicStep
+   * (range, default). */
   void SetGeodesicStep(double value);
   double GetGeodesicStep();
   ///@}
   ///@{
-  /** Parts with fewer confident voxels are dropped. See vtkGeodesicCenterlineGraph::SetMinimumComponentSize (range, default). */
+  /** Parts with fewer confident voxels are dropped. See
+   * vtkGeodesicCenterlineGraph::SetMinimumComponentSize (range, default). */
   void SetMinimumComponentSize(int value);
   int GetMinimumComponentSize();
   ///@}
   ///@{
-  /** Free side branches shorter than this many radii are pruned. See vtkGeodesicCenterlineGraph::SetSpurLength (range, default). */
+  /** Free side branches shorter than this many radii are pruned. See
+   * vtkGeodesicCenterlineGraph::SetSpurLength (range, default). */
   void SetSpurLength(double value);
   double GetSpurLength();
   ///@}
   ///@{
-  /** Gaps shorter than this many radii are joined. See vtkGeodesicCenterlineGraph::SetGapLength (range, default). */
+  /** Gaps shorter than this many radii are joined. See vtkGeodesicCenterlineGraph::SetGapLength
+   * (range, default). */
   void SetGapLength(double value);
   double GetGapLength();
   ///@}
   ///@{
-  /** Passes of smoothing of the vertices inside branches. See vtkGeodesicCenterlineGraph::SetBranchSmoothing (range, default). */
+  /** Passes of smoothing of the vertices inside branches. See
+   * vtkGeodesicCenterlineGraph::SetBranchSmoothing (range, default). */
   void SetBranchSmoothing(int value);
   int GetBranchSmoothing();
   ///@}

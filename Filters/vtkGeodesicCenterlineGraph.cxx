@@ -3,22 +3,22 @@
 #include "vtkGeodesicCenterlineGraph.h"
 
 // The stages, one a file, in the order RequestData runs them.
-#include "Private/Graph/ConfidentSet.h"     // 1, 2
-#include "Private/Graph/Seeds.h"            // 3
-#include "Private/Graph/FastMarching.h"     // 4
-#include "Private/Graph/Bands.h"            // 5, 6
-#include "Private/Graph/PruneUnvotedTips.h" // repairs and placements
-#include "Private/Graph/PlaceOnRays.h"
+#include "Private/Graph/Bands.h"        // 5, 6
+#include "Private/Graph/ConfidentSet.h" // 1, 2
+#include "Private/Graph/FastMarching.h" // 4
 #include "Private/Graph/JoinGaps.h"
 #include "Private/Graph/MergeJunctions.h"
-#include "Private/Graph/PruneSpurs.h"
 #include "Private/Graph/PlaceJunctions.h"
-#include "Private/Graph/SmoothBranches.h"
-#include "Private/Graph/TraceBranches.h"    // 7
+#include "Private/Graph/PlaceOnRays.h"
+#include "Private/Graph/PruneSpurs.h"
+#include "Private/Graph/PruneUnvotedTips.h" // repairs and placements
 #include "Private/Graph/Scales.h"
+#include "Private/Graph/Seeds.h" // 3
+#include "Private/Graph/SmoothBranches.h"
+#include "Private/Graph/TraceBranches.h" // 7
 
-#include "Private/Pipeline/Ranks.h"
 #include "Private/Pipeline/ImageProtocol.h"
+#include "Private/Pipeline/Ranks.h"
 #include "Private/Pipeline/Requests.h"
 #include "Private/Rays/RayCasting.h"
 #include "Private/Rays/RaySamples.h"

@@ -63,7 +63,8 @@ public:
   void SetSurfaceData(vtkDataObject* surface) { this->SetInputData(1, surface); }
 
   ///@{
-  /** Voxels of at least this confidence (and one vote) form the axis set, in [0, 1]; default 0.5. */
+  /** Voxels of at least this confidence (and one vote) form the axis set, in [0, 1]; default 0.5.
+   */
   vtkSetClampMacro(ConfidenceThreshold, double, 0.0, 1.0);
   vtkGetMacro(ConfidenceThreshold, double);
   ///@}

@@ -2,12 +2,12 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkNormalAccumulation.h"
 
+#include "Private/Pipeline/ImageProtocol.h"
 #include "Private/Pipeline/InnerErrors.h"
 #include "Private/Pipeline/Ranks.h"
-#include "Private/Pipeline/ImageProtocol.h"
 #include "Private/Pipeline/Requests.h"
-#include "Private/Rays/RayCasting.h"
 #include "Private/Rays/Counts.h"
+#include "Private/Rays/RayCasting.h"
 #include "Private/Rays/RaySamples.h"
 #include "Private/Rays/Votes.h"
 #include "Private/Rays/VoxelGrid.h"
@@ -32,9 +32,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <sstream>
 #include <utility>
 #include <vector>
-#include <sstream>
 
 vtkStandardNewMacro(vtkNormalAccumulation);
 
@@ -165,8 +165,8 @@ double vtkNormalAccumulation::ResolveAccumulationDistance(vtkPolyData* input, st
   }
   // The estimate is a pass of its own: keep it while neither the input nor the
   // parameters change (RequestInformation and RequestData both need it).
-  const bool kept = input == this->EstimatedFor && input && this->EstimateTime > input->GetMTime() &&
-    this->EstimateTime > this->GetMTime();
+  const bool kept = input == this->EstimatedFor && input &&
+    this->EstimateTime > input->GetMTime() && this->EstimateTime > this->GetMTime();
   if (!centerlinevote::Ranks(this->Controller).Any(!kept)) // the estimate is collective
   {
     error = this->EstimateError;
@@ -230,8 +230,10 @@ int vtkNormalAccumulation::RequestData(
   const double diagonal = Diagonal(bounds);
   if (diagonal > 0 && dacc > 2 * diagonal && ranks.Rank() == 0)
   {
-    vtkWarningMacro("AccumulationDistance (" << dacc << ") is more than twice the size of the whole "
-      "input (bounding-box diagonal " << diagonal << "): is it in the input's units?");
+    vtkWarningMacro("AccumulationDistance (" << dacc
+                                             << ") is more than twice the size of the whole "
+                                                "input (bounding-box diagonal "
+                                             << diagonal << "): is it in the input's units?");
   }
 
   // Plan the grid first so that one too large is refused before anything is built.
@@ -247,7 +249,8 @@ int vtkNormalAccumulation::RequestData(
     msg << "The accumulation grid would be " << grid.Dimensions[0] << " x " << grid.Dimensions[1]
         << " x " << grid.Dimensions[2] << " = " << voxels << " voxels at VoxelSize " << h
         << ", more than can be held in blocks under MaximumNumberOfVoxels ("
-        << this->MaximumNumberOfVoxels << ") or indexed (2^32). Raise VoxelSize or MaximumNumberOfVoxels.";
+        << this->MaximumNumberOfVoxels
+        << ") or indexed (2^32). Raise VoxelSize or MaximumNumberOfVoxels.";
     vtkErrorMacro(<< msg.str());
     return 0;
   }
@@ -316,8 +319,9 @@ int vtkNormalAccumulation::RequestData(
     layout.Blocks(grid, touched);
     if (layout.NumberOfValues > this->MaximumNumberOfVoxels)
     {
-      vtkErrorMacro("The accumulation grid (" << grid.Dimensions[0] << " x " << grid.Dimensions[1]
-        << " x " << grid.Dimensions[2] << " voxels at VoxelSize " << h << ") is held in blocks "
+      vtkErrorMacro("The accumulation grid ("
+        << grid.Dimensions[0] << " x " << grid.Dimensions[1] << " x " << grid.Dimensions[2]
+        << " voxels at VoxelSize " << h << ") is held in blocks "
         << "where rays go, but they hold " << layout.NumberOfValues << " voxels, more than "
         << "MaximumNumberOfVoxels (" << this->MaximumNumberOfVoxels
         << "). Raise VoxelSize or MaximumNumberOfVoxels.");
@@ -339,7 +343,8 @@ int vtkNormalAccumulation::RequestData(
     {
       return 1; // aborted: the output stays empty
     }
-    centerlinevote::ChooseDirections(grid, layout, samples, dacc, counts->GetPointer(0), alongNormal);
+    centerlinevote::ChooseDirections(
+      grid, layout, samples, dacc, counts->GetPointer(0), alongNormal);
     counts->FillValue(0);
     this->UpdateProgress(0.6);
   }
@@ -347,7 +352,8 @@ int vtkNormalAccumulation::RequestData(
   ranks.Sum(counts->GetPointer(0), nValues); // every process holds the whole image
   this->UpdateProgress(0.95);
 
-  output->SetExtent(0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0, grid.Dimensions[2] - 1);
+  output->SetExtent(
+    0, grid.Dimensions[0] - 1, 0, grid.Dimensions[1] - 1, 0, grid.Dimensions[2] - 1);
   output->SetOrigin(grid.Origin);
   output->SetSpacing(h, h, h);
   centerlinevote::WriteAccumulation(
@@ -414,7 +420,8 @@ double vtkNormalAccumulation::Estimate(
   }
   casting.MinimumCount = 2;
   std::vector<vtkTypeUInt64> keys = centerlinevote::FindVotes(casting);
-  const std::vector<centerlinevote::Tally> tallies = centerlinevote::TallyVotes(casting, keys, ranks);
+  const std::vector<centerlinevote::Tally> tallies =
+    centerlinevote::TallyVotes(casting, keys, ranks);
   const VoxelLayout& layout = casting.Layout;
   std::vector<float> confidence(layout.NumberOfValues), radius(layout.NumberOfValues);
   centerlinevote::VoteMaps(casting, tallies, confidence.data(), radius.data());

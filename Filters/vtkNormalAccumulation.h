@@ -183,7 +183,8 @@ protected:
   /** AccumulationDistance, or its estimate for `input` (kept while nothing changes). */
   double ResolveAccumulationDistance(vtkPolyData* input, std::string& error);
   /** EstimateAccumulationDistance, with the error of the input when it cannot give rays. */
-  static double Estimate(vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller);
+  static double Estimate(
+    vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller);
 
   double AccumulationDistance = 0.0;
   double EffectiveAccumulationDistance = 0.0;

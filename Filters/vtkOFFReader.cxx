@@ -255,9 +255,10 @@ void vtkOFFReader::SetInputString(const std::string& text)
 //------------------------------------------------------------------------------
 int vtkOFFReader::Parse(const std::string& buffer, const std::string& name, vtkPolyData* output)
 {
-  auto fail = [&](long line, const std::string& what) {
-    vtkErrorMacro(<< name << (line > 0 ? ", line " + std::to_string(line) : "")
-                      << ": " << what << ".");
+  auto fail = [&](long line, const std::string& what)
+  {
+    vtkErrorMacro(<< name << (line > 0 ? ", line " + std::to_string(line) : "") << ": " << what
+                  << ".");
     output->Initialize();
     return 0;
   };
@@ -308,14 +309,15 @@ int vtkOFFReader::Parse(const std::string& buffer, const std::string& name, vtkP
   }
   if (found < 2 || !countTokens->AtEnd() || counts[0] < 0 || counts[1] < 0)
   {
-    return fail(lines.GetLineNumber(),
-      "expected the counts 'vertices faces edges' (non-negative integers)");
+    return fail(
+      lines.GetLineNumber(), "expected the counts 'vertices faces edges' (non-negative integers)");
   }
   const long long nv = counts[0];
   const long long nf = counts[1];
   // Every vertex line takes at least 6 bytes and every face line 8: counts above
   // that cannot be right, and must not be allocated.
-  if (nv > static_cast<long long>(buffer.size() / 6) || nf > static_cast<long long>(buffer.size() / 8))
+  if (nv > static_cast<long long>(buffer.size() / 6) ||
+    nf > static_cast<long long>(buffer.size() / 8))
   {
     return fail(lines.GetLineNumber(),
       "the counts (" + std::to_string(nv) + " vertices, " + std::to_string(nf) +
@@ -337,7 +339,8 @@ int vtkOFFReader::Parse(const std::string& buffer, const std::string& name, vtkP
   {
     if (!lines.Next(line))
     {
-      return fail(0, "the file ends after " + std::to_string(i) + " of its " + std::to_string(nv) +
+      return fail(0,
+        "the file ends after " + std::to_string(i) + " of its " + std::to_string(nv) +
           " vertices (truncated)");
     }
     Tokens t(line);
@@ -376,19 +379,22 @@ int vtkOFFReader::Parse(const std::string& buffer, const std::string& name, vtkP
   {
     if (!lines.Next(line))
     {
-      return fail(0, "the file ends after " + std::to_string(f) + " of its " + std::to_string(nf) +
+      return fail(0,
+        "the file ends after " + std::to_string(f) + " of its " + std::to_string(nf) +
           " faces (truncated)");
     }
     Tokens t(line);
     long long n = 0;
     if (!t.Read(n))
     {
-      return fail(lines.GetLineNumber(), "face " + std::to_string(f) + " must start with its number of vertices");
+      return fail(lines.GetLineNumber(),
+        "face " + std::to_string(f) + " must start with its number of vertices");
     }
     if (n < 3)
     {
       return fail(lines.GetLineNumber(),
-        "face " + std::to_string(f) + " has " + std::to_string(n) + " vertices; a face needs at least 3");
+        "face " + std::to_string(f) + " has " + std::to_string(n) +
+          " vertices; a face needs at least 3");
     }
     for (long long k = 0; k < n; ++k)
     {
@@ -396,7 +402,8 @@ int vtkOFFReader::Parse(const std::string& buffer, const std::string& name, vtkP
       if (!t.Read(id))
       {
         return fail(lines.GetLineNumber(),
-          "face " + std::to_string(f) + " lists fewer than its " + std::to_string(n) + " vertex indices");
+          "face " + std::to_string(f) + " lists fewer than its " + std::to_string(n) +
+            " vertex indices");
       }
       if (id < 0 || id >= nv)
       {

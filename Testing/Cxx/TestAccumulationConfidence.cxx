@@ -60,7 +60,8 @@ void ExpectConfidentOnAxis(Maps& maps, double tolerance)
     slices.insert(slice);
     if (confidence->GetTuple1(v) >= 0.5)
     {
-      EXPECT_LE(std::hypot(p[0], p[1]), tolerance) << "confident voxel off the axis at z = " << p[2];
+      EXPECT_LE(std::hypot(p[0], p[1]), tolerance)
+        << "confident voxel off the axis at z = " << p[2];
       confidentSlices.insert(slice);
     }
   }

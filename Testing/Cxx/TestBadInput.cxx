@@ -46,7 +46,8 @@ Result Extract(vtkPolyData* input, double dacc = 8, double voxel = 0)
   return { extract->GetOutput(), log.Errors(), log.Warnings() };
 }
 
-vtkSmartPointer<vtkPolyData> Cloud(const std::vector<Vec3>& points, const std::vector<Vec3>& normals)
+vtkSmartPointer<vtkPolyData> Cloud(
+  const std::vector<Vec3>& points, const std::vector<Vec3>& normals)
 {
   auto cloud = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> p;
@@ -69,7 +70,10 @@ vtkSmartPointer<vtkPolyData> Cloud(const std::vector<Vec3>& points, const std::v
   return cloud;
 }
 
-vtkSmartPointer<vtkPolyData> Tube() { return TubeSurface(StraightAxis(5, 30), 0.5); }
+vtkSmartPointer<vtkPolyData> Tube()
+{
+  return TubeSurface(StraightAxis(5, 30), 0.5);
+}
 
 #define EXPECT_ERROR(result, text)                                                                 \
   do                                                                                               \
@@ -191,7 +195,10 @@ TEST(BadInput, PolygonFacesGiveTheSameCenterlineAsTriangles)
     accumulate->SetAccumulationDistance(0.5);
     accumulate->SetVoxelSize(0.1);
     accumulate->Update();
-    rays[k++] = accumulate->GetOutput()->GetFieldData()->GetAbstractArray("RayAlongNormal")->GetNumberOfTuples();
+    rays[k++] = accumulate->GetOutput()
+                  ->GetFieldData()
+                  ->GetAbstractArray("RayAlongNormal")
+                  ->GetNumberOfTuples();
   }
   EXPECT_EQ(rays[0], 400); // 1 area / 0.01 voxel area * 4
   EXPECT_EQ(rays[0], rays[1]);

@@ -5,9 +5,9 @@
 #include "vtkAccumulationConfidence.h"
 #include "vtkCellArray.h"
 #include "vtkCenterlineExtraction.h"
-#include "vtkMath.h"
 #include "vtkGeodesicCenterlineGraph.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkNormalAccumulation.h"
 #include "vtkOFFReader.h"
@@ -183,7 +183,8 @@ TEST(CenterlineExtraction, SampleMatchesTheBaseline)
   // accumulation distance 8; the Python tests compare to the same file, so C++
   // and Python give the same graph. After a deliberate change of the method,
   // regenerate it with:
-  //   build/bin/centerlinevote Data/y-branch-partial.off -R 8 -o Testing/Data/y-branch-partial.graph.vtp
+  //   build/bin/centerlinevote Data/y-branch-partial.off -R 8 -o
+  //   Testing/Data/y-branch-partial.graph.vtp
   vtkSmartPointer<vtkPolyData> got = SampleGraph();
   vtkNew<vtkXMLPolyDataReader> baseline;
   baseline->SetFileName(CENTERLINEVOTE_TEST_DATA_DIR "/y-branch-partial.graph.vtp");

@@ -24,8 +24,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <initializer_list>
 #include <cmath>
+#include <initializer_list>
 
 using namespace testshapes;
 
@@ -77,8 +77,8 @@ struct ConfidentImage
     this->Confidence->SetName("Confidence");
     this->Radius->SetName("Radius");
     this->Accumulation->SetName("Accumulation");
-    for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ this->Confidence, this->Radius,
-           this->Accumulation })
+    for (vtkDataArray* a :
+      std::initializer_list<vtkDataArray*>{ this->Confidence, this->Radius, this->Accumulation })
     {
       a->SetNumberOfTuples(this->Image->GetNumberOfPoints());
       a->FillComponent(0, 0);
@@ -95,8 +95,8 @@ struct ConfidentImage
   }
 };
 
-constexpr double R = 5.0;      // tube radius
-constexpr double Dacc = 8.0;   // ray length, so the voxel is 1
+constexpr double R = 5.0;    // tube radius
+constexpr double Dacc = 8.0; // ray length, so the voxel is 1
 constexpr double Voxel = Dacc / 8;
 }
 
@@ -281,8 +281,10 @@ TEST(GeodesicCenterlineGraph, OneSidedTreeHasItsEndsAndJunctions)
   // benchmark's tree; its one-sided case there also checks that the pieces a wide
   // junction is cut into become one junction).
   std::vector<Segment> axis;
-  auto grow = [&](auto&& self, Vec3 start, double angle, double r, double length, int level) -> void {
-    const Vec3 end = { start[0] + length * std::cos(angle), start[1] + length * std::sin(angle), 0 };
+  auto grow = [&](auto&& self, Vec3 start, double angle, double r, double length, int level) -> void
+  {
+    const Vec3 end = { start[0] + length * std::cos(angle), start[1] + length * std::sin(angle),
+      0 };
     axis.push_back({ start, end, r, level == 2 ? 0.75 * r : r });
     if (level < 2)
     {
@@ -549,7 +551,8 @@ TEST(GeodesicCenterlineGraph, AGridOverTheLimitIsHeldInBlocksWithTheSameGraph)
   vtkImageData* image = blocks.Vote->GetOutput();
   EXPECT_EQ(image->GetNumberOfPoints(), voxels) << "the image keeps its grid";
   EXPECT_EQ(image->GetPointData()->GetArray("Accumulation"), nullptr) << "no whole-grid arrays";
-  vtkDataArray* held = vtkDataArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("Confidence"));
+  vtkDataArray* held =
+    vtkDataArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("Confidence"));
   ASSERT_NE(held, nullptr);
   EXPECT_LT(held->GetNumberOfTuples(), voxels / 4) << "blocks hold a small share of the grid";
 
@@ -683,7 +686,8 @@ TEST(GeodesicCenterlineGraph, BranchesAreSmoothedWithoutShrinking)
   auto surface = PointCloud(Noisy(OneSided(TubeSurface(axis, 0.5), { 0, 0, 1 }), 0.4));
   Pipeline pipeline(surface, Dacc);
   vtkGeodesicCenterlineGraph* graph = pipeline.Graph;
-  auto spread = [&](double& rms, double& meanRadius) {
+  auto spread = [&](double& rms, double& meanRadius)
+  {
     graph->Update();
     vtkPolyData* out = graph->GetOutput();
     double sum2 = 0, sum = 0;

@@ -168,7 +168,7 @@ TEST(GraphStages, JoinGapsJoinsFacingEndsWithinTheGapLength)
 TEST(GraphStages, JoinGapsTakesLoneVerticesButNotEndsThatPointAway)
 {
   Graph lone;
-  AddPath(lone, 5, 0, 1);                  // 0..4 along x
+  AddPath(lone, 5, 0, 1);                   // 0..4 along x
   lone.Vertices.push_back(At(4.0, 2.0, 0)); // alone, 2 beside the end: no direction
   lone.SortEdges();
   JoinGaps(lone, 3, 0.1);

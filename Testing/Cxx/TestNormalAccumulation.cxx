@@ -3,23 +3,23 @@
 #include "TestShapes.h"
 
 #include "vtkBitArray.h"
-#include "vtkCenterlineExtraction.h"
-#include "vtkInformation.h"
-#include "vtkOFFReader.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkCellArray.h"
-#include "vtkDoubleArray.h"
-#include "vtkIdList.h"
 #include "vtkCellData.h"
+#include "vtkCenterlineExtraction.h"
 #include "vtkCylinderSource.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkNormalAccumulation.h"
+#include "vtkOFFReader.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedIntArray.h"
 
@@ -174,7 +174,8 @@ TEST(NormalAccumulation, AutomaticOrientationFindsInwardForEveryRay)
   for (bool flipped : { false, true })
   {
     auto image = Accumulate(flipped ? Reversed(surface).GetPointer() : surface.GetPointer(), 8);
-    auto* along = vtkBitArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayAlongNormal"));
+    auto* along =
+      vtkBitArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayAlongNormal"));
     ASSERT_NE(along, nullptr);
     vtkIdType alongCount = 0;
     for (vtkIdType s = 0; s < along->GetNumberOfTuples(); ++s)
@@ -231,7 +232,7 @@ TEST(NormalAccumulation, AnnouncesItsGridBeforeExecuting)
   reader->SetFileName(CENTERLINEVOTE_DATA_DIR "/y-branch-partial.off");
   vtkNew<vtkNormalAccumulation> accumulate;
   accumulate->SetInputConnection(reader->GetOutputPort()); // nothing has run yet
-  for (double dacc : { 8.0, 0.0 })                        // given, and estimated
+  for (double dacc : { 8.0, 0.0 })                         // given, and estimated
   {
     accumulate->SetAccumulationDistance(dacc);
     accumulate->UpdateInformation();
@@ -252,7 +253,8 @@ TEST(NormalAccumulation, AnnouncesItsGridBeforeExecuting)
   vtkNew<vtkCenterlineExtraction> extract;
   extract->SetInputConnection(reader->GetOutputPort());
   extract->UpdateInformation();
-  EXPECT_TRUE(extract->GetOutputInformation(1)->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
+  EXPECT_TRUE(
+    extract->GetOutputInformation(1)->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
 }
 
 TEST(NormalAccumulation, EmptyInputGivesEmptyImage)
@@ -294,7 +296,8 @@ TEST(NormalAccumulation, UnsetAccumulationDistanceIsEstimated)
   accumulate->SetInputData(TubeSurface(StraightAxis(5, 40), 0.5));
   accumulate->Update();
   EXPECT_NEAR(accumulate->GetEffectiveAccumulationDistance(), 7.5, 0.15 * 7.5);
-  EXPECT_DOUBLE_EQ(accumulate->GetEffectiveVoxelSize(), accumulate->GetEffectiveAccumulationDistance() / 8);
+  EXPECT_DOUBLE_EQ(
+    accumulate->GetEffectiveVoxelSize(), accumulate->GetEffectiveAccumulationDistance() / 8);
   EXPECT_GT(accumulate->GetOutput()->GetNumberOfPoints(), 0);
 }
 
@@ -430,8 +433,10 @@ vtkSmartPointer<vtkPolyData> Piece(vtkPolyData* mesh, const std::function<bool(v
 // The rays of an accumulation as sorted (origin, normal) tuples.
 std::vector<std::array<double, 6>> SortedRays(vtkImageData* image)
 {
-  auto* origins = vtkDoubleArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayOrigins"));
-  auto* normals = vtkFloatArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayNormals"));
+  auto* origins =
+    vtkDoubleArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayOrigins"));
+  auto* normals =
+    vtkFloatArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayNormals"));
   std::vector<std::array<double, 6>> rays;
   for (vtkIdType s = 0; origins && normals && s < origins->GetNumberOfTuples(); ++s)
   {
@@ -450,7 +455,8 @@ TEST(NormalAccumulation, RaysDoNotDependOnTheOrderOrSplitOfTheFaces)
   // A surface split among ranks, or its faces listed in another order, must give
   // the same rays: each face is sampled from its own geometry only.
   auto surface = TubeSurface(YAxis(5, 25), 0.5);
-  auto rays = [](vtkPolyData* mesh) {
+  auto rays = [](vtkPolyData* mesh)
+  {
     vtkNew<vtkNormalAccumulation> accumulate;
     accumulate->SetInputData(mesh);
     accumulate->SetAccumulationDistance(8);
@@ -483,8 +489,10 @@ TEST(NormalAccumulation, RaysFromTheEdgeOfAPartialScanPassThroughTheAxis)
   constexpr double radius = 5, dacc = 8;
   auto half = OneSided(TubeSurface(StraightAxis(radius, 60), 0.5), { 0, 1, 0 });
   auto image = Accumulate(half, dacc);
-  auto* origins = vtkDoubleArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayOrigins"));
-  auto* normals = vtkFloatArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayNormals"));
+  auto* origins =
+    vtkDoubleArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayOrigins"));
+  auto* normals =
+    vtkFloatArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayNormals"));
   ASSERT_TRUE(origins && normals);
   double worstEdge = 0;
   int edgeRays = 0;

@@ -129,8 +129,10 @@ INSTANTIATE_TEST_SUITE_P(Malformed, OFFReaderBadFile,
     BadFile{ "NegativeCounts", "OFF\n-3 1 0\n", "expected the counts" },
     BadFile{ "HugeCounts", "OFF\n1000000000 1 0\n0 0 0\n", "larger than the file" },
     BadFile{ "TruncatedVertices", "OFF\n3 1 0\n0 0 0\n1 0 0\n", "after 2 of its 3 vertices" },
-    BadFile{ "TruncatedFaces", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "after 1 of its 2 faces" },
-    BadFile{ "ShortVertex", "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", "line 4: vertex 1 needs 3" },
+    BadFile{
+      "TruncatedFaces", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "after 1 of its 2 faces" },
+    BadFile{
+      "ShortVertex", "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", "line 4: vertex 1 needs 3" },
     BadFile{ "NaNVertex", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "non-finite" },
     BadFile{ "InfiniteVertex", "OFF\n3 1 0\n0 0 0\ninf 0 0\n0 1 0\n3 0 1 2\n", "non-finite" },
     BadFile{ "IndexOutOfRange", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "outside [0, 3)" },
@@ -175,7 +177,8 @@ TEST(OFFReader, FuzzCorpusAndRegressionsReadSafely)
     {
       double p[3];
       mesh->GetPoint(i, p);
-      ASSERT_TRUE(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) << entry.path();
+      ASSERT_TRUE(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+        << entry.path();
     }
     auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())

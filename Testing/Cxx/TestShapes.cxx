@@ -6,8 +6,8 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
-#include "vtkFlyingEdges3D.h"
 #include "vtkFloatArray.h"
+#include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
@@ -118,19 +118,21 @@ vtkSmartPointer<vtkPolyData> TubeSurface(const std::vector<Segment>& axis, doubl
   field->SetSpacing(edge, edge, edge);
   vtkNew<vtkFloatArray> values;
   values->SetNumberOfTuples(field->GetNumberOfPoints());
-  vtkSMPTools::For(0, field->GetNumberOfPoints(), [&](vtkIdType b, vtkIdType e) {
-    double p[3], r;
-    for (vtkIdType i = b; i < e; ++i)
+  vtkSMPTools::For(0, field->GetNumberOfPoints(),
+    [&](vtkIdType b, vtkIdType e)
     {
-      field->GetPoint(i, p);
-      double f = 1e300;
-      for (const Segment& s : axis)
+      double p[3], r;
+      for (vtkIdType i = b; i < e; ++i)
       {
-        f = std::min(f, SegmentDistance(s, p, r) - r);
+        field->GetPoint(i, p);
+        double f = 1e300;
+        for (const Segment& s : axis)
+        {
+          f = std::min(f, SegmentDistance(s, p, r) - r);
+        }
+        values->SetValue(i, static_cast<float>(f));
       }
-      values->SetValue(i, static_cast<float>(f));
-    }
-  });
+    });
   field->GetPointData()->SetScalars(values);
   vtkNew<vtkFlyingEdges3D> contour;
   contour->SetInputData(field);
@@ -173,7 +175,8 @@ std::vector<Segment> YAxis(double radius, double length)
   for (int k = 0; k < 3; ++k)
   {
     const double a = vtkMath::Pi() / 2 + 2 * vtkMath::Pi() * k / 3;
-    axis.push_back({ { 0, 0, 0 }, { length * std::cos(a), length * std::sin(a), 0 }, radius, radius });
+    axis.push_back(
+      { { 0, 0, 0 }, { length * std::cos(a), length * std::sin(a), 0 }, radius, radius });
   }
   return axis;
 }
@@ -209,33 +212,37 @@ vtkSmartPointer<vtkPolyData> KeptFaces(
 
 vtkSmartPointer<vtkPolyData> OneSided(vtkPolyData* mesh, const Vec3& direction)
 {
-  return KeptFaces(mesh, [&](vtkIdType n, const vtkIdType* ids) {
-    double normal[3];
-    FaceNormal(mesh, n, ids, normal);
-    return normal[0] * direction[0] + normal[1] * direction[1] + normal[2] * direction[2] > 0;
-  });
+  return KeptFaces(mesh,
+    [&](vtkIdType n, const vtkIdType* ids)
+    {
+      double normal[3];
+      FaceNormal(mesh, n, ids, normal);
+      return normal[0] * direction[0] + normal[1] * direction[1] + normal[2] * direction[2] > 0;
+    });
 }
 
 vtkSmartPointer<vtkPolyData> WithoutBox(vtkPolyData* mesh, const Vec3& low, const Vec3& high)
 {
-  return KeptFaces(mesh, [&](vtkIdType n, const vtkIdType* ids) {
-    Vec3 centre{ 0, 0, 0 };
-    for (vtkIdType k = 0; k < n; ++k)
+  return KeptFaces(mesh,
+    [&](vtkIdType n, const vtkIdType* ids)
     {
-      double p[3];
-      mesh->GetPoint(ids[k], p);
+      Vec3 centre{ 0, 0, 0 };
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        double p[3];
+        mesh->GetPoint(ids[k], p);
+        for (int a = 0; a < 3; ++a)
+        {
+          centre[a] += p[a] / n;
+        }
+      }
+      bool inside = true;
       for (int a = 0; a < 3; ++a)
       {
-        centre[a] += p[a] / n;
+        inside = inside && centre[a] >= low[a] && centre[a] <= high[a];
       }
-    }
-    bool inside = true;
-    for (int a = 0; a < 3; ++a)
-    {
-      inside = inside && centre[a] >= low[a] && centre[a] <= high[a];
-    }
-    return !inside;
-  });
+      return !inside;
+    });
 }
 
 vtkSmartPointer<vtkPolyData> Scaled(vtkPolyData* mesh, double factor)
@@ -350,7 +357,8 @@ GraphStats Analyze(vtkPolyData* graph)
   stats.Vertices = static_cast<int>(graph->GetNumberOfPoints());
   std::vector<int> parent(stats.Vertices);
   std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int i) { return parent[i] == i ? i : parent[i] = find(parent[i]); };
+  std::function<int(int)> find = [&](int i)
+  { return parent[i] == i ? i : parent[i] = find(parent[i]); };
   std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
   std::vector<int> degree(stats.Vertices, 0);
   auto it = vtk::TakeSmartPointer(graph->GetLines()->NewIterator());
@@ -460,11 +468,13 @@ MessageLog::MessageLog()
 {
   vtkNew<vtkCallbackCommand> command;
   command->SetClientData(this);
-  command->SetCallback([](vtkObject*, unsigned long event, void* self, void* text) {
-    auto* log = static_cast<MessageLog*>(self);
-    (event == vtkCommand::ErrorEvent ? log->ErrorText : log->WarningText) +=
-      static_cast<const char*>(text);
-  });
+  command->SetCallback(
+    [](vtkObject*, unsigned long event, void* self, void* text)
+    {
+      auto* log = static_cast<MessageLog*>(self);
+      (event == vtkCommand::ErrorEvent ? log->ErrorText : log->WarningText) +=
+        static_cast<const char*>(text);
+    });
   this->Command = command;
 }
 

@@ -8,10 +8,10 @@
 
 #include "vtkAccumulationConfidence.h"
 #include "vtkAlgorithm.h"
+#include "vtkCommand.h"
 #include "vtkGeodesicCenterlineGraph.h"
 #include "vtkNew.h"
 #include "vtkNormalAccumulation.h"
-#include "vtkCommand.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
@@ -88,7 +88,7 @@ struct GraphStats
   int Ends = 0;      // degree 1
   int Junctions = 0; // degree 3 or more
   int MaxDegree = 0;
-  int Loops = 0;     // independent cycles: edges - vertices + components
+  int Loops = 0; // independent cycles: edges - vertices + components
 };
 GraphStats Analyze(vtkPolyData* graph);
 

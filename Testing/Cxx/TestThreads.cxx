@@ -79,7 +79,8 @@ TEST(Threads, SameOutputOnEveryBackendAndThreadCount)
       std::cout << backend << ": " << threads << " threads asked, " << got << " running\n";
       for (int repeat = 0; repeat < 20; ++repeat, ++runs)
       {
-        ASSERT_EQ(Outputs(surface), reference) << backend << ", " << threads << " threads, run " << repeat;
+        ASSERT_EQ(Outputs(surface), reference)
+          << backend << ", " << threads << " threads, run " << repeat;
       }
     }
   }
@@ -99,13 +100,15 @@ TEST(Threads, AbortLeavesNoPartialOutput)
 
   // ParaView's abort button sets AbortExecute while the filter runs.
   vtkNew<vtkCallbackCommand> abort;
-  abort->SetCallback([](vtkObject* caller, unsigned long, void*, void*) {
-    auto* algorithm = static_cast<vtkAlgorithm*>(caller);
-    if (algorithm->GetProgress() > 0.05)
+  abort->SetCallback(
+    [](vtkObject* caller, unsigned long, void*, void*)
     {
-      algorithm->SetAbortExecute(1);
-    }
-  });
+      auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+      if (algorithm->GetProgress() > 0.05)
+      {
+        algorithm->SetAbortExecute(1);
+      }
+    });
   for (int stage = 0; stage < 3; ++stage)
   {
     Pipeline pipeline(surface, 8, false);
@@ -116,7 +119,8 @@ TEST(Threads, AbortLeavesNoPartialOutput)
     aborted[stage]->AddObserver(vtkCommand::ProgressEvent, abort);
     graph->Update();
     EXPECT_EQ(graph->GetOutput()->GetNumberOfPoints(), 0) << "stage " << stage;
-    EXPECT_EQ(vtkDataSet::SafeDownCast(aborted[stage]->GetOutputDataObject(0))->GetNumberOfPoints(), 0)
+    EXPECT_EQ(
+      vtkDataSet::SafeDownCast(aborted[stage]->GetOutputDataObject(0))->GetNumberOfPoints(), 0)
       << "stage " << stage;
   }
 }

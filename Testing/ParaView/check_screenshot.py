@@ -14,7 +14,9 @@ assert "reader OFFReader" in text, "File > Open did not use the plugin's OFF rea
 reader = vtkPNGReader()
 reader.SetFileName(png)
 reader.Update()
-pixels = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
+pixels = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3].astype(
+    int
+)
 dims = reader.GetOutput().GetDimensions()
 assert dims[0] == 900 and dims[1] == 700, dims
 background = (pixels.min(axis=1) > 245).mean()

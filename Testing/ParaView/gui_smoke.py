@@ -7,8 +7,18 @@ import traceback
 
 report = open(os.environ["CENTERLINEVOTE_GUI_REPORT"], "w")
 try:
-    from paraview.simple import (ColorBy, GetActiveViewOrCreate, OpenDataFile, Render, ResetCamera,
-                                 SaveScreenshot, Show, Tube, CenterlineExtraction)
+    from paraview.simple import (
+        ColorBy,
+        GetActiveViewOrCreate,
+        OpenDataFile,
+        Render,
+        ResetCamera,
+        SaveScreenshot,
+        Show,
+        Tube,
+        CenterlineExtraction,
+    )
+
     sample = os.environ["CENTERLINEVOTE_SAMPLE"]
     reader = OpenDataFile(sample)
     report.write("reader %s\n" % reader.GetXMLName())

@@ -41,9 +41,11 @@ def arm_distance(p):
 
 LoadPlugin(plugin, remote=False, ns=globals())
 if threads is not None:
-    check(vtkSMPTools.GetEstimatedNumberOfThreads() == threads,
-          "vtkSMPTools runs %d threads (backend %s)" % (vtkSMPTools.GetEstimatedNumberOfThreads(),
-                                                         vtkSMPTools.GetBackend()))
+    check(
+        vtkSMPTools.GetEstimatedNumberOfThreads() == threads,
+        "vtkSMPTools runs %d threads (backend %s)"
+        % (vtkSMPTools.GetEstimatedNumberOfThreads(), vtkSMPTools.GetBackend()),
+    )
 
 # File > Open picks the plugin's reader for .off.
 reader = OpenDataFile(sample)
@@ -53,10 +55,13 @@ check(surface.GetNumberOfPolys() == 12542, "the reader gives the 12542 faces")
 
 # Image views need the grid before any data: a fresh pipeline announces it.
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
+
 fresh = NormalAccumulation(Input=OpenDataFile(sample))
 fresh.UpdatePipelineInformation()
 info = fresh.GetClientSideObject().GetOutputInformation(0)
-check(info.Has(vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT()), "the accumulation announces its grid")
+check(
+    info.Has(vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT()), "the accumulation announces its grid"
+)
 
 # The three filters, composed as a user would in the Pipeline Browser.
 accumulation = NormalAccumulation(Input=reader, AccumulationDistance=8.0)
@@ -64,11 +69,16 @@ confidence = AccumulationConfidence(Input=accumulation, Surface=reader)
 graph_proxy = GeodesicCenterlineGraph(Input=confidence, Surface=reader)
 maps = servermanager.Fetch(confidence)
 for name in ("Accumulation", "Confidence", "Radius"):
-    check(maps.IsA("vtkImageData") and maps.GetPointData().GetArray(name) is not None,
-          "the confidence image has %s" % name)
+    check(
+        maps.IsA("vtkImageData") and maps.GetPointData().GetArray(name) is not None,
+        "the confidence image has %s" % name,
+    )
 graph = servermanager.Fetch(graph_proxy)
 ends, junctions = topology(graph)
-check((ends, junctions) == (3, 1), "the graph has 3 ends and 1 junction (got %d, %d)" % (ends, junctions))
+check(
+    (ends, junctions) == (3, 1),
+    "the graph has 3 ends and 1 junction (got %d, %d)" % (ends, junctions),
+)
 worst = max(arm_distance(graph.GetPoint(i)) for i in range(graph.GetNumberOfPoints()))
 check(worst < 2.0, "every vertex within 0.4 radius of the axis (worst %.2f)" % worst)
 
@@ -77,9 +87,14 @@ composite = CenterlineExtraction(Input=reader, AccumulationDistance=8.0)
 one_step = servermanager.Fetch(composite)
 check(topology(one_step) == (3, 1), "the composite gives the same topology")
 image = servermanager.Fetch(composite, idx=1)
-check(image.IsA("vtkImageData") and all(image.GetPointData().GetArray(name) is not None
-                                        for name in ("Accumulation", "Confidence", "Radius")),
-      "the composite's port 1 is the confidence image")
+check(
+    image.IsA("vtkImageData")
+    and all(
+        image.GetPointData().GetArray(name) is not None
+        for name in ("Accumulation", "Confidence", "Radius")
+    ),
+    "the composite's port 1 is the confidence image",
+)
 
 # Same graph as the C++ library built against Debian's VTK.
 expected_reader = vtkXMLPolyDataReader()
@@ -87,8 +102,12 @@ expected_reader.SetFileName(baseline)
 expected_reader.Update()
 expected = expected_reader.GetOutput()
 same = expected.GetNumberOfPoints() == one_step.GetNumberOfPoints() and all(
-    math.dist(expected.GetPoint(i), one_step.GetPoint(i)) < 1e-9 for i in range(expected.GetNumberOfPoints()))
+    math.dist(expected.GetPoint(i), one_step.GetPoint(i)) < 1e-9
+    for i in range(expected.GetNumberOfPoints())
+)
 check(same, "the graph equals Testing/Data's baseline")
-check(math.dist(graph.GetPoint(0), one_step.GetPoint(0)) < 1e-12, "three filters and composite agree")
+check(
+    math.dist(graph.GetPoint(0), one_step.GetPoint(0)) < 1e-12, "three filters and composite agree"
+)
 
 sys.exit(1 if failures else 0)

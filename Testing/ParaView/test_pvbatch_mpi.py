@@ -32,7 +32,8 @@ processes = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPa
 check(processes == 2, "pvbatch runs 2 processes (got %d)" % processes)
 
 # Each process reads the file and keeps its own, uneven, share of the faces.
-PIECE_SCRIPT = r"""
+PIECE_SCRIPT = (
+    r"""
 import numpy as np
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonCore import vtkPoints
@@ -58,19 +59,30 @@ cells = vtkCellArray()
 cells.SetData(numpy_support.numpy_to_vtkIdTypeArray(np.arange(0, 3 * len(mine) + 1, 3, dtype=np.int64), deep=True),
               numpy_support.numpy_to_vtkIdTypeArray(remap[mine].ravel().astype(np.int64), deep=True))
 out.SetPolys(cells)
-""" % sample
-pieces = ProgrammableSource(OutputDataSetType="vtkPolyData", Script=PIECE_SCRIPT,
-                            ScriptRequestInformation="""
+"""
+    % sample
+)
+pieces = ProgrammableSource(
+    OutputDataSetType="vtkPolyData",
+    Script=PIECE_SCRIPT,
+    ScriptRequestInformation="""
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 self.GetExecutive().GetOutputInformation(0).Set(vtkAlgorithm.CAN_HANDLE_PIECE_REQUEST(), 1)
-""")
+""",
+)
 whole = servermanager.Fetch(pieces)
-check(whole.GetNumberOfPolys() == 12542, "the pieces hold the 12542 faces (got %d)" % whole.GetNumberOfPolys())
+check(
+    whole.GetNumberOfPolys() == 12542,
+    "the pieces hold the 12542 faces (got %d)" % whole.GetNumberOfPolys(),
+)
 counts = servermanager.Fetch(ProcessIdScalars(Input=pieces))
 ranks = counts.GetPointData().GetArray("ProcessId")
 on_zero = builtins.sum(1 for i in range(ranks.GetNumberOfTuples()) if ranks.GetValue(i) == 0)
-check(0 < ranks.GetNumberOfTuples() - on_zero < on_zero, "the cut is uneven: %d points on process 0, %d on 1"
-      % (on_zero, ranks.GetNumberOfTuples() - on_zero))
+check(
+    0 < ranks.GetNumberOfTuples() - on_zero < on_zero,
+    "the cut is uneven: %d points on process 0, %d on 1"
+    % (on_zero, ranks.GetNumberOfTuples() - on_zero),
+)
 
 reader = vtkXMLPolyDataReader()
 reader.SetFileName(baseline)
@@ -80,25 +92,41 @@ expected = reader.GetOutput()
 
 def same_as_baseline(graph, what):
     n = graph.GetNumberOfPoints()
-    worst = builtins.max((math.dist(expected.GetPoint(i), graph.GetPoint(i)) for i in range(n)), default=math.inf) \
-        if n == expected.GetNumberOfPoints() else math.inf
-    check(worst < 1e-6, "%s: the graph of the whole surface (%d vertices, %d expected, largest difference %.2g)"
-          % (what, n, expected.GetNumberOfPoints(), worst))
+    worst = (
+        builtins.max(
+            (math.dist(expected.GetPoint(i), graph.GetPoint(i)) for i in range(n)), default=math.inf
+        )
+        if n == expected.GetNumberOfPoints()
+        else math.inf
+    )
+    check(
+        worst < 1e-6,
+        "%s: the graph of the whole surface (%d vertices, %d expected, largest difference %.2g)"
+        % (what, n, expected.GetNumberOfPoints(), worst),
+    )
 
 
-same_as_baseline(servermanager.Fetch(CenterlineExtraction(Input=pieces, AccumulationDistance=8.0)),
-                 "composite on the uneven pieces")
+same_as_baseline(
+    servermanager.Fetch(CenterlineExtraction(Input=pieces, AccumulationDistance=8.0)),
+    "composite on the uneven pieces",
+)
 accumulation = NormalAccumulation(Input=pieces, AccumulationDistance=8.0)
 confidence = AccumulationConfidence(Input=accumulation, Surface=pieces)
-same_as_baseline(servermanager.Fetch(GeodesicCenterlineGraph(Input=confidence, Surface=pieces)),
-                 "three filters on the uneven pieces")
-same_as_baseline(servermanager.Fetch(CenterlineExtraction(Input=OpenDataFile(sample), AccumulationDistance=8.0)),
-                 "composite on the OFF reader (all on process 0)")
+same_as_baseline(
+    servermanager.Fetch(GeodesicCenterlineGraph(Input=confidence, Surface=pieces)),
+    "three filters on the uneven pieces",
+)
+same_as_baseline(
+    servermanager.Fetch(CenterlineExtraction(Input=OpenDataFile(sample), AccumulationDistance=8.0)),
+    "composite on the OFF reader (all on process 0)",
+)
 # ParaView's own way to spread a surface: Redistribute DataSet (kd-tree pieces,
 # an unstructured grid), then Extract Surface for the polygonal input.
 spread = ExtractSurface(Input=RedistributeDataSet(Input=OpenDataFile(sample)))
-same_as_baseline(servermanager.Fetch(CenterlineExtraction(Input=spread, AccumulationDistance=8.0)),
-                 "composite on Redistribute DataSet + Extract Surface")
+same_as_baseline(
+    servermanager.Fetch(CenterlineExtraction(Input=spread, AccumulationDistance=8.0)),
+    "composite on Redistribute DataSet + Extract Surface",
+)
 
 # Not sys.exit: under MPI it would leave the other processes waiting at the end.
 if failures:

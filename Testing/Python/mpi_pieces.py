@@ -37,7 +37,9 @@ def check(condition, message):
         print(f"rank {rank}: FAIL {message}", flush=True)
 
 
-surface = shapes.one_sided(shapes.add_noise(shapes.tube_surface(shapes.tree(), 0.7), 0.1), (0, 0, 1))
+surface = shapes.one_sided(
+    shapes.add_noise(shapes.tube_surface(shapes.tree(), 0.7), 0.1), (0, 0, 1)
+)
 points, triangles = shapes.arrays(surface)
 centres = points[triangles].mean(axis=1)
 
@@ -92,8 +94,10 @@ def edges(graph):
 
 
 def same_graph(name, got, want, voxel):
-    check(got.GetNumberOfPoints() == want.GetNumberOfPoints(),
-          f"{name}: {got.GetNumberOfPoints()} vertices, alone {want.GetNumberOfPoints()}")
+    check(
+        got.GetNumberOfPoints() == want.GetNumberOfPoints(),
+        f"{name}: {got.GetNumberOfPoints()} vertices, alone {want.GetNumberOfPoints()}",
+    )
     if got.GetNumberOfPoints() != want.GetNumberOfPoints():
         return
     a = np.array([got.GetPoint(i) for i in range(got.GetNumberOfPoints())])
@@ -102,8 +106,11 @@ def same_graph(name, got, want, voxel):
     check(moved < 1e-6, f"{name}: vertices differ by {moved:.3g} voxel")
     check(edges(got) == edges(want), f"{name}: the edges differ")
     if rank == 0:
-        print(f"{name}: {len(a)} vertices, {len(edges(got))} edges, "
-              f"largest difference {moved:.2g} voxel", flush=True)
+        print(
+            f"{name}: {len(a)} vertices, {len(edges(got))} edges, "
+            f"largest difference {moved:.2g} voxel",
+            flush=True,
+        )
 
 
 # The whole surface, on this process alone.
@@ -136,7 +143,9 @@ if rank == 0:
     same_graph("interleaved 70/30, maps in blocks", graph, alone, voxel)
 
 # The three filters chained, with the global controller they take by default.
-mine = three_filters(piece(cuts["interleaved 70/30"]), vtkMultiProcessController.GetGlobalController())
+mine = three_filters(
+    piece(cuts["interleaved 70/30"]), vtkMultiProcessController.GetGlobalController()
+)
 if rank == 0:
     same_graph("three filters, interleaved", mine, three_filters(surface, None), voxel)
 

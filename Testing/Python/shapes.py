@@ -15,8 +15,14 @@ def straight(radius, length):
 
 
 def y_branch(radius, arm):
-    ends = [(arm * math.cos(math.pi / 2 + 2 * math.pi * k / 3),
-             arm * math.sin(math.pi / 2 + 2 * math.pi * k / 3), 0.0) for k in range(3)]
+    ends = [
+        (
+            arm * math.cos(math.pi / 2 + 2 * math.pi * k / 3),
+            arm * math.sin(math.pi / 2 + 2 * math.pi * k / 3),
+            0.0,
+        )
+        for k in range(3)
+    ]
     return [((0.0, 0.0, 0.0), e, radius, radius) for e in ends]
 
 
@@ -62,7 +68,7 @@ def tube_surface(axis, edge):
         slab = np.full(n, np.inf)
         for s in axis:
             slab = np.minimum(slab, _segment_field(plane, s))
-        field[k * n:(k + 1) * n] = slab
+        field[k * n : (k + 1) * n] = slab
     image = vtkImageData()
     image.SetDimensions(*[int(v) for v in dims])
     image.SetOrigin(*lo)
@@ -78,8 +84,11 @@ def tube_surface(axis, edge):
     mesh = contour.GetOutput()
     points = numpy_support.vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
     triangles = numpy_support.vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3)
-    volume = np.einsum("ij,ij->i", points[triangles[:, 0]],
-                       np.cross(points[triangles[:, 1]], points[triangles[:, 2]])).sum()
+    volume = np.einsum(
+        "ij,ij->i",
+        points[triangles[:, 0]],
+        np.cross(points[triangles[:, 1]], points[triangles[:, 2]]),
+    ).sum()
     if volume < 0:
         triangles = triangles[:, ::-1]
     return polydata(points, triangles)
@@ -97,9 +106,12 @@ def polydata(points, triangles):
     out.SetPoints(p)
     cells = vtkCellArray()
     offsets = np.arange(0, 3 * len(triangles) + 1, 3, dtype=np.int64)
-    cells.SetData(numpy_support.numpy_to_vtkIdTypeArray(offsets, deep=True),
-                  numpy_support.numpy_to_vtkIdTypeArray(
-                      np.ascontiguousarray(triangles, dtype=np.int64).ravel(), deep=True))
+    cells.SetData(
+        numpy_support.numpy_to_vtkIdTypeArray(offsets, deep=True),
+        numpy_support.numpy_to_vtkIdTypeArray(
+            np.ascontiguousarray(triangles, dtype=np.int64).ravel(), deep=True
+        ),
+    )
     out.SetPolys(cells)
     return out
 
@@ -116,8 +128,10 @@ def arrays(mesh):
 def one_sided(mesh, direction):
     """What a scanner looking along -direction sees: faces whose normal points to it."""
     points, triangles = arrays(mesh)
-    normals = np.cross(points[triangles[:, 1]] - points[triangles[:, 0]],
-                       points[triangles[:, 2]] - points[triangles[:, 0]])
+    normals = np.cross(
+        points[triangles[:, 1]] - points[triangles[:, 0]],
+        points[triangles[:, 2]] - points[triangles[:, 0]],
+    )
     keep = triangles[normals @ np.asarray(direction, dtype=float) > 0]
     used = np.unique(keep)
     remap = np.full(len(points), -1)

@@ -6,14 +6,26 @@ import os
 
 import pytest
 
-BENCH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench", "accuracy", "run.py")
+BENCH = os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench", "accuracy", "run.py"
+)
 spec = importlib.util.spec_from_file_location("accuracy_bench", BENCH)
 bench = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(bench)
 
-CASES = [("Y", "arc 126"), ("Y", "30% holes"), ("Y", "20% reversed"), ("loop", "one-sided"),
-         ("straight", "decimated 5%"), ("bent", "arc 90"), ("helix", "arc 126"), ("tree", "one-sided"),
-         ("straight", "metres"), ("helix", "arc 90"), ("loop", "30% holes")]
+CASES = [
+    ("Y", "arc 126"),
+    ("Y", "30% holes"),
+    ("Y", "20% reversed"),
+    ("loop", "one-sided"),
+    ("straight", "decimated 5%"),
+    ("bent", "arc 90"),
+    ("helix", "arc 126"),
+    ("tree", "one-sided"),
+    ("straight", "metres"),
+    ("helix", "arc 90"),
+    ("loop", "30% holes"),
+]
 
 # Noisy one-sided point clouds with other noise than the benchmark's. Each failed
 # while a ray could vote for the voxel it starts in (its count never rising above

@@ -15,17 +15,30 @@ from conftest import SAMPLE
 
 
 def run(*args):
-    result = subprocess.run([sys.executable, "-m", "centerlinevote", *args],
-                            capture_output=True, text=True, timeout=300)
+    result = subprocess.run(
+        [sys.executable, "-m", "centerlinevote", *args], capture_output=True, text=True, timeout=300
+    )
     return result.returncode, result.stdout, result.stderr
 
 
 def test_help_gives_units_and_defaults():
     code, out, _ = run("--help")
     assert code == 0
-    for text in ("--accumulation-distance", "--voxel-size", "--confidence-threshold",
-                 "--dilation-radius", "--geodesic-step", "--orientation", "--threads",
-                 "--json", "--maps", "--png", "input units", "default 0.5", "exit codes"):
+    for text in (
+        "--accumulation-distance",
+        "--voxel-size",
+        "--confidence-threshold",
+        "--dilation-radius",
+        "--geodesic-step",
+        "--orientation",
+        "--threads",
+        "--json",
+        "--maps",
+        "--png",
+        "input units",
+        "default 0.5",
+        "exit codes",
+    ):
         assert text in out, text
     # Every parameter of the three filters has an option.
     from centerlinevote import parameters
@@ -39,8 +52,21 @@ def test_help_gives_units_and_defaults():
 
 def test_writes_every_output(tmp_path):
     graph, maps, doc, png = (str(tmp_path / n) for n in ("g.vtp", "m.vti", "g.json", "p.png"))
-    code, out, err = run(SAMPLE, "-o", graph, "-R", "8", "--maps", maps, "--json", doc,
-                         "--png", png, "--threads", "2")
+    code, out, err = run(
+        SAMPLE,
+        "-o",
+        graph,
+        "-R",
+        "8",
+        "--maps",
+        maps,
+        "--json",
+        doc,
+        "--png",
+        png,
+        "--threads",
+        "2",
+    )
     assert code == 0, err
     assert "3 ends, 1 junctions" in out
     assert err == ""  # not a terminal: no progress bar, no VTK chatter
@@ -78,35 +104,61 @@ def test_estimates_the_accumulation_distance_when_not_given(tmp_path):
     assert code == 0, err
     assert "3 ends, 1 junctions" in out
     assert "accumulation distance" in out
-    code, again, err = run(SAMPLE, "-o", str(tmp_path / "g.vtp"), "-R", "0")  # 0: estimated, as documented
+    code, again, err = run(
+        SAMPLE, "-o", str(tmp_path / "g.vtp"), "-R", "0"
+    )  # 0: estimated, as documented
     assert code == 0, err
     assert again.split("(")[1] == out.split("(")[1]
 
 
 def test_every_parameter_reaches_the_filters(tmp_path):
     doc = str(tmp_path / "g.json")
-    code, _, err = run(SAMPLE, "-o", str(tmp_path / "g.vtp"), "-R", "8", "--json", doc,
-                       "--spur-length", "3", "--gap-length", "1.5", "--branch-smoothing", "0",
-                       "--minimum-accumulation", "3", "--no-normal-smoothing", "--orientation", "inward")
+    code, _, err = run(
+        SAMPLE,
+        "-o",
+        str(tmp_path / "g.vtp"),
+        "-R",
+        "8",
+        "--json",
+        doc,
+        "--spur-length",
+        "3",
+        "--gap-length",
+        "1.5",
+        "--branch-smoothing",
+        "0",
+        "--minimum-accumulation",
+        "3",
+        "--no-normal-smoothing",
+        "--orientation",
+        "inward",
+    )
     assert code == 0, err
     with open(doc) as f:
         used = json.load(f)["parameters"]
     assert (used["spur_length"], used["gap_length"], used["branch_smoothing"]) == (3, 1.5, 0)
-    assert (used["minimum_accumulation"], used["smooth_normals"], used["orientation_mode"]) == (3, False, 0)
+    assert (used["minimum_accumulation"], used["smooth_normals"], used["orientation_mode"]) == (
+        3,
+        False,
+        0,
+    )
 
 
-@pytest.mark.parametrize("content,name,code,message", [
-    (None, "missing.off", 3, "no such file"),
-    ("solid x\nendsolid x\n", "shape.xyz", 3, "unknown format"),
-    ("OFF\n3 1 0\n0 0 0\n1 0 0\n", "short.off", 3, "truncated"),
-    ("", "empty.off", 3, "empty"),
-    ("OFF\n2 0 0\n0 0 0\n1 0 0\n", "cloud.off", 4, "no point normals"),
-    ("NOFF\n3 0 0\n0 0 0 0 0 1\n9 0 0 1 0 0\n0 9 0 0 1 0\n", "sparse.off", 5, "no centerline"),
-    ("ply\nformat ascii 1.0\nend_header\n", "other-format.off", 3, "not an OFF file"),
-    ("OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "nan.off", 3, "non-finite"),
-    ("OFF\n3 1 0\n1 1 1\n1 1 1\n1 1 1\n3 0 1 2\n", "one-point.off", 4, "no area"),
-    ("NOFF\n2 0 0\n0 0 0 0 0 0\n1 0 0 0 0 0\n", "zero-normals.off", 4, "usable"),
-])
+@pytest.mark.parametrize(
+    "content,name,code,message",
+    [
+        (None, "missing.off", 3, "no such file"),
+        ("solid x\nendsolid x\n", "shape.xyz", 3, "unknown format"),
+        ("OFF\n3 1 0\n0 0 0\n1 0 0\n", "short.off", 3, "truncated"),
+        ("", "empty.off", 3, "empty"),
+        ("OFF\n2 0 0\n0 0 0\n1 0 0\n", "cloud.off", 4, "no point normals"),
+        ("NOFF\n3 0 0\n0 0 0 0 0 1\n9 0 0 1 0 0\n0 9 0 0 1 0\n", "sparse.off", 5, "no centerline"),
+        ("ply\nformat ascii 1.0\nend_header\n", "other-format.off", 3, "not an OFF file"),
+        ("OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "nan.off", 3, "non-finite"),
+        ("OFF\n3 1 0\n1 1 1\n1 1 1\n1 1 1\n3 0 1 2\n", "one-point.off", 4, "no area"),
+        ("NOFF\n2 0 0\n0 0 0 0 0 0\n1 0 0 0 0 0\n", "zero-normals.off", 4, "usable"),
+    ],
+)
 def test_bad_input_gives_one_line_and_an_exit_code(tmp_path, content, name, code, message):
     path = tmp_path / name
     if content is not None:
@@ -122,7 +174,13 @@ def test_bad_input_gives_one_line_and_an_exit_code(tmp_path, content, name, code
 
 
 def test_bad_parameters_are_usage_errors(tmp_path):
-    for args in (["-t", "1.5"], ["-R", "-1"], ["--spur-length", "101"], ["--threads", "0"], ["--orientation", "up"]):
+    for args in (
+        ["-t", "1.5"],
+        ["-R", "-1"],
+        ["--spur-length", "101"],
+        ["--threads", "0"],
+        ["--orientation", "up"],
+    ):
         code, _, err = run(SAMPLE, "-o", str(tmp_path / "g.vtp"), *args)
         assert code == 2, args
         assert "Traceback" not in err
@@ -140,8 +198,11 @@ def test_progress_bar_on_a_terminal_only(tmp_path):
     import pty
 
     leader, follower = pty.openpty()
-    process = subprocess.Popen([sys.executable, "-m", "centerlinevote", SAMPLE, "-o", str(tmp_path / "g.vtp"),
-                                "-R", "8"], stdout=subprocess.PIPE, stderr=follower)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "centerlinevote", SAMPLE, "-o", str(tmp_path / "g.vtp"), "-R", "8"],
+        stdout=subprocess.PIPE,
+        stderr=follower,
+    )
     os.close(follower)
     out, _ = process.communicate(timeout=300)
     seen = b""

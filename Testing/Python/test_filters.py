@@ -79,8 +79,13 @@ def test_read_surface_reads_every_format_the_cli_takes(tmp_path, sample, extensi
     if extension == ".off":
         shapes.write_off(sample, path)
     else:
-        writer = {".ply": vtkPLYWriter, ".stl": vtkSTLWriter, ".obj": vtkOBJWriter,
-                  ".vtp": vtkXMLPolyDataWriter, ".vtk": vtkPolyDataWriter}[extension]()
+        writer = {
+            ".ply": vtkPLYWriter,
+            ".stl": vtkSTLWriter,
+            ".obj": vtkOBJWriter,
+            ".vtp": vtkXMLPolyDataWriter,
+            ".vtk": vtkPolyDataWriter,
+        }[extension]()
         writer.SetFileName(path)
         writer.SetInputData(sample)
         assert writer.Write() == 1

@@ -22,7 +22,9 @@ def printed_parameters(instance):
         return {line.split(":")[0].strip() for line in str(obj).splitlines() if ":" in line}
 
     own = keys(instance) - keys(vtkPolyDataAlgorithm())
-    return {k for k in own if hasattr(instance, "Set" + k) and hasattr(instance, "Get" + k)} - {"Controller"}
+    return {k for k in own if hasattr(instance, "Set" + k) and hasattr(instance, "Get" + k)} - {
+        "Controller"
+    }
 
 
 @pytest.mark.parametrize("stage,cls", params.STAGES)
@@ -101,7 +103,7 @@ def test_the_composite_forwards_every_parameter():
 def readme_table():
     with open(os.path.join(ROOT, "README.md")) as f:
         text = f.read()
-    table = text[text.index("| parameter | filter |"):]
+    table = text[text.index("| parameter | filter |") :]
     rows = []
     for line in table.splitlines()[2:]:
         if not line.startswith("|"):

@@ -74,24 +74,55 @@ def main():
             for tool, s in (("CenterlineVote", ours), ("skeletor", theirs)):
                 s.update(passed=accuracy.passes(s, truth) if "error" not in s else False)
             rows.append((name, variant, ours, theirs))
-            print("%-10s %-10s  CenterlineVote p95 %5.2f cover %4.2f %s   skeletor p95 %5.2f cover %4.2f %s"
-                  % (name, variant, ours["p95"], ours["cover"], "pass" if ours["passed"] else "FAIL",
-                     theirs["p95"], theirs["cover"], theirs.get("error", "pass" if theirs["passed"] else "FAIL")),
-                  flush=True)
+            print(
+                "%-10s %-10s  CenterlineVote p95 %5.2f cover %4.2f %s   skeletor p95 %5.2f cover %4.2f %s"
+                % (
+                    name,
+                    variant,
+                    ours["p95"],
+                    ours["cover"],
+                    "pass" if ours["passed"] else "FAIL",
+                    theirs["p95"],
+                    theirs["cover"],
+                    theirs.get("error", "pass" if theirs["passed"] else "FAIL"),
+                ),
+                flush=True,
+            )
     ok_ours = sum(r[2]["passed"] for r in rows)
     ok_theirs = sum(r[3]["passed"] for r in rows)
-    lines = ["# CenterlineVote and skeletor", "",
-             "`bench/accuracy/compare.py` (optional, not in CI): the mesh cases of the accuracy benchmark "
-             "(%s), scored the same way (p95 and cover in local radii; pass as in accuracy.md). skeletor %s, "
-             "wavefront skeleton (waves=%d, step_size=1), clean_up with the mesh, radii by knn. CenterlineVote passes %d "
-             "of %d, skeletor %d." % (", ".join(VARIANTS), __import__("skeletor").__version__, WAVES, ok_ours,
-                                     len(rows), ok_theirs), "",
-             "| shape | variant | CenterlineVote p95 | cover | result | skeletor p95 | cover | result |",
-             "|---|---|---:|---:|---|---:|---:|---|"]
+    lines = [
+        "# CenterlineVote and skeletor",
+        "",
+        "`bench/accuracy/compare.py` (optional, not in CI): the mesh cases of the accuracy benchmark "
+        "(%s), scored the same way (p95 and cover in local radii; pass as in accuracy.md). skeletor %s, "
+        "wavefront skeleton (waves=%d, step_size=1), clean_up with the mesh, radii by knn. CenterlineVote passes %d "
+        "of %d, skeletor %d."
+        % (
+            ", ".join(VARIANTS),
+            __import__("skeletor").__version__,
+            WAVES,
+            ok_ours,
+            len(rows),
+            ok_theirs,
+        ),
+        "",
+        "| shape | variant | CenterlineVote p95 | cover | result | skeletor p95 | cover | result |",
+        "|---|---|---:|---:|---|---:|---:|---|",
+    ]
     for name, variant, a, b in rows:
-        lines.append("| %s | %s | %.2f | %.2f | %s | %.2f | %.2f | %s |" % (
-            name, variant, a["p95"], a["cover"], "pass" if a["passed"] else "FAIL", b["p95"], b["cover"],
-            b.get("error", "pass" if b["passed"] else "FAIL")))
+        lines.append(
+            "| %s | %s | %.2f | %.2f | %s | %.2f | %.2f | %s |"
+            % (
+                name,
+                variant,
+                a["p95"],
+                a["cover"],
+                "pass" if a["passed"] else "FAIL",
+                b["p95"],
+                b["cover"],
+                b.get("error", "pass" if b["passed"] else "FAIL"),
+            )
+        )
     with open(os.path.join(accuracy.RESULTS, "compare.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines[:3]))

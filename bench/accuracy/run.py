@@ -24,8 +24,11 @@ import sys
 import numpy as np
 
 import centerlinevote as cv
+
 # The test shapes live with the tests (Testing/Python/shapes.py), not in the package.
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing", "Python"))
+sys.path.insert(
+    0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing", "Python")
+)
 import shapes  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -51,8 +54,10 @@ def bent(radius=5.0):
 
 
 def helix(radius=3.0):
-    pts = [(15 * math.cos(t), 15 * math.sin(t), 20 * t / (2 * math.pi))
-           for t in np.linspace(0, 4 * math.pi, 97)]
+    pts = [
+        (15 * math.cos(t), 15 * math.sin(t), 20 * t / (2 * math.pi))
+        for t in np.linspace(0, 4 * math.pi, 97)
+    ]
     return polyline(pts, radius)
 
 
@@ -136,7 +141,10 @@ def keep_faces(mesh, keep):
 
 def face_normals(mesh):
     points, triangles = shapes.arrays(mesh)
-    n = np.cross(points[triangles[:, 1]] - points[triangles[:, 0]], points[triangles[:, 2]] - points[triangles[:, 0]])
+    n = np.cross(
+        points[triangles[:, 1]] - points[triangles[:, 0]],
+        points[triangles[:, 2]] - points[triangles[:, 0]],
+    )
     return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300), points, triangles
 
 
@@ -283,7 +291,7 @@ def graph_topology(graph):
         off = vtk_to_numpy(lines.GetOffsetsArray())
         con = vtk_to_numpy(lines.GetConnectivityArray())
         for c in range(lines.GetNumberOfCells()):
-            chain = con[off[c]:off[c + 1]]
+            chain = con[off[c] : off[c + 1]]
             for a, b in zip(chain, chain[1:]):
                 edges.add((min(a, b), max(a, b)))
     degree = np.zeros(n, int)
@@ -298,7 +306,15 @@ def score(graph, truth, scale):
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     if graph.GetNumberOfPoints() == 0:
-        return {"p95": math.inf, "mean": math.inf, "cover": 0.0, "comp": 0, "ends": 0, "junc": 0, "radius": math.inf}
+        return {
+            "p95": math.inf,
+            "mean": math.inf,
+            "cover": 0.0,
+            "comp": 0,
+            "ends": 0,
+            "junc": 0,
+            "radius": math.inf,
+        }
     points = vtk_to_numpy(graph.GetPoints().GetData()) / scale
     radius = vtk_to_numpy(graph.GetPointData().GetArray("Radius")) / scale
     errors, radius_errors = [], []
@@ -316,14 +332,26 @@ def score(graph, truth, scale):
         dd = np.maximum(np.einsum("ij,ij->i", d, d), 1e-300)
         t = np.clip(np.einsum("ij,ij->i", q - a, d) / dd, 0, 1)
         covered += np.min(np.linalg.norm(a + t[:, None] * d - q, axis=1)) <= rq
-    return {"p95": float(np.percentile(errors, 95)), "mean": float(np.mean(errors)),
-            "cover": covered / len(samples), "comp": components, "ends": int((degree == 1).sum()),
-            "junc": int((degree >= 3).sum()), "radius": float(np.median(radius_errors))}
+    return {
+        "p95": float(np.percentile(errors, 95)),
+        "mean": float(np.mean(errors)),
+        "cover": covered / len(samples),
+        "comp": components,
+        "ends": int((degree == 1).sum()),
+        "junc": int((degree >= 3).sum()),
+        "radius": float(np.median(radius_errors)),
+    }
 
 
 def passes(s, truth):
-    return bool(s["p95"] <= LIMITS["p95"] and s["cover"] >= LIMITS["cover"] and s["comp"] == truth.components
-            and s["ends"] == truth.ends and s["junc"] == truth.junctions and s["radius"] <= LIMITS["radius"])
+    return bool(
+        s["p95"] <= LIMITS["p95"]
+        and s["cover"] >= LIMITS["cover"]
+        and s["comp"] == truth.components
+        and s["ends"] == truth.ends
+        and s["junc"] == truth.junctions
+        and s["radius"] <= LIMITS["radius"]
+    )
 
 
 def run_case(surface, truth, scale):
@@ -346,45 +374,119 @@ def main():
             s = run_case(noisy_cloud(surface, truth, view, seed), truth, 1.0)
             s.update(shape=name, seed=seed, passed=passes(s, truth))
             seeded.append(s)
-            print("%-10s cloud, noise seed %d   p95 %5.2f comp %d ends %d junc %d  %s" % (
-                name, seed, s["p95"], s["comp"], s["ends"], s["junc"], "pass" if s["passed"] else "FAIL"), flush=True)
+            print(
+                "%-10s cloud, noise seed %d   p95 %5.2f comp %d ends %d junc %d  %s"
+                % (
+                    name,
+                    seed,
+                    s["p95"],
+                    s["comp"],
+                    s["ends"],
+                    s["junc"],
+                    "pass" if s["passed"] else "FAIL",
+                ),
+                flush=True,
+            )
         for variant, data, scale in variants(surface, truth, view):
             if quick and variant not in ("closed", "one-sided"):
                 continue
             try:
                 s = run_case(data, truth, scale)
             except RuntimeError as error:
-                s = {"p95": math.inf, "mean": math.inf, "cover": 0.0, "comp": 0, "ends": 0, "junc": 0,
-                     "radius": math.inf, "error": str(error)}
-            s.update(shape=name, variant=variant, truth={"comp": truth.components, "ends": truth.ends,
-                                                         "junc": truth.junctions}, passed=passes(s, truth))
+                s = {
+                    "p95": math.inf,
+                    "mean": math.inf,
+                    "cover": 0.0,
+                    "comp": 0,
+                    "ends": 0,
+                    "junc": 0,
+                    "radius": math.inf,
+                    "error": str(error),
+                }
+            s.update(
+                shape=name,
+                variant=variant,
+                truth={"comp": truth.components, "ends": truth.ends, "junc": truth.junctions},
+                passed=passes(s, truth),
+            )
             rows.append(s)
-            print("%-10s %-22s p95 %5.2f mean %5.2f cover %4.2f comp %d/%d ends %d/%d junc %d/%d radius %5.2f  %s"
-                  % (name, variant, s["p95"], s["mean"], s["cover"], s["comp"], truth.components, s["ends"],
-                     truth.ends, s["junc"], truth.junctions, s["radius"], "pass" if s["passed"] else "FAIL"),
-                  flush=True)
+            print(
+                "%-10s %-22s p95 %5.2f mean %5.2f cover %4.2f comp %d/%d ends %d/%d junc %d/%d radius %5.2f  %s"
+                % (
+                    name,
+                    variant,
+                    s["p95"],
+                    s["mean"],
+                    s["cover"],
+                    s["comp"],
+                    truth.components,
+                    s["ends"],
+                    truth.ends,
+                    s["junc"],
+                    truth.junctions,
+                    s["radius"],
+                    "pass" if s["passed"] else "FAIL",
+                ),
+                flush=True,
+            )
     with open(os.path.join(RESULTS, "accuracy.json"), "w") as f:
         json.dump({"cases": rows, "seeded_clouds": seeded}, f, indent=1)
     passed = sum(r["passed"] for r in rows)
-    lines = ["# Accuracy", "", "`bench/accuracy/run.py`: %d cases, %d pass. Distances in local radii; "
-             "limits: p95 <= %.2f, cover >= %.2f, components, ends and junctions exact, radius error <= %.2f."
-             % (len(rows), passed, LIMITS["p95"], LIMITS["cover"], LIMITS["radius"]), "",
-             "| shape | variant | p95 | mean | cover | components | ends | junctions | radius error | result |",
-             "|---|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+    lines = [
+        "# Accuracy",
+        "",
+        "`bench/accuracy/run.py`: %d cases, %d pass. Distances in local radii; "
+        "limits: p95 <= %.2f, cover >= %.2f, components, ends and junctions exact, radius error <= %.2f."
+        % (len(rows), passed, LIMITS["p95"], LIMITS["cover"], LIMITS["radius"]),
+        "",
+        "| shape | variant | p95 | mean | cover | components | ends | junctions | radius error | result |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---|",
+    ]
     for r in rows:
         t = r["truth"]
-        lines.append("| %s | %s | %.2f | %.2f | %.2f | %d / %d | %d / %d | %d / %d | %.2f | %s |" % (
-            r["shape"], r["variant"], r["p95"], r["mean"], r["cover"], r["comp"], t["comp"], r["ends"], t["ends"],
-            r["junc"], t["junc"], r["radius"], "pass" if r["passed"] else "**fail**"))
+        lines.append(
+            "| %s | %s | %.2f | %.2f | %.2f | %d / %d | %d / %d | %d / %d | %.2f | %s |"
+            % (
+                r["shape"],
+                r["variant"],
+                r["p95"],
+                r["mean"],
+                r["cover"],
+                r["comp"],
+                t["comp"],
+                r["ends"],
+                t["ends"],
+                r["junc"],
+                t["junc"],
+                r["radius"],
+                "pass" if r["passed"] else "**fail**",
+            )
+        )
     if seeded:
-        lines += ["", "The noisy one-sided point cloud of every shape again, with noise seeds %s (the table's: 5): "
-                  "%d of %d pass." % (", ".join(map(str, CLOUD_SEEDS)), sum(s["passed"] for s in seeded), len(seeded)),
-                  "", "| shape | seed | p95 | cover | components | ends | junctions | radius error | result |",
-                  "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+        lines += [
+            "",
+            "The noisy one-sided point cloud of every shape again, with noise seeds %s (the table's: 5): "
+            "%d of %d pass."
+            % (", ".join(map(str, CLOUD_SEEDS)), sum(s["passed"] for s in seeded), len(seeded)),
+            "",
+            "| shape | seed | p95 | cover | components | ends | junctions | radius error | result |",
+            "|---|---:|---:|---:|---:|---:|---:|---:|---|",
+        ]
         for s in seeded:
-            lines.append("| %s | %d | %.2f | %.2f | %d | %d | %d | %.2f | %s |" % (
-                s["shape"], s["seed"], s["p95"], s["cover"], s["comp"], s["ends"], s["junc"], s["radius"],
-                "pass" if s["passed"] else "**fail**"))
+            lines.append(
+                "| %s | %d | %.2f | %.2f | %d | %d | %d | %.2f | %s |"
+                % (
+                    s["shape"],
+                    s["seed"],
+                    s["p95"],
+                    s["cover"],
+                    s["comp"],
+                    s["ends"],
+                    s["junc"],
+                    s["radius"],
+                    "pass" if s["passed"] else "**fail**",
+                )
+            )
     with open(os.path.join(RESULTS, "accuracy.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("%d of %d cases pass" % (passed, len(rows)))

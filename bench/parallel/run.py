@@ -23,11 +23,14 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
+
 def _performance():
     """bench/performance/run.py, for its pipeline and memory helpers."""
     import importlib.util
 
-    spec = importlib.util.spec_from_file_location("performance_run", os.path.join(HERE, "..", "performance", "run.py"))
+    spec = importlib.util.spec_from_file_location(
+        "performance_run", os.path.join(HERE, "..", "performance", "run.py")
+    )
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -99,7 +102,9 @@ def make_pieces(folder):
     from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
     from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing", "Python"))
+    sys.path.insert(
+        0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing", "Python")
+    )
     import shapes  # the test shapes (Testing/Python/shapes.py)
 
     f = vtkLinearSubdivisionFilter()
@@ -126,48 +131,96 @@ def main():
     if len(sys.argv) == 4 and sys.argv[1] == "--worker":
         worker(sys.argv[2], int(sys.argv[3]))
         return
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1",
-               # One process may run two threads: do not pin it to one core.
-               OMPI_MCA_hwloc_base_binding_policy="none")
+    env = dict(
+        os.environ,
+        OMPI_ALLOW_RUN_AS_ROOT="1",
+        OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+        OMPI_MCA_rmaps_base_oversubscribe="1",
+        # One process may run two threads: do not pin it to one core.
+        OMPI_MCA_hwloc_base_binding_policy="none",
+    )
     runs = []
     with tempfile.TemporaryDirectory() as folder:
         faces = make_pieces(folder)
         for processes, threads in ((1, 1), (1, 2), (2, 1)):
-            out = subprocess.run(["mpiexec", "-n", str(processes), sys.executable, __file__, "--worker",
-                                  folder, str(threads)], check=True, capture_output=True, text=True,
-                                 env=env).stdout
+            out = subprocess.run(
+                [
+                    "mpiexec",
+                    "-n",
+                    str(processes),
+                    sys.executable,
+                    __file__,
+                    "--worker",
+                    folder,
+                    str(threads),
+                ],
+                check=True,
+                capture_output=True,
+                text=True,
+                env=env,
+            ).stdout
             ranks = json.loads(out.strip().splitlines()[-1])
             run = {"processes": processes, "threads": threads, "ranks": ranks}
             for stage in ("accumulation", "confidence", "graph"):
                 run[stage] = max(r[stage] for r in ranks)
             run["total"] = run["accumulation"] + run["confidence"] + run["graph"]
             runs.append(run)
-            print("%d process(es) x %d thread(s): acc %.3f  conf %.3f  graph %.3f  total %.3f s; peak per process %s MiB"
-                  % (processes, threads, run["accumulation"], run["confidence"], run["graph"], run["total"],
-                     ", ".join("+%.0f" % r["peak_mib_above_input"] for r in ranks)), flush=True)
+            print(
+                "%d process(es) x %d thread(s): acc %.3f  conf %.3f  graph %.3f  total %.3f s; peak per process %s MiB"
+                % (
+                    processes,
+                    threads,
+                    run["accumulation"],
+                    run["confidence"],
+                    run["graph"],
+                    run["total"],
+                    ", ".join("+%.0f" % r["peak_mib_above_input"] for r in ranks),
+                ),
+                flush=True,
+            )
     one = runs[0]
     vertices = {r["ranks"][0]["graph_vertices"] for r in runs}
     os.makedirs(RESULTS, exist_ok=True)
     with open(os.path.join(RESULTS, "parallel.json"), "w") as f:
         json.dump({"faces": faces, "runs": runs}, f, indent=1)
-    lines = ["# Parallel (MPI)", "",
-             "`bench/parallel/run.py`, on %s (%d cores): the %d-face tree of bench/performance, cut into "
-             "slabs of equal face counts, one per process; accumulation distance %g (voxel 1). Times are "
-             "the slowest process's, medians of %d runs; peak memory is each process's peak resident size "
-             "above what it held once its slab was read. Every run gives the same graph (%s vertices)."
-             % (os.uname().nodename, os.cpu_count(), faces, DACC, REPEATS,
-                " = ".join(str(v) for v in sorted(vertices))), "",
-             "| processes x threads | faces per process | rays per process | voxels per process | "
-             "accumulation s | confidence s | graph s | filters s | speed-up | peak MiB per process |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = [
+        "# Parallel (MPI)",
+        "",
+        "`bench/parallel/run.py`, on %s (%d cores): the %d-face tree of bench/performance, cut into "
+        "slabs of equal face counts, one per process; accumulation distance %g (voxel 1). Times are "
+        "the slowest process's, medians of %d runs; peak memory is each process's peak resident size "
+        "above what it held once its slab was read. Every run gives the same graph (%s vertices)."
+        % (
+            os.uname().nodename,
+            os.cpu_count(),
+            faces,
+            DACC,
+            REPEATS,
+            " = ".join(str(v) for v in sorted(vertices)),
+        ),
+        "",
+        "| processes x threads | faces per process | rays per process | voxels per process | "
+        "accumulation s | confidence s | graph s | filters s | speed-up | peak MiB per process |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
     for run in runs:
         ranks = run["ranks"]
-        lines.append("| %d x %d | %s | %s | %d | %.3f | %.3f | %.3f | %.3f | %.2fx | %s |" % (
-            run["processes"], run["threads"], " / ".join(str(r["faces"]) for r in ranks),
-            " / ".join(str(r["rays"]) for r in ranks), ranks[0]["voxels"], run["accumulation"],
-            run["confidence"], run["graph"], run["total"], one["total"] / run["total"],
-            " / ".join("%.0f" % r["peak_mib_above_input"] for r in ranks)))
+        lines.append(
+            "| %d x %d | %s | %s | %d | %.3f | %.3f | %.3f | %.3f | %.2fx | %s |"
+            % (
+                run["processes"],
+                run["threads"],
+                " / ".join(str(r["faces"]) for r in ranks),
+                " / ".join(str(r["rays"]) for r in ranks),
+                ranks[0]["voxels"],
+                run["accumulation"],
+                run["confidence"],
+                run["graph"],
+                run["total"],
+                one["total"] / run["total"],
+                " / ".join("%.0f" % r["peak_mib_above_input"] for r in ranks),
+            )
+        )
     with open(os.path.join(RESULTS, "parallel.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))

@@ -128,8 +128,9 @@ def open_pipe(length, radius, around, along):
     p01 = i * around + (j + 1) % around
     p10 = p00 + around
     p11 = p01 + around
-    triangles = np.concatenate([np.stack([p00, p01, p11], -1).reshape(-1, 3),
-                                np.stack([p00, p11, p10], -1).reshape(-1, 3)])
+    triangles = np.concatenate(
+        [np.stack([p00, p01, p11], -1).reshape(-1, 3), np.stack([p00, p11, p10], -1).reshape(-1, 3)]
+    )
     return shapes.polydata(points, triangles)
 
 
@@ -152,7 +153,7 @@ def make_meshes(folder):
 
     coarse = shapes.tube_surface(tree, 1.0)
     for levels in range(5):
-        meshes.append(("tree, edge 1.0 / %d" % (2 ** levels), subdivided(coarse, levels)))
+        meshes.append(("tree, edge 1.0 / %d" % (2**levels), subdivided(coarse, levels)))
     meshes.append(("tree, edge 0.71 / 4", subdivided(shapes.tube_surface(tree, 0.71), 2)))
     # Memory per voxel: few faces, a large grid. A pipe 400 mm long along the
     # diagonal, radius 10 mm, voxels of 1 mm (rays of 15 mm): 22 million voxels.
@@ -171,7 +172,17 @@ def make_meshes(folder):
 
 def cli_time(path):
     """The command line tool end to end (Python start, reading, writing), median of 3."""
-    command = [sys.executable, "-m", "centerlinevote", path, "-o", path + ".vtp", "-R", str(DACC), "-q"]
+    command = [
+        sys.executable,
+        "-m",
+        "centerlinevote",
+        path,
+        "-o",
+        path + ".vtp",
+        "-R",
+        str(DACC),
+        "-q",
+    ]
     times = []
     for _ in range(3):
         t = time.perf_counter()
@@ -190,13 +201,22 @@ def plot(rows, path):
         return False
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
     for threads, style in ((1, "o-"), (2, "s--")):
-        sel = sorted((r for r in rows if r["threads"] == threads and r["series"] == "subdivided"),
-                     key=lambda r: r["faces"])
+        sel = sorted(
+            (r for r in rows if r["threads"] == threads and r["series"] == "subdivided"),
+            key=lambda r: r["faces"],
+        )
         faces = [r["faces"] for r in sel]
         for stage in ("read", "accumulation", "confidence", "graph"):
-            left.plot(faces, [r[stage] for r in sel], style, label="%s, %d thread%s" % (stage, threads, "s" * (threads > 1)))
+            left.plot(
+                faces,
+                [r[stage] for r in sel],
+                style,
+                label="%s, %d thread%s" % (stage, threads, "s" * (threads > 1)),
+            )
         if threads == 1:
-            right.plot(faces, [r["peak_mib_above_input"] for r in sel], "o-", label="peak above the input")
+            right.plot(
+                faces, [r["peak_mib_above_input"] for r in sel], "o-", label="peak above the input"
+            )
     left.set_xscale("log")
     left.set_yscale("log")
     left.set_xlabel("faces")
@@ -226,49 +246,93 @@ def main():
             for threads in (1, 2):
                 if name.startswith("diagonal pipe 2 m") and threads == 2:
                     continue  # one run: it is there for its memory
-                out = subprocess.run([sys.executable, __file__, "--worker", path, str(threads)] + extra,
-                                     check=True, capture_output=True, text=True).stdout
+                out = subprocess.run(
+                    [sys.executable, __file__, "--worker", path, str(threads)] + extra,
+                    check=True,
+                    capture_output=True,
+                    text=True,
+                ).stdout
                 row = json.loads(out.strip().splitlines()[-1])
                 row["mesh"] = name
                 row["series"] = "subdivided" if name.startswith("tree, edge 1.0") else "other"
                 rows.append(row)
-                print("%-22s %8d faces, %d thread(s): read %.3f  acc %.3f  conf %.3f  graph %.3f  total %.3f s  peak +%.0f MiB"
-                      % (name, faces, row["threads"], row["read"], row["accumulation"], row["confidence"],
-                         row["graph"], row["total"], row["peak_mib_above_input"]), flush=True)
+                print(
+                    "%-22s %8d faces, %d thread(s): read %.3f  acc %.3f  conf %.3f  graph %.3f  total %.3f s  peak +%.0f MiB"
+                    % (
+                        name,
+                        faces,
+                        row["threads"],
+                        row["read"],
+                        row["accumulation"],
+                        row["confidence"],
+                        row["graph"],
+                        row["total"],
+                        row["peak_mib_above_input"],
+                    ),
+                    flush=True,
+                )
         target = [p for n, p, f in meshes if n.startswith("tree, edge 0.71")][0]
         cli = cli_time(target)
     with open(os.path.join(RESULTS, "performance.json"), "w") as f:
         json.dump({"rows": rows, "cli_465k": cli}, f, indent=1)
-    lines = ["# Performance", "",
-             "`bench/performance/run.py`, on %s (%d cores), VTK's %s backend. Times are medians of %d runs;"
-             " the accumulation distance is %g (voxel 1, the tree's trunk radius is 5; the diagonal pipe:"
-             " 15 and 1). Peak memory is the process's peak resident size above what it held once the"
-             " mesh was read, so it counts the images, the rays and the graph; 'held' is the voxels"
-             " the maps hold (all of the grid, or the blocks where rays go when it is over"
-             " MaximumNumberOfVoxels)."
-             % (os.uname().nodename, os.cpu_count(), rows[0]["backend"], REPEATS, DACC), "",
-             "| mesh | faces | threads | read s | accumulation s | confidence s | graph s | filters s | voxels | held | rays | peak MiB | bytes/held voxel | process peak MiB |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = [
+        "# Performance",
+        "",
+        "`bench/performance/run.py`, on %s (%d cores), VTK's %s backend. Times are medians of %d runs;"
+        " the accumulation distance is %g (voxel 1, the tree's trunk radius is 5; the diagonal pipe:"
+        " 15 and 1). Peak memory is the process's peak resident size above what it held once the"
+        " mesh was read, so it counts the images, the rays and the graph; 'held' is the voxels"
+        " the maps hold (all of the grid, or the blocks where rays go when it is over"
+        " MaximumNumberOfVoxels)."
+        % (os.uname().nodename, os.cpu_count(), rows[0]["backend"], REPEATS, DACC),
+        "",
+        "| mesh | faces | threads | read s | accumulation s | confidence s | graph s | filters s | voxels | held | rays | peak MiB | bytes/held voxel | process peak MiB |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
     for r in rows:
-        lines.append("| %s | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %d | %d | %d | %.0f | %.1f | %.0f |" % (
-            r["mesh"], r["faces"], r["threads"], r["read"], r["accumulation"], r["confidence"], r["graph"],
-            r["total"], r["voxels"], r["held_voxels"], r["rays"], r["peak_mib_above_input"],
-            r["peak_mib_above_input"] * 2 ** 20 / r["held_voxels"], r["peak_mib"]))
-    lines += ["", "Command line tool on the 465 000-face tree, Python start, reading and writing included: "
-              "%.2f s (median of 3)." % cli]
+        lines.append(
+            "| %s | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %d | %d | %d | %.0f | %.1f | %.0f |"
+            % (
+                r["mesh"],
+                r["faces"],
+                r["threads"],
+                r["read"],
+                r["accumulation"],
+                r["confidence"],
+                r["graph"],
+                r["total"],
+                r["voxels"],
+                r["held_voxels"],
+                r["rays"],
+                r["peak_mib_above_input"],
+                r["peak_mib_above_input"] * 2**20 / r["held_voxels"],
+                r["peak_mib"],
+            )
+        )
+    lines += [
+        "",
+        "Command line tool on the 465 000-face tree, Python start, reading and writing included: "
+        "%.2f s (median of 3)." % cli,
+    ]
     speedups = []
     for r1 in rows:
         both = [r for r in rows if r["mesh"] == r1["mesh"] and r["threads"] == 2]
         if r1["threads"] == 1 and both:
             r2 = both[0]
-            speedups.append("%s: accumulation %.2fx, confidence %.2fx" % (
-                r1["mesh"], r1["accumulation"] / r2["accumulation"], r1["confidence"] / r2["confidence"]))
+            speedups.append(
+                "%s: accumulation %.2fx, confidence %.2fx"
+                % (
+                    r1["mesh"],
+                    r1["accumulation"] / r2["accumulation"],
+                    r1["confidence"] / r2["confidence"],
+                )
+            )
     lines += ["", "Speed-up on 2 threads:", ""] + ["- " + s for s in speedups]
     if plot(rows, os.path.join(RESULTS, "performance.png")):
         lines += ["", "![time and memory against faces](performance.png)"]
     with open(os.path.join(RESULTS, "performance.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
-    print("\n".join(lines[-len(speedups) - 3:]))
+    print("\n".join(lines[-len(speedups) - 3 :]))
 
 
 if __name__ == "__main__":

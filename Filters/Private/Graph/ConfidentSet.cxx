@@ -56,17 +56,19 @@ double Maps::Value(vtkDataArray* map, vtkIdType v) const
 std::vector<vtkIdType> ThresholdConfidence(const Maps& maps, double threshold)
 {
   vtkSMPThreadLocal<std::vector<vtkIdType>> local;
-  vtkSMPTools::For(0, maps.Layout.NumberOfValues, [&](vtkIdType b, vtkIdType e) {
-    auto& mine = local.Local();
-    for (vtkIdType at = b; at < e; ++at)
+  vtkSMPTools::For(0, maps.Layout.NumberOfValues,
+    [&](vtkIdType b, vtkIdType e)
     {
-      const double c = maps.Confidence->GetComponent(at, 0);
-      if (c > 0 && c >= threshold)
+      auto& mine = local.Local();
+      for (vtkIdType at = b; at < e; ++at)
       {
-        mine.push_back(maps.Layout.VoxelAt(at)); // a voted voxel: inside the grid
+        const double c = maps.Confidence->GetComponent(at, 0);
+        if (c > 0 && c >= threshold)
+        {
+          mine.push_back(maps.Layout.VoxelAt(at)); // a voted voxel: inside the grid
+        }
       }
-    }
-  });
+    });
   std::vector<vtkIdType> confident;
   for (auto& part : local)
   {
@@ -76,8 +78,8 @@ std::vector<vtkIdType> ThresholdConfidence(const Maps& maps, double threshold)
   return confident;
 }
 
-bool Dilate(const std::vector<vtkIdType>& confident, const Maps& maps, double radius,
-  VoxelSet& set, std::string& error)
+bool Dilate(const std::vector<vtkIdType>& confident, const Maps& maps, double radius, VoxelSet& set,
+  std::string& error)
 {
   const VoxelGrid& grid = maps.Grid;
   const double rv = std::max(1.0, radius);
@@ -126,30 +128,32 @@ bool Dilate(const std::vector<vtkIdType>& confident, const Maps& maps, double ra
   set.Accumulation.resize(n);
   set.Confidence.resize(n);
   set.Radius.resize(n);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+    [&](vtkIdType b, vtkIdType e)
     {
-      const vtkIdType v = set.Voxels[i];
-      int c[3];
-      grid.Coordinates(v, c);
-      for (int k = 0; k < 26; ++k)
+      for (vtkIdType i = b; i < e; ++i)
       {
-        const int x = c[0] + offsets.Offset[k][0], y = c[1] + offsets.Offset[k][1],
-                  z = c[2] + offsets.Offset[k][2];
-        if (grid.Contains(x, y, z))
+        const vtkIdType v = set.Voxels[i];
+        int c[3];
+        grid.Coordinates(v, c);
+        for (int k = 0; k < 26; ++k)
         {
-          auto it = set.Index.find(grid.Id(x, y, z));
-          if (it != set.Index.end())
+          const int x = c[0] + offsets.Offset[k][0], y = c[1] + offsets.Offset[k][1],
+                    z = c[2] + offsets.Offset[k][2];
+          if (grid.Contains(x, y, z))
           {
-            set.Neighbours[26 * i + k] = it->second;
+            auto it = set.Index.find(grid.Id(x, y, z));
+            if (it != set.Index.end())
+            {
+              set.Neighbours[26 * i + k] = it->second;
+            }
           }
         }
+        set.Accumulation[i] = maps.Value(maps.Accumulation, v);
+        set.Confidence[i] = maps.Value(maps.Confidence, v);
+        set.Radius[i] = maps.Value(maps.Radius, v);
       }
-      set.Accumulation[i] = maps.Value(maps.Accumulation, v);
-      set.Confidence[i] = maps.Value(maps.Confidence, v);
-      set.Radius[i] = maps.Value(maps.Radius, v);
-    }
-  });
+    });
   set.Confident.assign(n, 0);
   for (size_t i = 0, c = 0; i < n; ++i)
   {

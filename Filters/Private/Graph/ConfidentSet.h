@@ -41,10 +41,10 @@ struct Maps
 /** A sparse set of voxels of a grid. */
 struct VoxelSet
 {
-  std::vector<vtkIdType> Voxels;                // sorted voxel ids
-  std::vector<int32_t> Neighbours;              // 26 per voxel (the first 6 share a face): place or -1
-  std::unordered_map<vtkIdType, int32_t> Index; // voxel id -> place in the set
-  std::vector<char> Confident;                  // 1 for the voxels that were confident
+  std::vector<vtkIdType> Voxels;   // sorted voxel ids
+  std::vector<int32_t> Neighbours; // 26 per voxel (the first 6 share a face): place or -1
+  std::unordered_map<vtkIdType, int32_t> Index;         // voxel id -> place in the set
+  std::vector<char> Confident;                          // 1 for the voxels that were confident
   std::vector<double> Accumulation, Confidence, Radius; // the maps' values at each voxel
 
   size_t GetNumberOfVoxels() const { return this->Voxels.size(); }
@@ -64,8 +64,8 @@ std::vector<vtkIdType> ThresholdConfidence(const Maps& maps, double threshold);
  * with neighbours and map values. False, with `error` set, when the set would have
  * too many voxels to number with 32 bits.
  */
-bool Dilate(const std::vector<vtkIdType>& confident, const Maps& maps, double radius,
-  VoxelSet& set, std::string& error);
+bool Dilate(const std::vector<vtkIdType>& confident, const Maps& maps, double radius, VoxelSet& set,
+  std::string& error);
 
 } // namespace graph
 } // namespace centerlinevote

@@ -28,12 +28,12 @@ namespace graph
 struct Vertex
 {
   // Sums over the vertex's voxels; Merge adds them up.
-  double Votes = 0;                      // votes its voxels got
-  double VotedCentres[3] = { 0, 0, 0 };  // votes x voxel centre
-  double Centres[3] = { 0, 0, 0 };       // voxel centres
-  vtkIdType Voxels = 0;                  // voxels
-  double VotedRadius = 0;                // votes x the radius map
-  double VotedConfidence = 0;            // votes x confidence
+  double Votes = 0;                     // votes its voxels got
+  double VotedCentres[3] = { 0, 0, 0 }; // votes x voxel centre
+  double Centres[3] = { 0, 0, 0 };      // voxel centres
+  vtkIdType Voxels = 0;                 // voxels
+  double VotedRadius = 0;               // votes x the radius map
+  double VotedConfidence = 0;           // votes x confidence
 
   // Where a stage put it, instead of its barycentre (see Place).
   bool Placed = false;

@@ -36,8 +36,7 @@ void MergeJunctions(Graph& graph)
   {
     const auto [a, b] = graph.Edges[e];
     const double widest = std::max(around[a], around[b]);
-    const bool shortJunctionEdge =
-      degree[a] >= 3 && degree[b] >= 3 && length[e] < 1.5 * widest;
+    const bool shortJunctionEdge = degree[a] >= 3 && degree[b] >= 3 && length[e] < 1.5 * widest;
     const double loop = 2 * vtkMath::Pi() * widest;
     if (shortJunctionEdge || length[e] + PathLength(adjacency, a, b, loop - length[e], true) < loop)
     {

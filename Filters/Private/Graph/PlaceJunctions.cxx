@@ -15,7 +15,8 @@ void PlaceJunctions(Graph& graph, double maximumMove)
   using Vector = Eigen::Vector3d;
   const size_t n = vertices.size();
   const std::vector<std::vector<int32_t>> neighbours = graph.Neighbours();
-  auto position = [&](int32_t v) {
+  auto position = [&](int32_t v)
+  {
     double x[3];
     vertices[v].Position(x);
     return Vector(x[0], x[1], x[2]);
@@ -35,7 +36,8 @@ void PlaceJunctions(Graph& graph, double maximumMove)
       {
         continue;
       }
-      const int32_t w2 = neighbours[w1][0] == static_cast<int32_t>(j) ? neighbours[w1][1] : neighbours[w1][0];
+      const int32_t w2 =
+        neighbours[w1][0] == static_cast<int32_t>(j) ? neighbours[w1][1] : neighbours[w1][0];
       if (!vertices[w2].Placed)
       {
         continue;

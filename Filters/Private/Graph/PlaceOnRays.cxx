@@ -3,8 +3,8 @@
 #include "Private/Graph/PlaceOnRays.h"
 
 #include "Private/Geometry.h"
-#include "Private/Pipeline/Ranks.h"
 #include "Private/Pipeline/ImageProtocol.h"
+#include "Private/Pipeline/Ranks.h"
 #include "Private/Pipeline/Requests.h"
 #include "Private/Rays/RayCasting.h"
 #include "Private/Rays/RaySamples.h"
@@ -26,15 +26,17 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
 {
   std::vector<Vertex>& vertices = graph.Vertices;
   std::vector<int32_t> rayVertex(casting.Samples.GetNumberOfSamples(), -1);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(rayVertex.size()), [&](vtkIdType first, vtkIdType last) {
-    thread_local std::vector<vtkIdType> visited;
-    for (vtkIdType r = first; r < last; ++r)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(rayVertex.size()),
+    [&](vtkIdType first, vtkIdType last)
     {
-      const vtkIdType v = casting.Vote(r, visited);
-      const int32_t i = v >= 0 ? set.Find(v) : -1;
-      rayVertex[r] = i >= 0 ? vertexOfVoxel[i] : -1;
-    }
-  });
+      thread_local std::vector<vtkIdType> visited;
+      for (vtkIdType r = first; r < last; ++r)
+      {
+        const vtkIdType v = casting.Vote(r, visited);
+        const int32_t i = v >= 0 ? set.Find(v) : -1;
+        rayVertex[r] = i >= 0 ? vertexOfVoxel[i] : -1;
+      }
+    });
   const std::vector<size_t> degree = graph.Degrees();
   std::vector<char> placeable(vertices.size());
   for (size_t k = 0; k < vertices.size(); ++k)
@@ -101,7 +103,8 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
     const int32_t k = rayVertex[s];
     if (k >= 0 && vertices[k].Placed)
     {
-      distance[k] += std::sqrt(vtkMath::Distance2BetweenPoints(&casting.Samples.Origins[3 * s], vertices[k].Point));
+      distance[k] += std::sqrt(
+        vtkMath::Distance2BetweenPoints(&casting.Samples.Origins[3 * s], vertices[k].Point));
     }
   }
   ranks.Sum(distance.data(), static_cast<vtkIdType>(n));
@@ -113,7 +116,6 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
     }
   }
 }
-
 
 } // namespace graph
 } // namespace centerlinevote

@@ -29,7 +29,8 @@ std::vector<int32_t> PruneSpurs(Graph& graph, double factor, double minimumScale
   {
     degree[v] = neighbours[v].size();
   }
-  auto next = [&](int32_t at, int32_t from) {
+  auto next = [&](int32_t at, int32_t from)
+  {
     for (int32_t w : neighbours[at])
     {
       if (!removed[w] && w != from)

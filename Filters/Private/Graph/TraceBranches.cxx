@@ -19,7 +19,8 @@ std::vector<std::vector<vtkIdType>> TraceBranches(const Graph& graph)
   }
   std::vector<char> used(graph.Edges.size(), 0);
   std::vector<std::vector<vtkIdType>> branches;
-  auto trace = [&](int32_t start, int32_t next, int32_t edge) {
+  auto trace = [&](int32_t start, int32_t next, int32_t edge)
+  {
     std::vector<vtkIdType> chain{ start };
     used[edge] = 1;
     int32_t current = next;

@@ -41,7 +41,8 @@ vtkDataArray* FindMap(vtkImageData* image, const char* name, const VoxelLayout& 
   vtkDataArray* map = layout.InBlocks
     ? vtkDataArray::SafeDownCast(image->GetFieldData()->GetAbstractArray(name))
     : image->GetPointData()->GetArray(name);
-  return (map && map->GetNumberOfComponents() == 1 && map->GetNumberOfTuples() == layout.NumberOfValues)
+  return (map && map->GetNumberOfComponents() == 1 &&
+           map->GetNumberOfTuples() == layout.NumberOfValues)
     ? map
     : nullptr;
 }
@@ -72,7 +73,8 @@ bool ReadLayout(vtkImageData* image, VoxelGrid& grid, VoxelLayout& layout, std::
     error = "the image has " + std::to_string(nVoxels) + " voxels, more than the 2^32 supported";
     return false;
   }
-  auto* blocks = vtkIdTypeArray::SafeDownCast(image->GetFieldData()->GetAbstractArray(names::Blocks));
+  auto* blocks =
+    vtkIdTypeArray::SafeDownCast(image->GetFieldData()->GetAbstractArray(names::Blocks));
   if (!blocks)
   {
     layout.Whole(grid);
@@ -163,7 +165,8 @@ bool ReadRays(vtkImageData* image, RayRecord& rays)
   rays.Density = FieldValue(fd, names::SamplingDensity, 0);
   rays.Smoothing = FieldValue(fd, names::NormalSmoothingRadius, 0);
   rays.MinimumCount = FieldValue(fd, names::MinimumAccumulation, 1);
-  rays.AlongNormal = vtkBitArray::SafeDownCast(fd ? fd->GetAbstractArray(names::RayAlongNormal) : nullptr);
+  rays.AlongNormal =
+    vtkBitArray::SafeDownCast(fd ? fd->GetAbstractArray(names::RayAlongNormal) : nullptr);
   if (!(rays.Length > 0) || !(rays.Density > 0) || !rays.AlongNormal)
   {
     return false;

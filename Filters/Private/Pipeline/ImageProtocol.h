@@ -71,14 +71,14 @@ constexpr const char* Blocks = "AccumulationBlocks"; // per slot its block, when
  */
 struct RayRecord
 {
-  double Length = 0;                    // names::AccumulationDistance
-  double Density = 0;                   // names::SamplingDensity
-  double Smoothing = 0;                 // names::NormalSmoothingRadius
-  double MinimumCount = 1;              // names::MinimumAccumulation (vtkAccumulationConfidence)
-  vtkBitArray* AlongNormal = nullptr;   // names::RayAlongNormal
-  vtkDoubleArray* Origins = nullptr;    // names::RayOrigins: null (with Normals) when not carried
-  vtkFloatArray* Normals = nullptr;     // names::RayNormals
-  vtkIdType SurfacePoints = -1;         // names::AccumulatedSurface: the accumulated surface's size
+  double Length = 0;                  // names::AccumulationDistance
+  double Density = 0;                 // names::SamplingDensity
+  double Smoothing = 0;               // names::NormalSmoothingRadius
+  double MinimumCount = 1;            // names::MinimumAccumulation (vtkAccumulationConfidence)
+  vtkBitArray* AlongNormal = nullptr; // names::RayAlongNormal
+  vtkDoubleArray* Origins = nullptr;  // names::RayOrigins: null (with Normals) when not carried
+  vtkFloatArray* Normals = nullptr;   // names::RayNormals
+  vtkIdType SurfacePoints = -1;       // names::AccumulatedSurface: the accumulated surface's size
   vtkIdType SurfaceCells = -1;
 };
 

@@ -16,8 +16,8 @@
 #include "vtkExecutive.h"
 #include "vtkNew.h"
 
-#include <cctype>
 #include "vtkSmartPointer.h"
+#include <cctype>
 
 #include <string>
 #include <utility>
@@ -34,22 +34,25 @@ struct InnerErrors
   InnerErrors()
   {
     this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long event, void* self, void* message) {
-      // The message reads "ERROR: In file, line N\nvtkClass (address): text": keep the text.
-      auto* errors = static_cast<InnerErrors*>(self);
-      std::string& messages = event == vtkCommand::ErrorEvent ? errors->Messages : errors->Warnings;
-      std::string text = message ? static_cast<const char*>(message) : "unknown error";
-      const size_t start = text.find("): ");
-      if (start != std::string::npos)
+    this->Command->SetCallback(
+      [](vtkObject*, unsigned long event, void* self, void* message)
       {
-        text = text.substr(start + 3);
-      }
-      while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
-      {
-        text.pop_back();
-      }
-      messages += (messages.empty() ? "" : " ") + text;
-    });
+        // The message reads "ERROR: In file, line N\nvtkClass (address): text": keep the text.
+        auto* errors = static_cast<InnerErrors*>(self);
+        std::string& messages =
+          event == vtkCommand::ErrorEvent ? errors->Messages : errors->Warnings;
+        std::string text = message ? static_cast<const char*>(message) : "unknown error";
+        const size_t start = text.find("): ");
+        if (start != std::string::npos)
+        {
+          text = text.substr(start + 3);
+        }
+        while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+        {
+          text.pop_back();
+        }
+        messages += (messages.empty() ? "" : " ") + text;
+      });
   }
   /** Collect `algorithm`'s messages while this lives (the observers go with it). */
   void Watch(vtkAlgorithm* algorithm)

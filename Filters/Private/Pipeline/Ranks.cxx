@@ -7,10 +7,10 @@
 #include "vtkCommunicator.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkNew.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 #include <limits>
@@ -154,8 +154,7 @@ std::vector<double> Ranks::Gather(const std::vector<double>& mine) const
     offsets[r] = offsets[r - 1] + lengths[r - 1];
   }
   std::vector<double> all(static_cast<size_t>(offsets.back() + lengths.back()));
-  this->Controller->AllGatherV(
-    mine.data(), all.data(), length, lengths.data(), offsets.data());
+  this->Controller->AllGatherV(mine.data(), all.data(), length, lengths.data(), offsets.data());
   return all;
 }
 

@@ -50,7 +50,8 @@ struct AccumulateFunctor
 
   void operator()(vtkIdType begin, vtkIdType end) const
   {
-    auto count = [this](vtkIdType v, int i, int j, int k) {
+    auto count = [this](vtkIdType v, int i, int j, int k)
+    {
       const vtkIdType at = this->Layout.Index(v, i, j, k);
       if (at >= 0) // always, once the blocks rays cross are held
       {
@@ -79,11 +80,13 @@ struct ChooseFunctor
   vtkTypeUInt32 MaximumOnRay(const double* o, const float* d) const
   {
     vtkTypeUInt32 best = 0;
-    WalkRay(this->Grid, o, d, this->Length, [&](vtkIdType v, int i, int j, int k) {
-      const vtkIdType at = this->Layout.Index(v, i, j, k);
-      best = std::max(best, at < 0 ? 0u : this->Counts[at].load(std::memory_order_relaxed));
-      return true;
-    });
+    WalkRay(this->Grid, o, d, this->Length,
+      [&](vtkIdType v, int i, int j, int k)
+      {
+        const vtkIdType at = this->Layout.Index(v, i, j, k);
+        best = std::max(best, at < 0 ? 0u : this->Counts[at].load(std::memory_order_relaxed));
+        return true;
+      });
     return best;
   }
 
@@ -117,7 +120,8 @@ struct MarkFunctor
     {
       vtkIdType last = -1; // consecutive voxels are mostly in one block
       WalkSample(this->Grid, this->Samples, this->Length, this->AlongNormal, s,
-        [&](vtkIdType, int i, int j, int k) {
+        [&](vtkIdType, int i, int j, int k)
+        {
           const vtkIdType b = this->Layout.BlockOf(i, j, k);
           if (b != last)
           {

@@ -40,9 +40,11 @@ std::vector<double> GhostSamples(const RaySamples& samples, double radius, const
     }
   }
   const std::vector<double> boxes = ranks.Gather(box);
-  auto inside = [&](int rank, const double* x) {
+  auto inside = [&](int rank, const double* x)
+  {
     const double* b = &boxes[6 * rank];
-    return b[0] <= x[0] && x[0] <= b[1] && b[2] <= x[1] && x[1] <= b[3] && b[4] <= x[2] && x[2] <= b[5];
+    return b[0] <= x[0] && x[0] <= b[1] && b[2] <= x[1] && x[1] <= b[3] && b[4] <= x[2] &&
+      x[2] <= b[5];
   };
   std::vector<double> exported;
   for (vtkIdType s = 0; s < n; ++s)
@@ -111,7 +113,8 @@ Eigen::Vector3d JetNormal(const double* xyz, vtkIdList* ids, const Eigen::Vector
   // Noise makes the slopes of a quadric uncertain, most where the neighbours are
   // one-sided: shrink each towards the plane's by its signal to noise,
   // s^2 / (s^2 + var(s)), var(s) from the residuals.
-  const double residual = m > 6 ? std::max(0.0, btb - jet.dot(atb)) / static_cast<double>(m - 6) : 0.0;
+  const double residual =
+    m > 6 ? std::max(0.0, btb - jet.dot(atb)) / static_cast<double>(m - 6) : 0.0;
   Eigen::Matrix<double, 6, 2> unit = Eigen::Matrix<double, 6, 2>::Zero();
   unit(1, 0) = unit(2, 1) = 1;
   const Eigen::Matrix<double, 6, 2> inverse = solver.solve(unit); // columns 1, 2 of the inverse
@@ -157,59 +160,63 @@ void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks)
   locator->BuildLocator(); // once, on this thread: the queries below are then thread safe
   std::vector<float> smoothed(samples.Normals.size());
   vtkSMPThreadLocalObject<vtkIdList> neighbours;
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    vtkIdList* ids = neighbours.Local();
-    for (vtkIdType s = begin; s < end; ++s)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const float* own = &normals[3 * s];
-      locator->FindPointsWithinRadius(radius, &samples.Origins[3 * s], ids);
-      double sum[3] = { 0, 0, 0 };
-      const vtkIdType m = ids->GetNumberOfIds();
-      if (m >= 8) // the plane of the neighbours: the direction of least spread
+      vtkIdList* ids = neighbours.Local();
+      for (vtkIdType s = begin; s < end; ++s)
       {
-        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-        for (vtkIdType k = 0; k < m; ++k)
+        const float* own = &normals[3 * s];
+        locator->FindPointsWithinRadius(radius, &samples.Origins[3 * s], ids);
+        double sum[3] = { 0, 0, 0 };
+        const vtkIdType m = ids->GetNumberOfIds();
+        if (m >= 8) // the plane of the neighbours: the direction of least spread
         {
-          mean += Eigen::Map<const Eigen::Vector3d>(xyz + 3 * ids->GetId(k));
-        }
-        mean /= static_cast<double>(m);
-        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-        for (vtkIdType k = 0; k < m; ++k)
-        {
-          const Eigen::Vector3d d = Eigen::Map<const Eigen::Vector3d>(xyz + 3 * ids->GetId(k)) - mean;
-          cov += d * d.transpose();
-        }
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-        const Eigen::Vector3d nrm = JetNormal(xyz, ids,
-          Eigen::Map<const Eigen::Vector3d>(xyz + 3 * s), eig.eigenvectors(), radius);
-        const double sign = own[0] * nrm[0] + own[1] * nrm[1] + own[2] * nrm[2] < 0 ? -1 : 1;
-        for (int a = 0; a < 3; ++a)
-        {
-          sum[a] = sign * nrm[a];
-        }
-      }
-      else // too few for a plane: the average of their normals
-      {
-        for (vtkIdType k = 0; k < m; ++k)
-        {
-          const float* other = &normals[3 * ids->GetId(k)];
-          const double sign = own[0] * other[0] + own[1] * other[1] + own[2] * other[2] < 0 ? -1 : 1;
+          Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+          for (vtkIdType k = 0; k < m; ++k)
+          {
+            mean += Eigen::Map<const Eigen::Vector3d>(xyz + 3 * ids->GetId(k));
+          }
+          mean /= static_cast<double>(m);
+          Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+          for (vtkIdType k = 0; k < m; ++k)
+          {
+            const Eigen::Vector3d d =
+              Eigen::Map<const Eigen::Vector3d>(xyz + 3 * ids->GetId(k)) - mean;
+            cov += d * d.transpose();
+          }
+          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+          const Eigen::Vector3d nrm = JetNormal(
+            xyz, ids, Eigen::Map<const Eigen::Vector3d>(xyz + 3 * s), eig.eigenvectors(), radius);
+          const double sign = own[0] * nrm[0] + own[1] * nrm[1] + own[2] * nrm[2] < 0 ? -1 : 1;
           for (int a = 0; a < 3; ++a)
           {
-            sum[a] += sign * other[a];
+            sum[a] = sign * nrm[a];
           }
         }
+        else // too few for a plane: the average of their normals
+        {
+          for (vtkIdType k = 0; k < m; ++k)
+          {
+            const float* other = &normals[3 * ids->GetId(k)];
+            const double sign =
+              own[0] * other[0] + own[1] * other[1] + own[2] * other[2] < 0 ? -1 : 1;
+            for (int a = 0; a < 3; ++a)
+            {
+              sum[a] += sign * other[a];
+            }
+          }
+        }
+        if (!Normalize(sum))
+        {
+          std::copy(own, own + 3, sum);
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+          smoothed[3 * s + a] = static_cast<float>(sum[a]);
+        }
       }
-      if (!Normalize(sum))
-      {
-        std::copy(own, own + 3, sum);
-      }
-      for (int a = 0; a < 3; ++a)
-      {
-        smoothed[3 * s + a] = static_cast<float>(sum[a]);
-      }
-    }
-  });
+    });
   samples.Normals.swap(smoothed);
 }
 

@@ -30,8 +30,8 @@ void RayCasting::Direction(vtkIdType s, float d[3]) const
   d[2] = sign * n[2];
 }
 
-bool PrepareRayCasting(
-  vtkImageData* image, vtkPolyData* surface, RayCasting& casting, std::string& error, const Ranks& ranks)
+bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& casting,
+  std::string& error, const Ranks& ranks)
 {
   if (!ReadLayout(image, casting.Grid, casting.Layout, error))
   {
@@ -43,7 +43,8 @@ bool PrepareRayCasting(
   {
     error = std::string("the image is not an accumulation image: it needs the point-data array '") +
       names::Accumulation + "' and the field data '" + names::AccumulationDistance + "', '" +
-      names::SamplingDensity + "' and '" + names::RayAlongNormal + "' that vtkNormalAccumulation writes";
+      names::SamplingDensity + "' and '" + names::RayAlongNormal +
+      "' that vtkNormalAccumulation writes";
     return false;
   }
   casting.Length = rays.Length;
@@ -64,8 +65,10 @@ bool PrepareRayCasting(
     }
     const vtkIdType nBits = rays.AlongNormal->GetNumberOfTuples();
     casting.Samples = RaySamples();
-    casting.Samples.Origins.assign(rays.Origins->GetPointer(0), rays.Origins->GetPointer(0) + 3 * nBits);
-    casting.Samples.Normals.assign(rays.Normals->GetPointer(0), rays.Normals->GetPointer(0) + 3 * nBits);
+    casting.Samples.Origins.assign(
+      rays.Origins->GetPointer(0), rays.Origins->GetPointer(0) + 3 * nBits);
+    casting.Samples.Normals.assign(
+      rays.Normals->GetPointer(0), rays.Normals->GetPointer(0) + 3 * nBits);
   }
   else if (ranks.Parallel())
   {
@@ -84,7 +87,8 @@ bool PrepareRayCasting(
   const vtkIdType nRays = casting.Samples.GetNumberOfSamples();
   if (nRays != casting.AlongNormal->GetNumberOfTuples())
   {
-    error = "the surface gives " + std::to_string(nRays) + " rays but the accumulation was made of " +
+    error = "the surface gives " + std::to_string(nRays) +
+      " rays but the accumulation was made of " +
       std::to_string(casting.AlongNormal->GetNumberOfTuples()) +
       ": connect the same surface that was accumulated";
     return false;
@@ -97,13 +101,15 @@ bool PrepareRayCasting(
   else
   {
     casting.CountsCopy.resize(nValues);
-    vtkSMPTools::For(0, nValues, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType v = b; v < e; ++v)
+    vtkSMPTools::For(0, nValues,
+      [&](vtkIdType b, vtkIdType e)
       {
-        const double x = accumulation->GetComponent(v, 0);
-        casting.CountsCopy[v] = x > 0 ? static_cast<vtkTypeUInt32>(std::min(x, 4294967295.0)) : 0;
-      }
-    });
+        for (vtkIdType v = b; v < e; ++v)
+        {
+          const double x = accumulation->GetComponent(v, 0);
+          casting.CountsCopy[v] = x > 0 ? static_cast<vtkTypeUInt32>(std::min(x, 4294967295.0)) : 0;
+        }
+      });
     casting.Counts = casting.CountsCopy.data();
   }
   return true;

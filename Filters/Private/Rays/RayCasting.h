@@ -10,8 +10,8 @@
 #ifndef CenterlineVoteRayCasting_h
 #define CenterlineVoteRayCasting_h
 
-#include "Private/Rays/RayWalk.h"
 #include "Private/Rays/RaySamples.h"
+#include "Private/Rays/RayWalk.h"
 #include "Private/Rays/VoxelGrid.h"
 
 #include <string>
@@ -47,8 +47,8 @@ struct RayCasting
   {
     float d[3];
     this->Direction(s, d);
-    return FindVote(this->Grid, this->Layout, this->Counts, this->MinimumCount, &this->Samples.Origins[3 * s], d,
-      this->Length, visited);
+    return FindVote(this->Grid, this->Layout, this->Counts, this->MinimumCount,
+      &this->Samples.Origins[3 * s], d, this->Length, visited);
   }
 };
 

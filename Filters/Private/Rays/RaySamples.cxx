@@ -86,19 +86,20 @@ vtkIdType CountNonFinitePoints(vtkPoints* points)
 {
   std::atomic<vtkIdType> bad(0);
   const PointReader reader(points);
-  vtkSMPTools::For(0, points->GetNumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType local = 0;
-    double p[3];
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, points->GetNumberOfPoints(),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      reader.Get(i, p);
-      local += !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]));
-    }
-    bad += local;
-  });
+      vtkIdType local = 0;
+      double p[3];
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        reader.Get(i, p);
+        local += !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]));
+      }
+      bad += local;
+    });
   return bad.load();
 }
-
 
 bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string& error)
 {
@@ -111,14 +112,16 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
   }
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<char> valid(n);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    double v[3];
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      normals->GetTuple(i, v);
-      valid[i] = Normalize(v);
-    }
-  });
+      double v[3];
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        normals->GetTuple(i, v);
+        valid[i] = Normalize(v);
+      }
+    });
   // Prefix sum, sequential so that sample order never depends on the thread count.
   std::vector<vtkIdType> offset(n + 1, 0);
   for (vtkIdType i = 0; i < n; ++i)
@@ -131,24 +134,26 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
   samples.Origins.resize(3 * count);
   samples.Normals.resize(3 * count);
   vtkPoints* points = input->GetPoints();
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    double v[3];
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      if (!valid[i])
+      double v[3];
+      for (vtkIdType i = begin; i < end; ++i)
       {
-        continue;
+        if (!valid[i])
+        {
+          continue;
+        }
+        const vtkIdType s = offset[i];
+        points->GetPoint(i, &samples.Origins[3 * s]);
+        normals->GetTuple(i, v);
+        Normalize(v);
+        for (int a = 0; a < 3; ++a)
+        {
+          samples.Normals[3 * s + a] = static_cast<float>(v[a]);
+        }
       }
-      const vtkIdType s = offset[i];
-      points->GetPoint(i, &samples.Origins[3 * s]);
-      normals->GetTuple(i, v);
-      Normalize(v);
-      for (int a = 0; a < 3; ++a)
-      {
-        samples.Normals[3 * s + a] = static_cast<float>(v[a]);
-      }
-    }
-  });
+    });
   return true;
 }
 
@@ -169,7 +174,8 @@ struct Triangles
 #ifdef VTK_USE_64BIT_IDS
     if (polys->IsStorage64Bit() && polys->IsHomogeneous() == 3)
     {
-      this->Ids = reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
+      this->Ids =
+        reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
       this->Count = polys->GetNumberOfCells();
       return;
     }
@@ -192,7 +198,10 @@ struct Triangles
     this->Count = static_cast<vtkIdType>(this->Cell.size());
   }
 
-  vtkIdType CellOf(vtkIdType t) const { return this->Cell.empty() ? this->FirstCell + t : this->Cell[t]; }
+  vtkIdType CellOf(vtkIdType t) const
+  {
+    return this->Cell.empty() ? this->FirstCell + t : this->Cell[t];
+  }
 };
 
 // Twice the area and the unit normal (winding, or the cell-normals array) of a
@@ -250,23 +259,25 @@ inline void PointInTriangle(
 struct FaceHash
 {
   /** The dither, from the face centre's cell (any vertex order gives the same). */
-  static double Dither(const double a[3], const double b[3], const double c[3], const double corner[3],
-    double cellsPerUnit)
+  static double Dither(const double a[3], const double b[3], const double c[3],
+    const double corner[3], double cellsPerUnit)
   {
     constexpr double g[3] = { 0.8191725133961648, 0.6710436067037898, 0.5497004779019711 };
     double dither = 0.5;
     for (int q = 0; q < 3; ++q)
     {
-      dither += g[q] * static_cast<double>(Cell(a, b, c, q, corner, cellsPerUnit) % (vtkTypeInt64(1) << 24));
+      dither += g[q] *
+        static_cast<double>(Cell(a, b, c, q, corner, cellsPerUnit) % (vtkTypeInt64(1) << 24));
     }
     return dither - std::floor(dither);
   }
 
   /** The offset of the face's samples (in [0, 1)^2); sorts a, b, c into their canonical order. */
-  static void Offset(double a[3], double b[3], double c[3], const double corner[3], double cellsPerUnit,
-    double offset[2])
+  static void Offset(double a[3], double b[3], double c[3], const double corner[3],
+    double cellsPerUnit, double offset[2])
   {
-    auto less = [](const double* p, const double* q) { return std::lexicographical_compare(p, p + 3, q, q + 3); };
+    auto less = [](const double* p, const double* q)
+    { return std::lexicographical_compare(p, p + 3, q, q + 3); };
     double* v[3] = { a, b, c };
     std::sort(v, v + 3, less);
     double sorted[9];
@@ -346,29 +357,32 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   std::vector<vtkIdType> first(nBlocks + 1, 0);
   std::atomic<vtkIdType> skipped(0);
   vtkSMPThreadLocal<double> localArea;
-  vtkSMPTools::For(0, nBlocks, [&](vtkIdType b0, vtkIdType b1) {
-    double a[3], b[3], c[3], n[3], twice;
-    vtkIdType localSkipped = 0;
-    double& area = localArea.Local();
-    for (vtkIdType k = b0; k < b1; ++k)
+  vtkSMPTools::For(0, nBlocks,
+    [&](vtkIdType b0, vtkIdType b1)
     {
-      vtkIdType sum = 0;
-      for (vtkIdType t = k * block; t < std::min(nTri, (k + 1) * block); ++t)
+      double a[3], b[3], c[3], n[3], twice;
+      vtkIdType localSkipped = 0;
+      double& area = localArea.Local();
+      for (vtkIdType k = b0; k < b1; ++k)
       {
-        const bool ok = TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
-        // A face without area has no surface to sample: not worth a warning.
-        localSkipped += !ok && std::isfinite(twice) && twice > 0;
-        const double wanted = ok ? 0.5 * twice * perArea : 0.0;
-        area += ok ? 0.5 * twice : 0.0;
-        count[t] = !ok ? 0
-          : wanted < 1e9 ? static_cast<vtkTypeUInt32>(std::floor(wanted + FaceHash::Dither(a, b, c, grid.Origin, cellsPerUnit)))
-          : tooMany; // refused below
-        sum += count[t];
+        vtkIdType sum = 0;
+        for (vtkIdType t = k * block; t < std::min(nTri, (k + 1) * block); ++t)
+        {
+          const bool ok = TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
+          // A face without area has no surface to sample: not worth a warning.
+          localSkipped += !ok && std::isfinite(twice) && twice > 0;
+          const double wanted = ok ? 0.5 * twice * perArea : 0.0;
+          area += ok ? 0.5 * twice : 0.0;
+          count[t] = !ok   ? 0
+            : wanted < 1e9 ? static_cast<vtkTypeUInt32>(std::floor(
+                               wanted + FaceHash::Dither(a, b, c, grid.Origin, cellsPerUnit)))
+                           : tooMany; // refused below
+          sum += count[t];
+        }
+        first[k + 1] = sum;
       }
-      first[k + 1] = sum;
-    }
-    skipped += localSkipped;
-  });
+      skipped += localSkipped;
+    });
   samples.SurfaceArea = 0; // for messages only
   for (double area : localArea)
   {
@@ -382,7 +396,8 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   if (total > maximumNumberOfSamples)
   {
     std::ostringstream msg;
-    msg << "the surface would need " << (total < (vtkIdType(1) << 50) ? std::to_string(total) : "too many")
+    msg << "the surface would need "
+        << (total < (vtkIdType(1) << 50) ? std::to_string(total) : "too many")
         << " rays at SamplingDensity " << density << " and VoxelSize " << grid.Spacing
         << ", more than the " << maximumNumberOfSamples
         << " allowed: raise VoxelSize or lower SamplingDensity";
@@ -396,40 +411,43 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   samples.Normals.resize(3 * total);
   constexpr double alpha1 = 0.7548776662466927;
   constexpr double alpha2 = 0.5698402909980532;
-  vtkSMPTools::For(0, nBlocks, [&](vtkIdType b0, vtkIdType b1) {
-    double a[3], b[3], c[3], n[3], twice, offset[2];
-    for (vtkIdType k = b0; k < b1; ++k)
+  vtkSMPTools::For(0, nBlocks,
+    [&](vtkIdType b0, vtkIdType b1)
     {
-      vtkIdType s = first[k];
-      for (vtkIdType t = k * block; t < std::min(nTri, (k + 1) * block); ++t)
+      double a[3], b[3], c[3], n[3], twice, offset[2];
+      for (vtkIdType k = b0; k < b1; ++k)
       {
-        if (count[t] == 0)
+        vtkIdType s = first[k];
+        for (vtkIdType t = k * block; t < std::min(nTri, (k + 1) * block); ++t)
         {
-          continue;
-        }
-        TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
-        FaceHash::Offset(a, b, c, grid.Origin, cellsPerUnit, offset); // a, b, c in canonical order
-        for (vtkTypeUInt32 j = 0; j < count[t]; ++j, ++s)
-        {
-          const double u = offset[0] + alpha1 * j;
-          const double v = offset[1] + alpha2 * j;
-          PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), &samples.Origins[3 * s]);
-          for (int q = 0; q < 3; ++q)
+          if (count[t] == 0)
           {
-            samples.Normals[3 * s + q] = static_cast<float>(n[q]);
+            continue;
+          }
+          TriangleGeometry(points, cellNormals, tri, t, a, b, c, twice, n);
+          FaceHash::Offset(
+            a, b, c, grid.Origin, cellsPerUnit, offset); // a, b, c in canonical order
+          for (vtkTypeUInt32 j = 0; j < count[t]; ++j, ++s)
+          {
+            const double u = offset[0] + alpha1 * j;
+            const double v = offset[1] + alpha2 * j;
+            PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), &samples.Origins[3 * s]);
+            for (int q = 0; q < 3; ++q)
+            {
+              samples.Normals[3 * s + q] = static_cast<float>(n[q]);
+            }
           }
         }
       }
-    }
-  });
+    });
   return true;
 }
 
 } // namespace
 
 bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
-  double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples,
-  std::string& error, const Ranks& ranks)
+  double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error,
+  const Ranks& ranks)
 {
   samples = RaySamples();
   bool built = true;
@@ -457,8 +475,7 @@ bool CheckPoints(vtkPolyData* input, std::string& error)
   const vtkIdType bad = CountNonFinitePoints(input->GetPoints());
   if (bad > 0)
   {
-    error = std::to_string(bad) + " of the input's " +
-      std::to_string(input->GetNumberOfPoints()) +
+    error = std::to_string(bad) + " of the input's " + std::to_string(input->GetNumberOfPoints()) +
       " points have non-finite coordinates (NaN or infinity); remove them first";
     return false;
   }

@@ -32,10 +32,7 @@ struct RaySamples
   /** Input elements (faces or points) skipped for a zero or non-finite normal. */
   vtkIdType Skipped = 0;
 
-  vtkIdType GetNumberOfSamples() const
-  {
-    return static_cast<vtkIdType>(this->Normals.size() / 3);
-  }
+  vtkIdType GetNumberOfSamples() const { return static_cast<vtkIdType>(this->Normals.size() / 3); }
 };
 
 /**
@@ -53,8 +50,8 @@ struct RaySamples
  * `error` set on that one.
  */
 bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
-  double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples,
-  std::string& error, const Ranks& ranks);
+  double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error,
+  const Ranks& ranks);
 
 /**
  * False, with `error` set, when some points of `input` have non-finite coordinates

@@ -24,8 +24,8 @@ namespace centerlinevote
  * from the origin. Stops early when visit returns false or the ray leaves the grid.
  */
 template <typename Visitor>
-inline void WalkRay(const VoxelGrid& grid, const double origin[3], const float dir[3],
-  double length, Visitor&& visit)
+inline void WalkRay(
+  const VoxelGrid& grid, const double origin[3], const float dir[3], double length, Visitor&& visit)
 {
   const double inv = 1.0 / grid.Spacing;
   const double len = length * inv; // in voxel units
@@ -73,7 +73,8 @@ inline void WalkRay(const VoxelGrid& grid, const double origin[3], const float d
     {
       return;
     }
-    const int a = (tMax[0] <= tMax[1]) ? (tMax[0] <= tMax[2] ? 0 : 2) : (tMax[1] <= tMax[2] ? 1 : 2);
+    const int a =
+      (tMax[0] <= tMax[1]) ? (tMax[0] <= tMax[2] ? 0 : 2) : (tMax[1] <= tMax[2] ? 1 : 2);
     if (tMax[a] > len)
     {
       return;
@@ -92,36 +93,38 @@ inline void WalkRay(const VoxelGrid& grid, const double origin[3], const float d
  * turned its normal), and its vote would make the surface confident.
  * `counts` are held as `layout` says. `visited` is scratch space.
  */
-inline vtkIdType FindVote(const VoxelGrid& grid, const VoxelLayout& layout, const vtkTypeUInt32* counts,
-  vtkTypeUInt32 minimumCount, const double origin[3], const float dir[3], double length,
-  std::vector<vtkIdType>& visited)
+inline vtkIdType FindVote(const VoxelGrid& grid, const VoxelLayout& layout,
+  const vtkTypeUInt32* counts, vtkTypeUInt32 minimumCount, const double origin[3],
+  const float dir[3], double length, std::vector<vtkIdType>& visited)
 {
   vtkTypeUInt32 best = 0;
   vtkIdType runStart = -1, runLength = 0, step = 0;
   bool inRun = false;
   visited.clear();
-  WalkRay(grid, origin, dir, length, [&](vtkIdType v, int i, int j, int k) {
-    visited.push_back(v);
-    const vtkIdType at = layout.Index(v, i, j, k);
-    const vtkTypeUInt32 c = at < 0 ? 0 : counts[at];
-    if (c > best)
+  WalkRay(grid, origin, dir, length,
+    [&](vtkIdType v, int i, int j, int k)
     {
-      best = c;
-      runStart = step;
-      runLength = 1;
-      inRun = true;
-    }
-    else if (c == best && inRun)
-    {
-      ++runLength;
-    }
-    else
-    {
-      inRun = false;
-    }
-    ++step;
-    return true;
-  });
+      visited.push_back(v);
+      const vtkIdType at = layout.Index(v, i, j, k);
+      const vtkTypeUInt32 c = at < 0 ? 0 : counts[at];
+      if (c > best)
+      {
+        best = c;
+        runStart = step;
+        runLength = 1;
+        inRun = true;
+      }
+      else if (c == best && inRun)
+      {
+        ++runLength;
+      }
+      else
+      {
+        inRun = false;
+      }
+      ++step;
+      return true;
+    });
   return (runStart > 0 && best >= minimumCount) ? visited[runStart + (runLength - 1) / 2] : -1;
 }
 

@@ -15,9 +15,9 @@ namespace centerlinevote
 namespace
 {
 
-// Each ray finds the voxel of largest accumulation on it and writes its vote as a key (voxel << 32 | ray): no shared writes, and
-// sorting the keys groups the votes of a voxel in an order that does not depend
-// on the number of threads.
+// Each ray finds the voxel of largest accumulation on it and writes its vote as a key (voxel << 32
+// | ray): no shared writes, and sorting the keys groups the votes of a voxel in an order that does
+// not depend on the number of threads.
 struct FindVotesFunctor
 {
   const RayCasting& Casting;
@@ -36,14 +36,13 @@ struct FindVotesFunctor
   }
 };
 
-
 // Turns each run of keys of one voxel (sorted keys: runs start where the voxel
 // changes) into its tally; sums run over the voters in ray order.
-std::vector<Tally> TallyKeys(const VoxelGrid& grid, const RaySamples& samples,
-  const std::vector<vtkTypeUInt64>& keys)
+std::vector<Tally> TallyKeys(
+  const VoxelGrid& grid, const RaySamples& samples, const std::vector<vtkTypeUInt64>& keys)
 {
-  const vtkIdType n = static_cast<vtkIdType>(
-    std::lower_bound(keys.begin(), keys.end(), NoVote) - keys.begin());
+  const vtkIdType n =
+    static_cast<vtkIdType>(std::lower_bound(keys.begin(), keys.end(), NoVote) - keys.begin());
   std::vector<vtkIdType> starts;
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -54,22 +53,24 @@ std::vector<Tally> TallyKeys(const VoxelGrid& grid, const RaySamples& samples,
   }
   starts.push_back(n);
   std::vector<Tally> tallies(starts.size() - 1);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(tallies.size()), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType r = begin; r < end; ++r)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tallies.size()),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const vtkIdType v = static_cast<vtkIdType>(keys[starts[r]] >> 32);
-      double c[3];
-      grid.Centre(v, c);
-      double sum = 0;
-      for (vtkIdType j = starts[r]; j < starts[r + 1]; ++j)
+      for (vtkIdType r = begin; r < end; ++r)
       {
-        const double* o = &samples.Origins[3 * (keys[j] & 0xffffffffu)];
-        sum += std::sqrt((c[0] - o[0]) * (c[0] - o[0]) + (c[1] - o[1]) * (c[1] - o[1]) +
-          (c[2] - o[2]) * (c[2] - o[2]));
+        const vtkIdType v = static_cast<vtkIdType>(keys[starts[r]] >> 32);
+        double c[3];
+        grid.Centre(v, c);
+        double sum = 0;
+        for (vtkIdType j = starts[r]; j < starts[r + 1]; ++j)
+        {
+          const double* o = &samples.Origins[3 * (keys[j] & 0xffffffffu)];
+          sum += std::sqrt((c[0] - o[0]) * (c[0] - o[0]) + (c[1] - o[1]) * (c[1] - o[1]) +
+            (c[2] - o[2]) * (c[2] - o[2]));
+        }
+        tallies[r] = { v, starts[r + 1] - starts[r], sum };
       }
-      tallies[r] = { v, starts[r + 1] - starts[r], sum };
-    }
-  });
+    });
   return tallies;
 }
 
@@ -85,15 +86,18 @@ std::vector<Tally> MergeTallies(const std::vector<Tally>& mine, const Ranks& ran
   flat.reserve(3 * mine.size());
   for (const Tally& t : mine)
   {
-    flat.insert(flat.end(), { static_cast<double>(t.Voxel), static_cast<double>(t.Votes), t.Distance });
+    flat.insert(
+      flat.end(), { static_cast<double>(t.Voxel), static_cast<double>(t.Votes), t.Distance });
   }
   const std::vector<double> all = ranks.Gather(flat);
   std::vector<Tally> tallies(all.size() / 3);
   for (size_t k = 0; k < tallies.size(); ++k)
   {
-    tallies[k] = { static_cast<vtkIdType>(all[3 * k]), static_cast<vtkIdType>(all[3 * k + 1]), all[3 * k + 2] };
+    tallies[k] = { static_cast<vtkIdType>(all[3 * k]), static_cast<vtkIdType>(all[3 * k + 1]),
+      all[3 * k + 2] };
   }
-  std::stable_sort(tallies.begin(), tallies.end(), [](const Tally& a, const Tally& b) { return a.Voxel < b.Voxel; });
+  std::stable_sort(tallies.begin(), tallies.end(),
+    [](const Tally& a, const Tally& b) { return a.Voxel < b.Voxel; });
   std::vector<Tally> merged;
   for (const Tally& t : tallies)
   {
@@ -126,21 +130,23 @@ std::vector<Tally> TallyVotes(
   return MergeTallies(TallyKeys(casting.Grid, casting.Samples, keys), ranks);
 }
 
-void VoteMaps(const RayCasting& casting, const std::vector<Tally>& tallies, float* confidence,
-  float* radius)
+void VoteMaps(
+  const RayCasting& casting, const std::vector<Tally>& tallies, float* confidence, float* radius)
 {
   const VoxelLayout& layout = casting.Layout;
   std::fill(confidence, confidence + layout.NumberOfValues, 0.f);
   std::fill(radius, radius + layout.NumberOfValues, 0.f);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(tallies.size()), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType k = begin; k < end; ++k)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(tallies.size()),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const Tally& t = tallies[k];
-      const vtkIdType at = layout.Index(t.Voxel); // held: a ray voted there, it crossed it
-      confidence[at] = static_cast<float>(static_cast<double>(t.Votes) / casting.Counts[at]);
-      radius[at] = static_cast<float>(t.Distance / t.Votes);
-    }
-  });
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        const Tally& t = tallies[k];
+        const vtkIdType at = layout.Index(t.Voxel); // held: a ray voted there, it crossed it
+        confidence[at] = static_cast<float>(static_cast<double>(t.Votes) / casting.Counts[at]);
+        radius[at] = static_cast<float>(t.Distance / t.Votes);
+      }
+    });
 }
 
 } // namespace centerlinevote

@@ -51,8 +51,8 @@ std::vector<Tally> TallyVotes(
  * each, 0 where nothing voted): confidence = votes / count, radius = the voters'
  * mean distance.
  */
-void VoteMaps(const RayCasting& casting, const std::vector<Tally>& tallies, float* confidence,
-  float* radius);
+void VoteMaps(
+  const RayCasting& casting, const std::vector<Tally>& tallies, float* confidence, float* radius);
 
 } // namespace centerlinevote
 

@@ -97,7 +97,8 @@ vtkIdType VoxelLayout::VoxelAt(vtkIdType index) const
   constexpr int m = (1 << Shift) - 1;
   const vtkIdType bx = block % this->BlockDimensions[0];
   const vtkIdType by = (block / this->BlockDimensions[0]) % this->BlockDimensions[1];
-  const vtkIdType bz = block / (static_cast<vtkIdType>(this->BlockDimensions[0]) * this->BlockDimensions[1]);
+  const vtkIdType bz =
+    block / (static_cast<vtkIdType>(this->BlockDimensions[0]) * this->BlockDimensions[1]);
   const vtkIdType i = (bx << Shift) + (index & m);
   const vtkIdType j = (by << Shift) + ((index >> Shift) & m);
   const vtkIdType k = (bz << Shift) + ((index >> (2 * Shift)) & m);

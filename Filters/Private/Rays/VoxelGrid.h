@@ -25,8 +25,7 @@ struct VoxelGrid
 
   vtkIdType GetNumberOfVoxels() const
   {
-    return static_cast<vtkIdType>(this->Dimensions[0]) * this->Dimensions[1] *
-      this->Dimensions[2];
+    return static_cast<vtkIdType>(this->Dimensions[0]) * this->Dimensions[1] * this->Dimensions[2];
   }
   /** Whether (i, j, k) is a voxel of the grid. */
   bool Contains(int i, int j, int k) const
@@ -92,7 +91,8 @@ struct VoxelLayout
   vtkIdType BlockOf(int i, int j, int k) const
   {
     return (i >> Shift) +
-      this->BlockDimensions[0] * ((j >> Shift) + static_cast<vtkIdType>(this->BlockDimensions[1]) * (k >> Shift));
+      this->BlockDimensions[0] *
+      ((j >> Shift) + static_cast<vtkIdType>(this->BlockDimensions[1]) * (k >> Shift));
   }
   /** Where voxel v = (i, j, k) is held, or -1 (not held: its value is 0). */
   vtkIdType Index(vtkIdType v, int i, int j, int k) const
@@ -110,7 +110,8 @@ struct VoxelLayout
   vtkIdType Index(vtkIdType v) const
   {
     const vtkIdType nx = this->Dimensions[0], ny = this->Dimensions[1];
-    return this->Index(v, static_cast<int>(v % nx), static_cast<int>((v / nx) % ny), static_cast<int>(v / (nx * ny)));
+    return this->Index(v, static_cast<int>(v % nx), static_cast<int>((v / nx) % ny),
+      static_cast<int>(v / (nx * ny)));
   }
   /** The voxel held at `index`, or -1 when that place of a block is outside the grid. */
   vtkIdType VoxelAt(vtkIdType index) const;

@@ -44,11 +44,16 @@ def in_range(kind, minimum, maximum):
         try:
             value = cast(text)
         except ValueError:
-            raise argparse.ArgumentTypeError("not a%s number: %s" % ("n integer" if cast is int else "", text))
-        if (minimum is not None and not value >= minimum) or (maximum is not None and not value <= maximum):
+            raise argparse.ArgumentTypeError(
+                "not a%s number: %s" % ("n integer" if cast is int else "", text)
+            )
+        if (minimum is not None and not value >= minimum) or (
+            maximum is not None and not value <= maximum
+        ):
             bounds = "[%s, %s]" % (minimum, maximum) if maximum is not None else ">= %s" % minimum
-            raise argparse.ArgumentTypeError("must be %s, not %s" % (
-                "in " + bounds if maximum is not None else bounds, text))
+            raise argparse.ArgumentTypeError(
+                "must be %s, not %s" % ("in " + bounds if maximum is not None else bounds, text)
+            )
         return value
 
     return check
@@ -60,16 +65,32 @@ def add_parameter(group, p):
     default = p.default()
     if p.boolean:
         # Only an option that turns the default off.
-        group.add_argument(*flags, dest=p.name, action="store_const", const=not default, default=None,
-                           help="%s (default: %s)" % (p.summary, "on" if default else "off"))
+        group.add_argument(
+            *flags,
+            dest=p.name,
+            action="store_const",
+            const=not default,
+            default=None,
+            help="%s (default: %s)" % (p.summary, "on" if default else "off"),
+        )
     elif p.choices:
         names = {v: k for k, v in p.choices.items()}
-        group.add_argument(*flags, dest=p.name, choices=sorted(p.choices), default=None,
-                           help="%s (default %s)" % (p.summary, names[default]))
+        group.add_argument(
+            *flags,
+            dest=p.name,
+            choices=sorted(p.choices),
+            default=None,
+            help="%s (default %s)" % (p.summary, names[default]),
+        )
     else:
-        group.add_argument(*flags, dest=p.name, type=in_range(p.kind, p.minimum, p.maximum), default=None,
-                           metavar="X" if p.kind == "double" else "N",
-                           help="%s (default %s)" % (p.summary, "%g" % default))
+        group.add_argument(
+            *flags,
+            dest=p.name,
+            type=in_range(p.kind, p.minimum, p.maximum),
+            default=None,
+            metavar="X" if p.kind == "double" else "N",
+            help="%s (default %s)" % (p.summary, "%g" % default),
+        )
 
 
 def thread_count(text):
@@ -88,18 +109,44 @@ def parser():
         epilog=EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("input", metavar="INPUT", help="mesh or oriented point cloud: OFF, PLY, STL, OBJ, VTP or VTK")
-    p.add_argument("-o", "--output", metavar="OUTPUT.vtp", required=True, help="the centerline graph (VTK XML PolyData)")
-    titles = {"Accumulation": "step 1, accumulation", "Confidence": "step 2, vote", "Graph": "step 3, graph"}
+    p.add_argument(
+        "input",
+        metavar="INPUT",
+        help="mesh or oriented point cloud: OFF, PLY, STL, OBJ, VTP or VTK",
+    )
+    p.add_argument(
+        "-o",
+        "--output",
+        metavar="OUTPUT.vtp",
+        required=True,
+        help="the centerline graph (VTK XML PolyData)",
+    )
+    titles = {
+        "Accumulation": "step 1, accumulation",
+        "Confidence": "step 2, vote",
+        "Graph": "step 3, graph",
+    }
     for stage, _ in _parameters.STAGES:
         group = p.add_argument_group("%s (lengths in input units)" % titles[stage])
         for parameter in _parameters.parameters(stage):
             add_parameter(group, parameter)
     o = p.add_argument_group("more outputs")
-    o.add_argument("--json", metavar="FILE", help="the graph as JSON: nodes, edges, branches, radii, parameters")
-    o.add_argument("--maps", metavar="FILE.vti", help="the accumulation, confidence and radius images")
-    o.add_argument("--png", metavar="FILE", help="a preview: the surface, and the centerline as tubes coloured by radius")
-    p.add_argument("--threads", type=thread_count, metavar="N", help="threads to use (default: all cores)")
+    o.add_argument(
+        "--json",
+        metavar="FILE",
+        help="the graph as JSON: nodes, edges, branches, radii, parameters",
+    )
+    o.add_argument(
+        "--maps", metavar="FILE.vti", help="the accumulation, confidence and radius images"
+    )
+    o.add_argument(
+        "--png",
+        metavar="FILE",
+        help="a preview: the surface, and the centerline as tubes coloured by radius",
+    )
+    p.add_argument(
+        "--threads", type=thread_count, metavar="N", help="threads to use (default: all cores)"
+    )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar and no summary")
     return p
 
@@ -182,7 +229,9 @@ def configure(extract, args):
 
 def used_parameters(extract):
     """Every parameter of the run, by its snake-case name, and the ray length and voxel used."""
-    used = {snake_case(p.name): getattr(extract, "Get" + p.name)() for p in _parameters.parameters()}
+    used = {
+        snake_case(p.name): getattr(extract, "Get" + p.name)() for p in _parameters.parameters()
+    }
     used["accumulation_distance"] = extract.GetEffectiveAccumulationDistance()
     used["voxel_size"] = extract.GetConfidenceImage().GetSpacing()[0]
     return used
@@ -212,7 +261,9 @@ def write_outputs(args, surface, extract):
         from . import preview
 
         try:
-            write_atomically(args.png, lambda temporary: preview.render_png(surface, graph, temporary))
+            write_atomically(
+                args.png, lambda temporary: preview.render_png(surface, graph, temporary)
+            )
         except RuntimeError as error:
             return "cannot write the preview: %s" % error
     return None
@@ -224,9 +275,18 @@ def summary(args, extract):
     stats = graph_to_dict(extract.GetOutput())
     ends = sum(1 for n in stats["nodes"] if n["degree"] == 1)
     junctions = sum(1 for n in stats["nodes"] if n["degree"] >= 3)
-    return "%s: %d vertices, %d branches, %d ends, %d junctions (accumulation distance %g, voxel %g)" % (
-        args.output, len(stats["nodes"]), len(stats["branches"]), ends, junctions,
-        extract.GetEffectiveAccumulationDistance(), extract.GetConfidenceImage().GetSpacing()[0])
+    return (
+        "%s: %d vertices, %d branches, %d ends, %d junctions (accumulation distance %g, voxel %g)"
+        % (
+            args.output,
+            len(stats["nodes"]),
+            len(stats["branches"]),
+            ends,
+            junctions,
+            extract.GetEffectiveAccumulationDistance(),
+            extract.GetConfidenceImage().GetSpacing()[0],
+        )
+    )
 
 
 def main(argv=None):
@@ -265,9 +325,12 @@ def main(argv=None):
     if errors.messages:
         return fail(EXIT_FAILED, errors.messages[0])
     if extract.GetOutput().GetNumberOfPoints() == 0:
-        return fail(EXIT_EMPTY, "no centerline found in %s: check the accumulation distance "
-                    "(%g, must exceed the widest radius) and the normals"
-                    % (args.input, extract.GetEffectiveAccumulationDistance()))
+        return fail(
+            EXIT_EMPTY,
+            "no centerline found in %s: check the accumulation distance "
+            "(%g, must exceed the widest radius) and the normals"
+            % (args.input, extract.GetEffectiveAccumulationDistance()),
+        )
 
     problem = write_outputs(args, surface, extract)
     if problem:

@@ -28,7 +28,9 @@ def properties_folder():
     here = os.path.dirname(os.path.abspath(__file__))
     folder = os.path.join(here, "Properties")
     if not os.path.isdir(folder):
-        raise FileNotFoundError("the parameter files (Properties/*.xml) are not installed beside %s" % here)
+        raise FileNotFoundError(
+            "the parameter files (Properties/*.xml) are not installed beside %s" % here
+        )
     return folder
 
 

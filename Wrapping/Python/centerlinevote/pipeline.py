@@ -23,7 +23,9 @@ def extract_centerline(surface, accumulation_distance=0.0, **parameters):
     known = {snake_case(p.name): p.name for p in _parameters.parameters()}
     unknown = sorted(set(parameters) - set(known))
     if unknown:
-        raise TypeError("unknown parameter %s: use %s" % (", ".join(unknown), ", ".join(sorted(known))))
+        raise TypeError(
+            "unknown parameter %s: use %s" % (", ".join(unknown), ", ".join(sorted(known)))
+        )
     extract = vtkCenterlineExtraction()
     extract.SetInputData(surface)
     extract.SetAccumulationDistance(accumulation_distance)

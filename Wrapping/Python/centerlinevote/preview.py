@@ -19,11 +19,15 @@ class _VirtualDisplay:
         if not xvfb:
             raise RuntimeError("no display: run under xvfb-run, or install Xvfb")
         for number in range(99, 140):
-            if os.path.exists("/tmp/.X11-unix/X%d" % number) or os.path.exists("/tmp/.X%d-lock" % number):
+            if os.path.exists("/tmp/.X11-unix/X%d" % number) or os.path.exists(
+                "/tmp/.X%d-lock" % number
+            ):
                 continue
             self.process = subprocess.Popen(
                 [xvfb, ":%d" % number, "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
-                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+            )
             for _ in range(100):
                 if os.path.exists("/tmp/.X11-unix/X%d" % number):
                     os.environ["DISPLAY"] = ":%d" % number
@@ -46,8 +50,13 @@ def render_png(surface, graph, path, size=(1000, 800)):
     from vtkmodules.vtkFiltersCore import vtkGlyph3D
     from vtkmodules.vtkIOImage import vtkPNGWriter
     from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
-    from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
-                                             vtkRenderWindow, vtkWindowToImageFilter)
+    from vtkmodules.vtkRenderingCore import (
+        vtkActor,
+        vtkPolyDataMapper,
+        vtkRenderer,
+        vtkRenderWindow,
+        vtkWindowToImageFilter,
+    )
     import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL backend)
     import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text of the scalar bar)
 

@@ -52,5 +52,3 @@ def read_surface(path):
     if surface.GetNumberOfPoints() == 0:
         raise InputError("cannot read %s: it holds no points" % path)
     return surface
-
-
