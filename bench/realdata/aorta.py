@@ -1,0 +1,134 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""VMTK's test aorta against VMTK's own centerline, at CenterlineVote's defaults.
+
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/realdata/aorta.py \
+        [--vmtk VMTK_PYTHON] [DATA] [name=value ...]
+
+DATA is the folder of VMTK's test data (default ../shared/data/vmtk, see its
+SOURCE.md; never copied into the project). Scores, in units of the local radius of
+VMTK's centerline (its MaximumInscribedSphereRadius at the nearest point):
+  p95 / max   distance from our vertices to VMTK's centerline;
+  cover       share of VMTK's centerline points within one radius of our graph;
+  ends, junc  degree-1 and degree-3+ vertices (the aorta: 3 ends, 1 junction).
+Extra arguments after DATA are passed to extract_centerline as name=value. With
+--vmtk (the Python of a venv with `pip install vmtk`, see ../shared/TOOLCHAIN.md),
+VMTK's seedless network centerlines (bench/realdata/vmtk_centerlines.py) are scored
+the same way, live. Appends its table to bench/results/aorta.md.
+"""
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOGeometry import vtkSTLReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+import centerlinevote as cv
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def read(path):
+    reader = vtkSTLReader() if path.endswith(".stl") else vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def segments(poly):
+    points = vtk_to_numpy(poly.GetPoints().GetData()).astype(float)
+    lines = poly.GetLines()
+    off = vtk_to_numpy(lines.GetOffsetsArray())
+    con = vtk_to_numpy(lines.GetConnectivityArray())
+    a, b = [], []
+    for c in range(lines.GetNumberOfCells()):
+        chain = con[off[c] : off[c + 1]]
+        a.extend(chain[:-1])
+        b.extend(chain[1:])
+    return points, np.array(a, int), np.array(b, int)
+
+
+def nearest_on(points, a, b, q):
+    """Distance from q to the segments (points[a], points[b]) and the parameter on the nearest."""
+    pa, pb = points[a], points[b]
+    d = pb - pa
+    dd = np.maximum(np.einsum("ij,ij->i", d, d), 1e-300)
+    t = np.clip(np.einsum("ij,ij->i", q - pa, d) / dd, 0, 1)
+    dist = np.linalg.norm(pa + t[:, None] * d - q, axis=1)
+    k = int(np.argmin(dist))
+    return dist[k], k, t[k]
+
+
+def score(graph, reference):
+    rp, ra, rb = segments(reference)
+    radius = vtk_to_numpy(reference.GetPointData().GetArray("MaximumInscribedSphereRadius"))
+    gp, ga, gb = segments(graph)
+    errors = []
+    for q in gp:
+        d, k, t = nearest_on(rp, ra, rb, q)
+        errors.append(d / ((1 - t) * radius[ra[k]] + t * radius[rb[k]]))
+    covered = [nearest_on(gp, ga, gb, q)[0] <= r for q, r in zip(rp, radius)] if len(ga) else [False]
+    degree = np.zeros(len(gp), int)
+    for i, j in {(min(x, y), max(x, y)) for x, y in zip(ga, gb)}:
+        degree[i] += 1
+        degree[j] += 1
+    return {
+        "p95": float(np.percentile(errors, 95)),
+        "max": float(np.max(errors)),
+        "cover": float(np.mean(covered)),
+        "ends": int((degree == 1).sum()),
+        "junc": int((degree >= 3).sum()),
+        "vertices": len(gp),
+    }
+
+
+def vmtk_network(python, surface_path):
+    """VMTK's network centerlines of the surface, and the seconds they took."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "c.vtp")
+        run = subprocess.run([python, os.path.join(HERE, "vmtk_centerlines.py"), surface_path, out],
+                             capture_output=True, text=True, check=True)
+        return read(out), float(run.stdout.strip().splitlines()[-1])
+
+
+def main():
+    args = sys.argv[1:]
+    vmtk = None
+    if args[:1] == ["--vmtk"]:
+        vmtk, args = args[1], args[2:]
+    data = args[0] if args and "=" not in args[0] else os.path.join(HERE, "..", "..", "..", "shared", "data", "vmtk")
+    extra = {}
+    for arg in (a for a in args if "=" in a):
+        name, value = arg.split("=")
+        extra[name] = float(value)
+    reference = read(os.path.join(data, "aorta-centerline.vtp"))
+    rows = ["| surface | tool | p95 | max | cover | ends | junctions | vertices | seconds |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    for name in ("aorta-surface.vtp", "aorta-surface-open-ends.stl"):
+        path = os.path.join(data, name)
+        surface = read(path)
+        start = time.perf_counter()
+        graph, image, extract = cv.extract_centerline(surface, **extra)
+        seconds = time.perf_counter() - start
+        s = score(graph, reference)
+        tool = "CenterlineVote (R %.1f, voxel %.2f)" % (extract.GetEffectiveAccumulationDistance(), image.GetSpacing()[0])
+        rows.append("| %s | %s | %.3f | %.3f | %.3f | %d | %d | %d | %.1f |" % (
+            name, tool, s["p95"], s["max"], s["cover"], s["ends"], s["junc"], s["vertices"], seconds))
+        print(rows[-1], flush=True)
+        if vmtk:
+            lines, seconds = vmtk_network(vmtk, path)
+            s = score(lines, reference)
+            rows.append("| %s | VMTK vmtkCenterlinesNetwork | %.3f | %.3f | %.3f | %d | %d | %d | %.1f |" % (
+                name, s["p95"], s["max"], s["cover"], s["ends"], s["junc"], s["vertices"], seconds))
+            print(rows[-1], flush=True)
+    results = os.path.join(HERE, "..", "results", "aorta.md")
+    with open(results, "a") as f:
+        f.write("\n## %s\n\n%s\n" % (" ".join("%s=%s" % kv for kv in extra.items()) or "defaults", "\n".join(rows)))
+
+
+if __name__ == "__main__":
+    main()
