@@ -108,7 +108,8 @@ int vtkAccumulationConfidence::RequestData(
   const centerlinevote::VoxelLayout& layout = casting.Layout;
   this->UpdateProgress(0.1);
 
-  std::vector<vtkTypeUInt64> keys = centerlinevote::FindVotes(casting);
+  std::vector<vtkTypeUInt64> keys = centerlinevote::FindVotes(
+    casting, centerlinevote::StageProgress(this, 0.1, 0.5, !ranks.Parallel()));
   this->UpdateProgress(0.5);
   if (ranks.Any(centerlinevote::AbortRequested(this)))
   {

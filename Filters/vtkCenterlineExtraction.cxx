@@ -50,8 +50,14 @@ struct StageProgress
       [](vtkObject* caller, unsigned long, void* self, void*)
       {
         auto* stage = static_cast<StageProgress*>(self);
-        stage->Owner->UpdateProgress(
-          stage->Begin + stage->Width * static_cast<vtkAlgorithm*>(caller)->GetProgress());
+        auto* inner = static_cast<vtkAlgorithm*>(caller);
+        stage->Owner->UpdateProgress(stage->Begin + stage->Width * inner->GetProgress());
+        // A request to stop this filter (ParaView's button; Ctrl-C in the command
+        // line tool: both reach it through its progress observers) stops the inner one.
+        if (stage->Owner->GetAbortExecute())
+        {
+          inner->SetAbortExecute(1);
+        }
       });
   }
   void Watch(vtkAlgorithm* algorithm)
@@ -240,7 +246,12 @@ int vtkCenterlineExtraction::RequestData(
   this->UpdateSurface(input);
   if (this->InnerFailed)
   {
-    this->Accumulation->Modified(); // run again, and say again why it fails
+    this->Accumulation->Modified(); // run again, and say again why it failed or stopped
+  }
+  for (vtkAlgorithm* inner : { static_cast<vtkAlgorithm*>(this->Accumulation),
+         static_cast<vtkAlgorithm*>(this->Confidence), static_cast<vtkAlgorithm*>(this->Graph) })
+  {
+    inner->SetAbortExecute(0);
   }
 
   centerlinevote::InnerErrors errors;
@@ -253,7 +264,8 @@ int vtkCenterlineExtraction::RequestData(
   p3.Watch(this->Graph);
 
   this->Graph->Update();
-  this->InnerFailed = !errors.Messages.empty();
+  // A stopped step left an empty output that is up to date: run it again next time.
+  this->InnerFailed = !errors.Messages.empty() || this->GetAbortExecute();
   if (!errors.Warnings.empty())
   {
     vtkWarningMacro(<< errors.Warnings);

@@ -262,9 +262,16 @@ int vtkNormalAccumulation::RequestData(
   const double smoothing = this->SmoothNormals
     ? (this->NormalSmoothingRadius > 0 ? this->NormalSmoothingRadius : DefaultSmoothingShare * dacc)
     : 0.0;
-  centerlinevote::BuildRaySamples(
-    input, grid, this->SamplingDensity, smoothing, maximumRays, samples, error, ranks);
+  // Progress: samples and normals to 0.3, then the passes over the rays.
+  const bool alone = !ranks.Parallel();
+  using centerlinevote::StageProgress;
+  centerlinevote::BuildRaySamples(input, grid, this->SamplingDensity, smoothing, maximumRays,
+    samples, error, ranks, StageProgress(this, 0, 0.3, alone));
   error = ranks.FirstError(error);
+  if (ranks.Any(centerlinevote::AbortRequested(this)))
+  {
+    return 1; // stopped: the output stays empty
+  }
   if (!error.empty())
   {
     vtkErrorMacro(<< "Cannot cast rays: " << error << ".");
@@ -300,7 +307,7 @@ int vtkNormalAccumulation::RequestData(
     vtkWarningMacro(<< skipped << (samples.FromPointCloud ? " points" : " faces")
                     << " were skipped for a zero or non-finite normal.");
   }
-  this->UpdateProgress(0.1);
+  this->UpdateProgress(0.3);
 
   const vtkIdType nRays = samples.GetNumberOfSamples();
   std::vector<char> alongNormal(nRays, this->OrientationMode == INWARD ? 1 : 0);
@@ -314,7 +321,12 @@ int vtkNormalAccumulation::RequestData(
     layout.Shape(grid);
     std::vector<vtkTypeUInt32> touched(static_cast<size_t>(VoxelLayout::CountBlocks(grid)), 0);
     centerlinevote::MarkBlocks(grid, layout, samples, dacc,
-      this->OrientationMode == AUTOMATIC ? nullptr : &alongNormal, touched);
+      this->OrientationMode == AUTOMATIC ? nullptr : &alongNormal, touched,
+      StageProgress(this, 0.3, 0.4, alone));
+    if (ranks.Any(centerlinevote::AbortRequested(this)))
+    {
+      return 1;
+    }
     ranks.Sum(touched.data(), static_cast<vtkIdType>(touched.size())); // blocks any process needs
     layout.Blocks(grid, touched);
     if (layout.NumberOfValues > this->MaximumNumberOfVoxels)
@@ -336,20 +348,28 @@ int vtkNormalAccumulation::RequestData(
 
   if (this->OrientationMode == AUTOMATIC)
   {
-    centerlinevote::AccumulateRays(grid, layout, samples, dacc, nullptr, counts->GetPointer(0));
+    centerlinevote::AccumulateRays(grid, layout, samples, dacc, nullptr, counts->GetPointer(0),
+      StageProgress(this, 0.4, 0.6, alone));
     ranks.Sum(counts->GetPointer(0), nValues);
-    this->UpdateProgress(0.4);
     if (ranks.Any(centerlinevote::AbortRequested(this)))
     {
-      return 1; // aborted: the output stays empty
+      return 1; // stopped: the output stays empty
     }
-    centerlinevote::ChooseDirections(
-      grid, layout, samples, dacc, counts->GetPointer(0), alongNormal);
+    centerlinevote::ChooseDirections(grid, layout, samples, dacc, counts->GetPointer(0),
+      alongNormal, StageProgress(this, 0.6, 0.75, alone));
     counts->FillValue(0);
-    this->UpdateProgress(0.6);
+    if (ranks.Any(centerlinevote::AbortRequested(this)))
+    {
+      return 1;
+    }
   }
-  centerlinevote::AccumulateRays(grid, layout, samples, dacc, &alongNormal, counts->GetPointer(0));
+  centerlinevote::AccumulateRays(grid, layout, samples, dacc, &alongNormal, counts->GetPointer(0),
+    StageProgress(this, this->OrientationMode == AUTOMATIC ? 0.75 : 0.4, 0.95, alone));
   ranks.Sum(counts->GetPointer(0), nValues); // every process holds the whole image
+  if (ranks.Any(centerlinevote::AbortRequested(this)))
+  {
+    return 1;
+  }
   this->UpdateProgress(0.95);
 
   output->SetExtent(

@@ -218,3 +218,112 @@ def test_progress_bar_on_a_terminal_only(tmp_path):
     assert process.returncode == 0
     assert b"centerline [" in seen and b"100%" in seen
     assert b"centerline [" not in out  # stdout is a pipe: no bar there
+
+
+def test_version():
+    from centerlinevote import __version__
+
+    code, out, _ = run("--version")
+    assert code == 0 and out.strip() == "centerlinevote " + __version__
+
+
+@pytest.mark.parametrize(
+    "outputs,message",
+    [
+        (["-o", "{input}"], "is the input"),
+        (["-o", "{tmp}/g.vtp", "--json", "{tmp}/g.vtp"], "name the same file"),
+        (["-o", "{tmp}/g.vtp", "--json", "{tmp}/g.vtp.txt"], "writes a .json file"),
+        (["-o", "{tmp}/g.vtp", "--maps", "{tmp}/maps.vtp"], "writes a .vti file"),
+        (["-o", "{tmp}/g.vtp", "--png", "/proc/preview.png"], "cannot write /proc/preview.png"),
+        (["-o", "/proc/g.vtp"], "cannot write /proc/g.vtp"),
+        (["-o", "{tmp}/folder.vtp"], "is a folder"),
+    ],
+)
+def test_outputs_are_checked_before_any_work(tmp_path, outputs, message):
+    import shutil
+
+    given = tmp_path / "input.off"
+    shutil.copy(SAMPLE, given)
+    (tmp_path / "folder.vtp").mkdir()
+    keep = tmp_path / "g.vtp"
+    keep.write_text("an earlier result")
+    args = [a.format(input=given, tmp=tmp_path) for a in outputs]
+    code, _, err = run(str(given), *args, "-R", "8")
+    assert code == 2, err
+    assert message in err and "Traceback" not in err
+    assert given.read_bytes() == open(SAMPLE, "rb").read()
+    assert keep.read_text() == "an earlier result"
+    assert not [n for n in os.listdir(tmp_path) if n.startswith(".centerlinevote-")]
+
+
+def test_a_failed_write_changes_no_file(tmp_path, monkeypatch, capsys):
+    """All outputs or none: the maps fail to write, the existing graph stays as it was."""
+    from centerlinevote import cli
+
+    keep = tmp_path / "g.vtp"
+    keep.write_text("an earlier result")
+    writer = cli.vtk_writer
+
+    def failing(writer_class, data, path):
+        if path.endswith(".vti"):
+
+            def fail(temporary):
+                raise OSError(28, "No space left on device")
+
+            return fail
+        return writer(writer_class, data, path)
+
+    monkeypatch.setattr(cli, "vtk_writer", failing)
+    code = cli.main([SAMPLE, "-o", str(keep), "--maps", str(tmp_path / "m.vti"), "-R", "8", "-q"])
+    assert code == cli.EXIT_WRITE
+    assert "no file was changed" in capsys.readouterr().err
+    assert keep.read_text() == "an earlier result"
+    assert sorted(os.listdir(tmp_path)) == ["g.vtp"]
+
+
+def test_a_folder_or_an_empty_file_as_input_is_one_clear_line(tmp_path):
+    code, _, err = run(str(tmp_path), "-o", str(tmp_path / "g.vtp"))
+    assert code == 3 and "is a folder" in err and len(err.strip().splitlines()) == 1
+    empty = tmp_path / "empty.vtp"
+    empty.write_text("")
+    code, _, err = run(str(empty), "-o", str(tmp_path / "g.vtp"))
+    assert code == 3, err
+    assert len(err.strip().splitlines()) == 1 and "\x1b[" not in err, err
+
+
+@pytest.mark.parametrize("signal_name", ["SIGINT", "SIGTERM"])
+def test_an_interrupt_stops_the_run_and_changes_no_file(tmp_path, signal_name):
+    import signal
+    import time
+
+    keep = tmp_path / "g.vtp"
+    keep.write_text("an earlier result")
+    # A run of minutes: a thousand rays per voxel face.
+    process = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "centerlinevote",
+            SAMPLE,
+            "-o",
+            str(keep),
+            "-R",
+            "8",
+            "--sampling-density",
+            "1000",
+            "--threads",
+            "1",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(3)
+    sent = time.perf_counter()
+    process.send_signal(getattr(signal, signal_name))
+    _, err = process.communicate(timeout=30)
+    assert time.perf_counter() - sent < 2, "the run went on after the signal"
+    assert process.returncode == 130, err
+    assert "interrupted" in err and "Traceback" not in err
+    assert keep.read_text() == "an earlier result"
+    assert sorted(os.listdir(tmp_path)) == ["g.vtp"]

@@ -71,7 +71,9 @@ def score(graph, reference):
     for q in gp:
         d, k, t = nearest_on(rp, ra, rb, q)
         errors.append(d / ((1 - t) * radius[ra[k]] + t * radius[rb[k]]))
-    covered = [nearest_on(gp, ga, gb, q)[0] <= r for q, r in zip(rp, radius)] if len(ga) else [False]
+    covered = (
+        [nearest_on(gp, ga, gb, q)[0] <= r for q, r in zip(rp, radius)] if len(ga) else [False]
+    )
     degree = np.zeros(len(gp), int)
     for i, j in {(min(x, y), max(x, y)) for x, y in zip(ga, gb)}:
         degree[i] += 1
@@ -90,8 +92,12 @@ def vmtk_network(python, surface_path):
     """VMTK's network centerlines of the surface, and the seconds they took."""
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "c.vtp")
-        run = subprocess.run([python, os.path.join(HERE, "vmtk_centerlines.py"), surface_path, out],
-                             capture_output=True, text=True, check=True)
+        run = subprocess.run(
+            [python, os.path.join(HERE, "vmtk_centerlines.py"), surface_path, out],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
         return read(out), float(run.stdout.strip().splitlines()[-1])
 
 
@@ -100,14 +106,20 @@ def main():
     vmtk = None
     if args[:1] == ["--vmtk"]:
         vmtk, args = args[1], args[2:]
-    data = args[0] if args and "=" not in args[0] else os.path.join(HERE, "..", "..", "..", "shared", "data", "vmtk")
+    data = (
+        args[0]
+        if args and "=" not in args[0]
+        else os.path.join(HERE, "..", "..", "..", "shared", "data", "vmtk")
+    )
     extra = {}
     for arg in (a for a in args if "=" in a):
         name, value = arg.split("=")
         extra[name] = float(value)
     reference = read(os.path.join(data, "aorta-centerline.vtp"))
-    rows = ["| surface | tool | p95 | max | cover | ends | junctions | vertices | seconds |",
-            "|---|---|---|---|---|---|---|---|---|"]
+    rows = [
+        "| surface | tool | p95 | max | cover | ends | junctions | vertices | seconds |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for name in ("aorta-surface.vtp", "aorta-surface-open-ends.stl"):
         path = os.path.join(data, name)
         surface = read(path)
@@ -115,19 +127,48 @@ def main():
         graph, image, extract = cv.extract_centerline(surface, **extra)
         seconds = time.perf_counter() - start
         s = score(graph, reference)
-        tool = "CenterlineVote (R %.1f, voxel %.2f)" % (extract.GetEffectiveAccumulationDistance(), image.GetSpacing()[0])
-        rows.append("| %s | %s | %.3f | %.3f | %.3f | %d | %d | %d | %.1f |" % (
-            name, tool, s["p95"], s["max"], s["cover"], s["ends"], s["junc"], s["vertices"], seconds))
+        tool = "CenterlineVote (R %.1f, voxel %.2f)" % (
+            extract.GetEffectiveAccumulationDistance(),
+            image.GetSpacing()[0],
+        )
+        rows.append(
+            "| %s | %s | %.3f | %.3f | %.3f | %d | %d | %d | %.1f |"
+            % (
+                name,
+                tool,
+                s["p95"],
+                s["max"],
+                s["cover"],
+                s["ends"],
+                s["junc"],
+                s["vertices"],
+                seconds,
+            )
+        )
         print(rows[-1], flush=True)
         if vmtk:
             lines, seconds = vmtk_network(vmtk, path)
             s = score(lines, reference)
-            rows.append("| %s | VMTK vmtkCenterlinesNetwork | %.3f | %.3f | %.3f | %d | %d | %d | %.1f |" % (
-                name, s["p95"], s["max"], s["cover"], s["ends"], s["junc"], s["vertices"], seconds))
+            rows.append(
+                "| %s | VMTK vmtkCenterlinesNetwork | %.3f | %.3f | %.3f | %d | %d | %d | %.1f |"
+                % (
+                    name,
+                    s["p95"],
+                    s["max"],
+                    s["cover"],
+                    s["ends"],
+                    s["junc"],
+                    s["vertices"],
+                    seconds,
+                )
+            )
             print(rows[-1], flush=True)
     results = os.path.join(HERE, "..", "results", "aorta.md")
     with open(results, "a") as f:
-        f.write("\n## %s\n\n%s\n" % (" ".join("%s=%s" % kv for kv in extra.items()) or "defaults", "\n".join(rows)))
+        f.write(
+            "\n## %s\n\n%s\n"
+            % (" ".join("%s=%s" % kv for kv in extra.items()) or "defaults", "\n".join(rows))
+        )
 
 
 if __name__ == "__main__":

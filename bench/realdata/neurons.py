@@ -43,7 +43,13 @@ def read_swc(path):
 
 def median_edge(obj):
     v = np.array([[float(x) for x in l.split()[1:4]] for l in open(obj) if l.startswith("v ")])
-    f = np.array([[int(x.split("/")[0]) - 1 for x in l.split()[1:4]] for l in open(obj) if l.startswith("f ")])
+    f = np.array(
+        [
+            [int(x.split("/")[0]) - 1 for x in l.split()[1:4]]
+            for l in open(obj)
+            if l.startswith("f ")
+        ]
+    )
     return float(np.median(np.linalg.norm(v[f[:, 0]] - v[f[:, 1]], axis=1)))
 
 
@@ -73,7 +79,11 @@ def graph_of(path):
     r.SetFileName(path)
     r.Update()
     g = r.GetOutput()
-    points = vtk_to_numpy(g.GetPoints().GetData()).astype(float) if g.GetNumberOfPoints() else np.zeros((0, 3))
+    points = (
+        vtk_to_numpy(g.GetPoints().GetData()).astype(float)
+        if g.GetNumberOfPoints()
+        else np.zeros((0, 3))
+    )
     edges = set()
     lines = g.GetLines()
     if lines.GetNumberOfCells():
@@ -115,8 +125,10 @@ def cover(points, edges, xyz, reach):
 def main():
     data = sys.argv[1]
     extra = sys.argv[2:]
-    rows = ["| cell | mesh vertices | cover | pieces | loops | vertices | dacc | seconds | peak MB |",
-            "|---|---|---|---|---|---|---|---|---|"]
+    rows = [
+        "| cell | mesh vertices | cover | pieces | loops | vertices | dacc | seconds | peak MB |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for obj in sorted(glob.glob(os.path.join(data, "obj", "*.obj"))):
         name = os.path.splitext(os.path.basename(obj))[0]
         xyz, radius, parent = read_swc(os.path.join(data, "swc", name + ".swc"))
@@ -126,9 +138,24 @@ def main():
             out = os.path.join(tmp, "g.vtp")
             before = resource.getrusage(resource.RUSAGE_CHILDREN)
             run = subprocess.run(
-                ["/usr/bin/time", "-f", "%e %M", os.path.join(ROOT, "build", "bin", "centerlinevote"),
-                 obj, "-o", out, "-q", "--threads", "1", "--json", out + ".json", *extra],
-                capture_output=True, text=True)
+                [
+                    "/usr/bin/time",
+                    "-f",
+                    "%e %M",
+                    os.path.join(ROOT, "build", "bin", "centerlinevote"),
+                    obj,
+                    "-o",
+                    out,
+                    "-q",
+                    "--threads",
+                    "1",
+                    "--json",
+                    out + ".json",
+                    *extra,
+                ],
+                capture_output=True,
+                text=True,
+            )
             seconds, kb = run.stderr.strip().splitlines()[-1].split()
             if run.returncode != 0:
                 rows.append("| %s | failed: %s |" % (name, run.stderr.strip().splitlines()[0]))
@@ -141,8 +168,10 @@ def main():
         loops = len(edges) - len(points) + pieces
         c = cover(points, edges, xyz[keep], np.maximum(radius[keep], edge))
         dacc = "%.0f" % used["accumulation_distance"]
-        rows.append("| %s | %d | %.2f | %d | %d | %d | %s | %s | %.0f |"
-                    % (name, vertices, c, pieces, loops, len(points), dacc, seconds, int(kb) / 1024))
+        rows.append(
+            "| %s | %d | %.2f | %d | %d | %d | %s | %s | %.0f |"
+            % (name, vertices, c, pieces, loops, len(points), dacc, seconds, int(kb) / 1024)
+        )
         print(rows[-1], flush=True)
     return rows
 

@@ -136,28 +136,34 @@ struct MarkFunctor
 
 } // namespace
 
-void MarkBlocks(const VoxelGrid& grid, const VoxelLayout& shape, const RaySamples& samples,
-  double length, const std::vector<char>* alongNormal, std::vector<vtkTypeUInt32>& touched)
+bool MarkBlocks(const VoxelGrid& grid, const VoxelLayout& shape, const RaySamples& samples,
+  double length, const std::vector<char>* alongNormal, std::vector<vtkTypeUInt32>& touched,
+  const StageProgress& progress)
 {
-  vtkSMPTools::For(0, samples.GetNumberOfSamples(),
+  return ForInBatches(samples.GetNumberOfSamples(),
     MarkFunctor{ grid, shape, samples, length, alongNormal,
-      reinterpret_cast<std::atomic<vtkTypeUInt32>*>(touched.data()) });
+      reinterpret_cast<std::atomic<vtkTypeUInt32>*>(touched.data()) },
+    progress);
 }
 
-void AccumulateRays(const VoxelGrid& grid, const VoxelLayout& layout, const RaySamples& samples,
-  double length, const std::vector<char>* alongNormal, vtkTypeUInt32* counts)
+bool AccumulateRays(const VoxelGrid& grid, const VoxelLayout& layout, const RaySamples& samples,
+  double length, const std::vector<char>* alongNormal, vtkTypeUInt32* counts,
+  const StageProgress& progress)
 {
-  vtkSMPTools::For(0, samples.GetNumberOfSamples(),
+  return ForInBatches(samples.GetNumberOfSamples(),
     AccumulateFunctor{ grid, layout, samples, length, alongNormal,
-      reinterpret_cast<std::atomic<vtkTypeUInt32>*>(counts) });
+      reinterpret_cast<std::atomic<vtkTypeUInt32>*>(counts) },
+    progress);
 }
 
-void ChooseDirections(const VoxelGrid& grid, const VoxelLayout& layout, const RaySamples& samples,
-  double length, const vtkTypeUInt32* counts, std::vector<char>& alongNormal)
+bool ChooseDirections(const VoxelGrid& grid, const VoxelLayout& layout, const RaySamples& samples,
+  double length, const vtkTypeUInt32* counts, std::vector<char>& alongNormal,
+  const StageProgress& progress)
 {
-  vtkSMPTools::For(0, samples.GetNumberOfSamples(),
+  return ForInBatches(samples.GetNumberOfSamples(),
     ChooseFunctor{ grid, layout, samples, length,
-      reinterpret_cast<const std::atomic<vtkTypeUInt32>*>(counts), alongNormal });
+      reinterpret_cast<const std::atomic<vtkTypeUInt32>*>(counts), alongNormal },
+    progress);
 }
 
 } // namespace centerlinevote

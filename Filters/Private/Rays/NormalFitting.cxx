@@ -128,11 +128,12 @@ Eigen::Vector3d JetNormal(const double* xyz, vtkIdList* ids, const Eigen::Vector
   return n.allFinite() ? Eigen::Vector3d(n.normalized()) : plane;
 }
 
-void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks)
+bool SmoothNormals(
+  RaySamples& samples, double radius, const Ranks& ranks, const StageProgress& progress)
 {
   if (!(radius > 0))
   {
-    return;
+    return true;
   }
   const std::vector<double> ghosts =
     ranks.Parallel() ? GhostSamples(samples, radius, ranks) : std::vector<double>();
@@ -140,7 +141,7 @@ void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks)
   const vtkIdType nGhosts = static_cast<vtkIdType>(ghosts.size() / 6);
   if (n == 0 || n + nGhosts < 2)
   {
-    return;
+    return true;
   }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -160,7 +161,8 @@ void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks)
   locator->BuildLocator(); // once, on this thread: the queries below are then thread safe
   std::vector<float> smoothed(samples.Normals.size());
   vtkSMPThreadLocalObject<vtkIdList> neighbours;
-  vtkSMPTools::For(0, n,
+  const bool done = ForInBatches(
+    n,
     [&](vtkIdType begin, vtkIdType end)
     {
       vtkIdList* ids = neighbours.Local();
@@ -216,8 +218,13 @@ void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks)
           smoothed[3 * s + a] = static_cast<float>(sum[a]);
         }
       }
-    });
-  samples.Normals.swap(smoothed);
+    },
+    progress);
+  if (done)
+  {
+    samples.Normals.swap(smoothed);
+  }
+  return done;
 }
 
 } // namespace centerlinevote

@@ -26,8 +26,10 @@ namespace centerlinevote
  * the plane down far better than their normals. With several processes, the
  * samples of the other pieces within `radius` of this one's are fetched first
  * (ghosts), so that the result is the same however the surface is split.
+ * Reports `progress`; false (the normals as they were) when the user stopped it.
  */
-void SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks);
+bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
+  const StageProgress& progress = StageProgress());
 
 } // namespace centerlinevote
 

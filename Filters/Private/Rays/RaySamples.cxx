@@ -319,7 +319,8 @@ struct FaceHash
 };
 
 bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double density,
-  vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error)
+  vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error,
+  const StageProgress& progress)
 {
   vtkSmartPointer<vtkPolyData> surface = input;
   if (input->GetNumberOfStrips() > 0)
@@ -357,7 +358,8 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   std::vector<vtkIdType> first(nBlocks + 1, 0);
   std::atomic<vtkIdType> skipped(0);
   vtkSMPThreadLocal<double> localArea;
-  vtkSMPTools::For(0, nBlocks,
+  const bool counted = ForInBatches(
+    nBlocks,
     [&](vtkIdType b0, vtkIdType b1)
     {
       double a[3], b[3], c[3], n[3], twice;
@@ -382,7 +384,12 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
         first[k + 1] = sum;
       }
       skipped += localSkipped;
-    });
+    },
+    progress.Part(0, 0.4));
+  if (!counted)
+  {
+    return false;
+  }
   samples.SurfaceArea = 0; // for messages only
   for (double area : localArea)
   {
@@ -411,7 +418,8 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   samples.Normals.resize(3 * total);
   constexpr double alpha1 = 0.7548776662466927;
   constexpr double alpha2 = 0.5698402909980532;
-  vtkSMPTools::For(0, nBlocks,
+  return ForInBatches(
+    nBlocks,
     [&](vtkIdType b0, vtkIdType b1)
     {
       double a[3], b[3], c[3], n[3], twice, offset[2];
@@ -439,22 +447,23 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
           }
         }
       }
-    });
-  return true;
+    },
+    progress.Part(0.4, 1));
 }
 
 } // namespace
 
 bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error,
-  const Ranks& ranks)
+  const Ranks& ranks, const StageProgress& progress)
 {
   samples = RaySamples();
   bool built = true;
   if (input && input->GetPoints() && input->GetNumberOfPoints() > 0)
   {
     built = input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0
-      ? BuildSurfaceSamples(input, grid, density, maximumNumberOfSamples, samples, error)
+      ? BuildSurfaceSamples(
+          input, grid, density, maximumNumberOfSamples, samples, error, progress.Part(0, 0.3))
       : BuildPointCloudSamples(input, samples, error);
   }
   // (Nothing to sample: no rays, not an error.)
@@ -462,8 +471,7 @@ bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   {
     return false;
   }
-  SmoothNormals(samples, smoothingRadius, ranks);
-  return true;
+  return SmoothNormals(samples, smoothingRadius, ranks, progress.Part(0.3, 1));
 }
 
 bool CheckPoints(vtkPolyData* input, std::string& error)

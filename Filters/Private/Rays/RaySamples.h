@@ -9,6 +9,7 @@
 #ifndef CenterlineVoteRaySamples_h
 #define CenterlineVoteRaySamples_h
 
+#include "Private/Pipeline/Requests.h"
 #include "Private/Rays/VoxelGrid.h"
 
 #include <string>
@@ -48,10 +49,11 @@ struct RaySamples
  * sentence for the user when the input cannot give rays. Collective over `ranks`
  * (each with its piece of the surface): false on every process when one fails,
  * `error` set on that one.
+ * Reports `progress` as it goes; false, with `error` empty, when the user stopped it.
  */
 bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error,
-  const Ranks& ranks);
+  const Ranks& ranks, const StageProgress& progress = StageProgress());
 
 /**
  * False, with `error` set, when some points of `input` have non-finite coordinates

@@ -116,10 +116,10 @@ std::vector<Tally> MergeTallies(const std::vector<Tally>& mine, const Ranks& ran
 
 } // namespace
 
-std::vector<vtkTypeUInt64> FindVotes(const RayCasting& casting)
+std::vector<vtkTypeUInt64> FindVotes(const RayCasting& casting, const StageProgress& progress)
 {
   std::vector<vtkTypeUInt64> keys(casting.Samples.GetNumberOfSamples());
-  vtkSMPTools::For(0, static_cast<vtkIdType>(keys.size()), FindVotesFunctor{ casting, keys });
+  ForInBatches(static_cast<vtkIdType>(keys.size()), FindVotesFunctor{ casting, keys }, progress);
   return keys;
 }
 

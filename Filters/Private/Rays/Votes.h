@@ -10,6 +10,8 @@
 #ifndef CenterlineVoteVotes_h
 #define CenterlineVoteVotes_h
 
+#include "Private/Pipeline/Requests.h"
+
 #include "vtkType.h"
 
 #include <limits>
@@ -34,9 +36,11 @@ constexpr vtkTypeUInt64 NoVote = std::numeric_limits<vtkTypeUInt64>::max();
 /**
  * Each ray's vote as a key (voxel << 32 | ray), NoVote for none: no shared
  * writes, and sorting the keys groups the votes of a voxel in an order that does
- * not depend on the number of threads.
+ * not depend on the number of threads. Reports `progress`; stopped by the user, some
+ * keys are left unset (the caller checks and gives up).
  */
-std::vector<vtkTypeUInt64> FindVotes(const RayCasting& casting);
+std::vector<vtkTypeUInt64> FindVotes(
+  const RayCasting& casting, const StageProgress& progress = StageProgress());
 
 /**
  * The tallies of the voted voxels, in voxel order, added up over the processes

@@ -13,19 +13,35 @@ The VTK filters, as ordinary VTK classes::
 and a few helpers for scripts: :func:`read_surface` (``reading``), :func:`extract_centerline`
 (``pipeline``), :func:`graph_to_dict` (``export``), :class:`ErrorLog` (``errors``); the
 parameters, with their documentation and defaults, in ``parameters``; the command line
-tool in ``cli``.
+tool in ``cli``. The names load on first use, so that ``import centerlinevote`` (and the
+command line tool, which checks it) works in a Python without VTK.
 """
-from .CenterlineVoteFilters import (  # noqa: F401  (the public classes)
-    vtkAccumulationConfidence,
-    vtkCenterlineExtraction,
-    vtkGeodesicCenterlineGraph,
-    vtkNormalAccumulation,
-    vtkOFFReader,
-)
-
-from .errors import ErrorLog  # noqa: F401
-from .export import graph_to_dict  # noqa: F401
-from .reading import SURFACE_FORMATS, InputError, read_surface  # noqa: F401
-from .pipeline import extract_centerline  # noqa: F401
+import importlib
 
 __version__ = "0.1.0"
+
+# Public name -> the module that defines it.
+_NAMES = {
+    "vtkAccumulationConfidence": ".CenterlineVoteFilters",
+    "vtkCenterlineExtraction": ".CenterlineVoteFilters",
+    "vtkGeodesicCenterlineGraph": ".CenterlineVoteFilters",
+    "vtkNormalAccumulation": ".CenterlineVoteFilters",
+    "vtkOFFReader": ".CenterlineVoteFilters",
+    "ErrorLog": ".errors",
+    "graph_to_dict": ".export",
+    "SURFACE_FORMATS": ".reading",
+    "InputError": ".reading",
+    "read_surface": ".reading",
+    "extract_centerline": ".pipeline",
+}
+__all__ = sorted(_NAMES)
+
+
+def __getattr__(name):
+    if name in _NAMES:
+        return getattr(importlib.import_module(_NAMES[name], __name__), name)
+    raise AttributeError("module 'centerlinevote' has no attribute %r" % name)
+
+
+def __dir__():
+    return sorted(list(globals()) + list(_NAMES))

@@ -7,22 +7,35 @@ import sys
 import tempfile
 
 from . import parameters as _parameters
-from .pipeline import snake_case
+from .parameters import snake_case
 
 EXIT_OK = 0
 EXIT_USAGE = 2  # argparse's own
 EXIT_INPUT = 3  # the input file cannot be used
 EXIT_FAILED = 4  # the method refused the input or the parameters
 EXIT_EMPTY = 5  # it ran, but found no centerline
+EXIT_WRITE = 6  # an output could not be written (no file was changed)
+EXIT_NO_VTK = 7  # this Python cannot import VTK
+EXIT_INTERRUPTED = 130  # SIGINT or SIGTERM (no file was changed)
+
+#: The outputs: option, its attribute, the extension of what is written there.
+OUTPUTS = (
+    ("-o", "output", ".vtp"),
+    ("--json", "json", ".json"),
+    ("--maps", "maps", ".vti"),
+    ("--png", "png", ".png"),
+)
 
 EPILOG = """\
 lengths are in the units of the input file; defaults are the filters' own. Output:
 a VTK PolyData (.vtp) whose points are the graph vertices (point data Radius,
 Confidence, Degree) and whose lines are its branches (cell data BranchId, Length).
 
-exit codes: 0 done, 2 bad arguments, 3 input file missing or unreadable,
-4 the input or the parameters were refused (the message says why),
-5 no centerline found.
+exit codes: 0 done, 2 bad arguments or an output that cannot be written (found
+before any work), 3 input file missing or unreadable, 4 the input or the
+parameters were refused (the message says why), 5 no centerline found (no file
+written), 6 an output could not be written, 7 this Python has no VTK, 130
+interrupted (Ctrl-C or SIGTERM). On any error no existing file is changed.
 """
 
 #: Short and earlier names of some parameters' options; the others are --kebab-case of the name.
@@ -148,6 +161,7 @@ def parser():
         "--threads", type=thread_count, metavar="N", help="threads to use (default: all cores)"
     )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar and no summary")
+    p.add_argument("--version", action="store_true", help="print the version and stop")
     return p
 
 
@@ -173,25 +187,72 @@ class Progress:
             sys.stderr.write("\n")
 
 
-def write_atomically(path, write):
-    """Call write(temporary path), then move it to path: a failed run leaves no half file."""
-    directory = os.path.dirname(os.path.abspath(path))
-    suffix = os.path.splitext(path)[1]
-    handle, temporary = tempfile.mkstemp(prefix=".centerlinevote-", suffix=suffix, dir=directory)
-    os.close(handle)
-    try:
-        write(temporary)
-        # mkstemp makes the file private; give it the permissions of a normal file.
+class Outputs:
+    """The output files, checked before any work and written all or none.
+
+    Each is first a temporary file beside its destination (made at check time, which
+    proves the folder writable), moved to its name only once all are written.
+    """
+
+    def __init__(self):
+        self.temporary = {}  # destination -> temporary
+
+    def check(self, args):
+        """A usage error (a sentence) for an output the run could not write, or None."""
+        given = os.path.realpath(args.input)
+        seen = {}
+        for flag, attribute, extension in OUTPUTS:
+            path = getattr(args, attribute)
+            if not path:
+                continue
+            real = os.path.realpath(path)
+            if real == given:
+                return "%s %s is the input: choose another name, it would be replaced" % (
+                    flag,
+                    path,
+                )
+            if real in seen:
+                return "%s and %s name the same file, %s" % (seen[real], flag, path)
+            seen[real] = flag
+            if not path.lower().endswith(extension):
+                return "%s writes a %s file, not %s" % (flag, extension, path)
+            folder = os.path.dirname(os.path.abspath(path))
+            if not os.path.isdir(folder):
+                return "the folder of %s does not exist" % path
+            if os.path.isdir(path):
+                return "%s %s is a folder" % (flag, path)
+            try:
+                handle, temporary = tempfile.mkstemp(
+                    prefix=".centerlinevote-", suffix=extension, dir=folder
+                )
+            except OSError as error:
+                return "cannot write %s: %s" % (path, error.strerror or error)
+            os.close(handle)
+            self.temporary[path] = temporary
+        return None
+
+    def write(self, path, write):
+        """Call write(temporary) for the output `path`."""
+        write(self.temporary[path])
+
+    def commit(self):
+        """Move every written output to its name."""
         umask = os.umask(0)
         os.umask(umask)
-        os.chmod(temporary, 0o666 & ~umask)
-        os.replace(temporary, path)
-    finally:
-        if os.path.exists(temporary):
-            os.remove(temporary)
+        for path, temporary in self.temporary.items():
+            # mkstemp makes the file private; give it the permissions of a normal file.
+            os.chmod(temporary, 0o666 & ~umask)
+            os.replace(temporary, path)
+        self.temporary = {}
+
+    def discard(self):
+        for temporary in self.temporary.values():
+            if os.path.exists(temporary):
+                os.remove(temporary)
+        self.temporary = {}
 
 
-def write_vtk(writer_class, data, path):
+def vtk_writer(writer_class, data, path):
     def write(temporary):
         writer = writer_class()
         writer.SetFileName(temporary)
@@ -201,22 +262,12 @@ def write_vtk(writer_class, data, path):
         if writer.Write() != 1:
             raise OSError("cannot write %s" % path)
 
-    write_atomically(path, write)
+    return write
 
 
 def fail(code, message):
     sys.stderr.write("centerlinevote: error: %s\n" % message)
     return code
-
-
-def check_outputs(args):
-    """A usage error for an output the run could not write, before it runs."""
-    for path in (args.output, args.json, args.maps, args.png):
-        if path and not os.path.isdir(os.path.dirname(os.path.abspath(path))):
-            return "the folder of %s does not exist" % path
-    if not args.output.lower().endswith(".vtp"):
-        return "the output must be a .vtp file, not %s" % args.output
-    return None
 
 
 def configure(extract, args):
@@ -237,16 +288,23 @@ def used_parameters(extract):
     return used
 
 
-def write_outputs(args, surface, extract):
-    """The graph, then the other outputs asked for. Returns an error message or None."""
+def write_outputs(args, outputs, surface, extract):
+    """The graph and the other outputs asked for, into their temporary files."""
     from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataWriter
 
     from .export import graph_to_dict
 
     graph = extract.GetOutput()
-    write_vtk(vtkXMLPolyDataWriter, graph, args.output)
+    outputs.write(args.output, vtk_writer(vtkXMLPolyDataWriter, graph, args.output))
     if args.maps:
-        write_vtk(vtkXMLImageDataWriter, extract.GetConfidenceImage(), args.maps)
+        image = extract.GetConfidenceImage()
+        if image.GetPointData().GetNumberOfArrays() == 0:
+            sys.stderr.write(
+                "centerlinevote: warning: %s has the grid but not the maps: they are held in blocks "
+                "(the grid is over --max-voxels %d); raise --max-voxels to hold them whole\n"
+                % (args.maps, extract.GetMaximumNumberOfVoxels())
+            )
+        outputs.write(args.maps, vtk_writer(vtkXMLImageDataWriter, image, args.maps))
     if args.json:
         document = graph_to_dict(graph)
         document["parameters"] = used_parameters(extract)
@@ -256,17 +314,14 @@ def write_outputs(args, surface, extract):
             with open(temporary, "w") as f:
                 json.dump(document, f, indent=1)
 
-        write_atomically(args.json, write_json)
+        outputs.write(args.json, write_json)
     if args.png:
         from . import preview
 
         try:
-            write_atomically(
-                args.png, lambda temporary: preview.render_png(surface, graph, temporary)
-            )
+            outputs.write(args.png, lambda temporary: preview.render_png(surface, graph, temporary))
         except RuntimeError as error:
-            return "cannot write the preview: %s" % error
-    return None
+            raise OSError("cannot write the preview: %s" % error)
 
 
 def summary(args, extract):
@@ -289,14 +344,66 @@ def summary(args, extract):
     )
 
 
+def vtk_missing():
+    """A sentence when this Python cannot import VTK (and so this package), else None."""
+    try:
+        import vtkmodules.vtkCommonCore  # noqa: F401
+
+        from . import CenterlineVoteFilters  # noqa: F401
+    except ImportError as error:
+        return (
+            "this Python (%s) cannot import VTK (%s): run centerlinevote with the Python that "
+            "has VTK (Debian: /usr/bin/python3 with python3-vtk9), or make its virtual "
+            "environment from it with --system-site-packages" % (sys.executable, error)
+        )
+    return None
+
+
+class Interrupt:
+    """SIGINT and SIGTERM ask the running filter to stop (it stops at its next check)."""
+
+    def __init__(self):
+        import signal
+
+        self.received = None
+        self.algorithm = None
+        self.previous = {s: signal.signal(s, self.handle) for s in (signal.SIGINT, signal.SIGTERM)}
+
+    def handle(self, number, frame):
+        self.received = number
+        if self.algorithm is not None:
+            self.algorithm.SetAbortExecute(1)
+
+    def restore(self):
+        import signal
+
+        for number, handler in self.previous.items():
+            signal.signal(number, handler)
+
+
 def main(argv=None):
+    from . import __version__
+
+    if argv is None:
+        argv = sys.argv[1:]
+    if "--version" in argv:
+        print("centerlinevote %s" % __version__)
+        return EXIT_OK
+    missing = vtk_missing()
+    if missing:
+        return fail(EXIT_NO_VTK, missing)
     args = parser().parse_args(argv)
 
     # VTK's messages go through observers and become the one-line errors below.
-    from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkSMPTools, vtkStringOutputWindow
+    from vtkmodules.vtkCommonCore import (
+        vtkLogger,
+        vtkOutputWindow,
+        vtkSMPTools,
+        vtkStringOutputWindow,
+    )
 
-    sink = vtkStringOutputWindow()
-    vtkOutputWindow.SetInstance(sink)
+    vtkOutputWindow.SetInstance(vtkStringOutputWindow())
+    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)  # readers also log there directly
     if args.threads:
         vtkSMPTools.Initialize(args.threads)
 
@@ -304,37 +411,53 @@ def main(argv=None):
     from .errors import ErrorLog
     from .reading import InputError, read_surface
 
-    problem = check_outputs(args)
-    if problem:
-        return fail(EXIT_USAGE, problem)
+    interrupt = Interrupt()
+    outputs = Outputs()
     try:
-        surface = read_surface(args.input)
-    except InputError as error:
-        return fail(EXIT_INPUT, str(error))
+        problem = outputs.check(args)
+        if problem:
+            return fail(EXIT_USAGE, problem)
+        try:
+            surface = read_surface(args.input)
+        except InputError as error:
+            return fail(EXIT_INPUT, str(error))
 
-    extract = vtkCenterlineExtraction()
-    extract.SetInputData(surface)
-    configure(extract, args)
-    errors = ErrorLog(extract)
-    progress = Progress(not args.quiet)
-    extract.AddObserver("ProgressEvent", progress)
-    extract.Update()
-    progress.close()
-    for warning in errors.warnings:
-        sys.stderr.write("centerlinevote: warning: %s\n" % warning)
-    if errors.messages:
-        return fail(EXIT_FAILED, errors.messages[0])
-    if extract.GetOutput().GetNumberOfPoints() == 0:
-        return fail(
-            EXIT_EMPTY,
-            "no centerline found in %s: check the accumulation distance "
-            "(%g, must exceed the widest radius) and the normals"
-            % (args.input, extract.GetEffectiveAccumulationDistance()),
-        )
-
-    problem = write_outputs(args, surface, extract)
-    if problem:
-        return fail(EXIT_FAILED, problem)
+        extract = vtkCenterlineExtraction()
+        extract.SetInputData(surface)
+        configure(extract, args)
+        errors = ErrorLog(extract)
+        progress = Progress(not args.quiet)
+        extract.AddObserver("ProgressEvent", progress)
+        interrupt.algorithm = extract
+        if interrupt.received is None:
+            extract.Update()
+        interrupt.algorithm = None
+        progress.close()
+        if interrupt.received is not None:
+            return fail(EXIT_INTERRUPTED, "interrupted: no file was written")
+        for warning in errors.warnings:
+            sys.stderr.write("centerlinevote: warning: %s\n" % warning)
+        if errors.messages:
+            return fail(EXIT_FAILED, errors.messages[0])
+        if extract.GetOutput().GetNumberOfPoints() == 0:
+            return fail(
+                EXIT_EMPTY,
+                "no centerline found in %s: check the accumulation distance "
+                "(%g, must exceed the widest radius) and the normals"
+                % (args.input, extract.GetEffectiveAccumulationDistance()),
+            )
+        try:
+            write_outputs(args, outputs, surface, extract)
+            outputs.commit()
+        except OSError as error:
+            return fail(EXIT_WRITE, "%s; no file was changed" % (error.strerror or error))
+    finally:
+        outputs.discard()
+        interrupt.restore()
     if not args.quiet:
         print(summary(args, extract))
+        print(
+            "look at it: paraview %s (Tube filter, coloured by Radius)%s"
+            % (args.output, ", or open %s" % args.png if args.png else "")
+        )
     return EXIT_OK

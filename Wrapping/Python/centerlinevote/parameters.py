@@ -23,6 +23,11 @@ _KINDS = {
 }
 
 
+def snake_case(name):
+    """AccumulationDistance -> accumulation_distance: the parameter's name in Python."""
+    return "".join("_" + c.lower() if c.isupper() else c for c in name).lstrip("_")
+
+
 def properties_folder():
     """Where the property files are: beside this module (the build and install copy them there)."""
     here = os.path.dirname(os.path.abspath(__file__))

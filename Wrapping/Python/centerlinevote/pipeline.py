@@ -1,13 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The whole method in one call."""
 from . import parameters as _parameters
+from .parameters import snake_case
 from .CenterlineVoteFilters import vtkCenterlineExtraction
 from .errors import ErrorLog
-
-
-def snake_case(name):
-    """AccumulationDistance -> accumulation_distance."""
-    return "".join("_" + c.lower() if c.isupper() else c for c in name).lstrip("_")
 
 
 def extract_centerline(surface, accumulation_distance=0.0, **parameters):

@@ -37,6 +37,8 @@ def read_surface(path):
     Returns a vtkPolyData. Raises InputError with a one-line reason when the file
     is missing, unreadable or not of a known format.
     """
+    if os.path.isdir(path):
+        raise InputError("%s is a folder, not a file" % path)
     if not os.path.isfile(path):
         raise InputError("no such file: %s" % path)
     reader = _reader_for(path)
