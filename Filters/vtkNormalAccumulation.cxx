@@ -62,6 +62,39 @@ bool Accepted(const VoxelGrid& grid, double voxels, double limit)
     (voxels <= limit || VoxelLayout::CountBlocks(grid) <= limit / 64);
 }
 
+// What to set for a grid that is refused: the smallest VoxelSize (5% steps) that
+// makes it acceptable, and a MaximumNumberOfVoxels that would, when one can (no
+// grid is indexed past 2^32 voxels). `h` is the voxel size in use, `named` says
+// where it came from.
+std::string GridAdvice(const double bounds[6], double h, const std::string& named, double dacc,
+  double limit, const VoxelGrid& refused, double voxels)
+{
+  std::ostringstream advice;
+  double larger = h;
+  VoxelGrid grid;
+  for (int k = 0; k < 1000; ++k)
+  {
+    larger *= 1.05;
+    if (Accepted(grid, centerlinevote::PlanVoxelGrid(bounds, larger, dacc, grid), limit))
+    {
+      break;
+    }
+  }
+  advice << "raise VoxelSize to at least " << larger << " (it is " << h << named << ")";
+  if (voxels < 4294967296.0)
+  {
+    const double needed = std::min(voxels, 64 * VoxelLayout::CountBlocks(refused));
+    advice << ", or MaximumNumberOfVoxels to at least "
+           << static_cast<vtkIdType>(std::ceil(needed));
+  }
+  else
+  {
+    advice << "; MaximumNumberOfVoxels cannot help: no grid has more than 2^32 voxels";
+  }
+  advice << ". A shape of separate parts far apart: extract its parts first";
+  return advice.str();
+}
+
 double Diagonal(const double b[6])
 {
   return std::sqrt(
@@ -85,6 +118,17 @@ vtkNormalAccumulation::~vtkNormalAccumulation()
 double vtkNormalAccumulation::ResolveVoxelSize(double accumulationDistance) const
 {
   return this->VoxelSize > 0 ? this->VoxelSize : accumulationDistance / 8.0;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkNormalAccumulation::VoxelSizeOrigin() const
+{
+  if (this->VoxelSize > 0)
+  {
+    return "";
+  }
+  return this->AccumulationDistance > 0 ? ", AccumulationDistance / 8"
+                                        : ", the estimated AccumulationDistance / 8";
 }
 
 //------------------------------------------------------------------------------
@@ -249,8 +293,8 @@ int vtkNormalAccumulation::RequestData(
     msg << "The accumulation grid would be " << grid.Dimensions[0] << " x " << grid.Dimensions[1]
         << " x " << grid.Dimensions[2] << " = " << voxels << " voxels at VoxelSize " << h
         << ", more than can be held in blocks under MaximumNumberOfVoxels ("
-        << this->MaximumNumberOfVoxels
-        << ") or indexed (2^32). Raise VoxelSize or MaximumNumberOfVoxels.";
+        << this->MaximumNumberOfVoxels << ") or indexed (2^32): "
+        << GridAdvice(bounds, h, this->VoxelSizeOrigin(), dacc, limit, grid, voxels) << ".";
     vtkErrorMacro(<< msg.str());
     return 0;
   }
@@ -291,7 +335,9 @@ int vtkNormalAccumulation::RequestData(
     {
       why << "Cannot cast rays: the surface (area " << samples.SurfaceArea
           << ") is too small for voxels of " << h << " (no ray at SamplingDensity "
-          << this->SamplingDensity << "): lower VoxelSize or AccumulationDistance.";
+          << this->SamplingDensity << "): lower VoxelSize (it is " << h << this->VoxelSizeOrigin()
+          << ") to at most " << std::sqrt(samples.SurfaceArea * this->SamplingDensity / 1000)
+          << ", for a thousand rays.";
     }
     else if (points > 0)
     {
@@ -336,7 +382,9 @@ int vtkNormalAccumulation::RequestData(
         << " voxels at VoxelSize " << h << ") is held in blocks "
         << "where rays go, but they hold " << layout.NumberOfValues << " voxels, more than "
         << "MaximumNumberOfVoxels (" << this->MaximumNumberOfVoxels
-        << "). Raise VoxelSize or MaximumNumberOfVoxels.");
+        << "): raise MaximumNumberOfVoxels to at least " << layout.NumberOfValues
+        << ", or VoxelSize (it is " << h << this->VoxelSizeOrigin()
+        << "; the voxels held fall as its cube).");
       return 0;
     }
   }
@@ -425,6 +473,15 @@ double vtkNormalAccumulation::Estimate(
   vtkImageData* image = accumulate->GetOutput();
   if (image->GetNumberOfPoints() == 0)
   {
+    if (error.find("too small for voxels") != std::string::npos)
+    {
+      std::ostringstream why;
+      why << "AccumulationDistance could not be estimated: the input's faces are too small for "
+          << "its extent (bounding-box diagonal " << diagonal
+          << ": separate parts far apart, or thin tubes over a large extent). Set "
+          << "AccumulationDistance, in the input's units, larger than the widest tube's radius.";
+      error = why.str();
+    }
     return 0;
   }
   // The coarse vote, as vtkAccumulationConfidence would cast it (with its default

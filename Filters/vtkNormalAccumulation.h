@@ -180,6 +180,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double ResolveVoxelSize(double accumulationDistance) const;
+  /** Where the voxel size comes from, for messages: "" when VoxelSize is set. */
+  std::string VoxelSizeOrigin() const;
   /** AccumulationDistance, or its estimate for `input` (kept while nothing changes). */
   double ResolveAccumulationDistance(vtkPolyData* input, std::string& error);
   /** EstimateAccumulationDistance, with the error of the input when it cannot give rays. */

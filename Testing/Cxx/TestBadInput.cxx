@@ -244,7 +244,9 @@ TEST(BadInput, VoxelSizeOverTheMemoryGuard)
 {
   Result r = Extract(Tube(), 8, 0.001);
   EXPECT_ERROR(r, "MaximumNumberOfVoxels");
-  EXPECT_NE(r.Errors.find("Raise VoxelSize"), std::string::npos);
+  // The advice names the value to set, and that raising the guard cannot help there.
+  EXPECT_NE(r.Errors.find("raise VoxelSize to at least "), std::string::npos) << r.Errors;
+  EXPECT_NE(r.Errors.find("MaximumNumberOfVoxels cannot help"), std::string::npos) << r.Errors;
 }
 
 TEST(BadInput, MixedUnits)

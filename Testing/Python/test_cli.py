@@ -191,7 +191,7 @@ def test_bad_parameters_are_usage_errors(tmp_path):
 def test_memory_guard_is_an_error_not_a_crash(tmp_path):
     code, _, err = run(SAMPLE, "-o", str(tmp_path / "g.vtp"), "-R", "8", "--voxel-size", "0.005")
     assert code == 4
-    assert "MaximumNumberOfVoxels" in err and "Raise VoxelSize" in err
+    assert "MaximumNumberOfVoxels" in err and "raise VoxelSize to at least " in err
 
 
 def test_progress_bar_on_a_terminal_only(tmp_path):
@@ -327,3 +327,35 @@ def test_an_interrupt_stops_the_run_and_changes_no_file(tmp_path, signal_name):
     assert "interrupted" in err and "Traceback" not in err
     assert keep.read_text() == "an earlier result"
     assert sorted(os.listdir(tmp_path)) == ["g.vtp"]
+
+
+def test_a_grid_too_large_gets_advice_that_works(tmp_path):
+    """Two tubes 1e6 apart: the errors name what to set, and the value suggested works."""
+    import re
+
+    import shapes
+    from vtkmodules.vtkCommonTransforms import vtkTransform
+    from vtkmodules.vtkFiltersCore import vtkAppendPolyData
+    from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+
+    tube = shapes.tube_surface(shapes.straight(1.0, 10.0), 0.3)
+    move = vtkTransform()
+    move.Translate(1e6, 0, 0)
+    moved = vtkTransformPolyDataFilter()
+    moved.SetTransform(move)
+    moved.SetInputData(tube)
+    both = vtkAppendPolyData()
+    both.AddInputData(tube)
+    both.AddInputConnection(moved.GetOutputPort())
+    both.Update()
+    path = str(tmp_path / "far.off")
+    shapes.write_off(both.GetOutput(), path)
+    out = str(tmp_path / "g.vtp")
+    code, _, err = run(path, "-o", out)
+    assert code == 4 and "could not be estimated" in err and "Set AccumulationDistance" in err, err
+    code, _, err = run(path, "-o", out, "-R", "1.5")
+    assert code == 4 and "MaximumNumberOfVoxels cannot help" in err, err
+    voxel = re.search(r"raise VoxelSize to at least ([0-9.e+-]+)", err).group(1)
+    code, summary, err = run(path, "-o", out, "-R", "1.5", "--voxel-size", voxel)
+    assert code == 0, err
+    assert "4 ends" in summary
