@@ -71,6 +71,20 @@ set(_centerlinevote_vtk_python_components)
 if (CENTERLINEVOTE_WRAP_PYTHON)
   find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   set(_centerlinevote_vtk_python_components Python WrappingPythonCore)
+  # The package runs on VTK's Python modules: a Python without them would build a
+  # package that cannot start (a venv made without --system-site-packages). Not
+  # under pip, whose isolated build hides them (the command says so at start).
+  set(_centerlinevote_no_vtk 0)
+  if (NOT DEFINED SKBUILD_CORE_VERSION)
+    execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import vtkmodules.vtkCommonCore"
+      RESULT_VARIABLE _centerlinevote_no_vtk OUTPUT_QUIET ERROR_QUIET)
+  endif ()
+  if (_centerlinevote_no_vtk)
+    message(FATAL_ERROR "${Python3_EXECUTABLE} cannot import VTK's Python modules "
+      "(vtkmodules): use a Python that has them (Debian: /usr/bin/python3 with python3-vtk9; "
+      "a virtual environment made from it with --system-site-packages), or configure "
+      "with -DCENTERLINEVOTE_WRAP_PYTHON=OFF.")
+  endif ()
 endif ()
 
 find_package(VTK 9.1 REQUIRED COMPONENTS

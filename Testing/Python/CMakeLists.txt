@@ -21,7 +21,7 @@ if (CENTERLINEVOTE_SANITIZE MATCHES "address")
   set(_sanitizer_environment "LD_PRELOAD=${_preload}" "ASAN_OPTIONS=detect_leaks=0")
 endif ()
 
-foreach (_suite IN ITEMS filters cli parameters accuracy)
+foreach (_suite IN ITEMS filters cli parameters readme accuracy)
   add_test(NAME Python.${_suite}
     COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
             "${CMAKE_CURRENT_SOURCE_DIR}/test_${_suite}.py")

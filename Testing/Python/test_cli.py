@@ -359,3 +359,18 @@ def test_a_grid_too_large_gets_advice_that_works(tmp_path):
     code, summary, err = run(path, "-o", out, "-R", "1.5", "--voxel-size", voxel)
     assert code == 0, err
     assert "4 ends" in summary
+
+
+def test_a_python_without_vtk_gets_one_line_naming_the_python_to_use(tmp_path):
+    # -S: without the site folders, where Debian's VTK is; the package still on PYTHONPATH.
+    result = subprocess.run(
+        [sys.executable, "-S", "-m", "centerlinevote", SAMPLE, "-o", str(tmp_path / "g.vtp")],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert result.returncode == 7, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert (
+        len(lines) == 1 and "cannot import VTK" in lines[0] and "--system-site-packages" in lines[0]
+    )
