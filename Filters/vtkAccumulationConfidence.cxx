@@ -36,6 +36,45 @@ vtkCxxSetObjectMacro(vtkAccumulationConfidence, Controller, vtkMultiProcessContr
 namespace
 {
 namespace names = centerlinevote::names;
+
+// How much more the rays meet where they vote than where they start: the mean count
+// at the votes over the mean count at the rays' first voxels; -1 without votes.
+// Rays cast towards the axes meet there: 5 to 50 times on the accuracy benchmark's
+// shapes, noisy ones included. Rays cast the wrong way (a forced OrientationMode
+// on normals that point the other way) meet only near the surface: 1.2 to 1.5
+// times on clean meshes. Collective.
+double VoteRise(const centerlinevote::RayCasting& casting,
+  const std::vector<centerlinevote::Tally>& tallies, const centerlinevote::Ranks& ranks)
+{
+  double votes = 0, atVotes = 0;
+  for (const centerlinevote::Tally& t : tallies) // every process holds all the tallies
+  {
+    votes += static_cast<double>(t.Votes);
+    atVotes += static_cast<double>(t.Votes) * casting.Counts[casting.Layout.Index(t.Voxel)];
+  }
+  const centerlinevote::VoxelGrid& grid = casting.Grid;
+  double atStarts[2] = { 0, 0 }; // the counts where this process's rays start, its rays
+  const vtkIdType nRays = casting.Samples.GetNumberOfSamples();
+  for (vtkIdType r = 0; r < nRays; ++r)
+  {
+    int c[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      c[a] = static_cast<int>(
+        std::floor((casting.Samples.Origins[3 * r + a] - grid.Origin[a]) / grid.Spacing + 0.5));
+    }
+    const vtkIdType at =
+      grid.Contains(c[0], c[1], c[2]) ? casting.Layout.Index(grid.Id(c[0], c[1], c[2])) : -1;
+    atStarts[0] += at < 0 ? 0.0 : casting.Counts[at];
+    atStarts[1] += 1;
+  }
+  ranks.Sum(atStarts, 2);
+  if (!(votes > 0) || !(atStarts[0] > 0))
+  {
+    return -1;
+  }
+  return (atVotes / votes) / (atStarts[0] / atStarts[1]);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -119,6 +158,16 @@ int vtkAccumulationConfidence::RequestData(
     centerlinevote::TallyVotes(casting, keys, ranks);
   std::vector<vtkTypeUInt64>().swap(keys);
   this->UpdateProgress(0.7);
+  const double rise = VoteRise(casting, tallies, ranks);
+  if (ranks.Rank() == 0 && rise >= 0 && rise < 2)
+  {
+    vtkWarningMacro("The rays hardly meet: where they vote, "
+      << rise
+      << " times as many rays cross as where they start (tubes give 5 or more). The normals "
+         "may point the other way: if OrientationMode is Inward or Outward, try the other one "
+         "or Automatic; or AccumulationDistance ("
+      << casting.Length << ") may be shorter than the tubes' radius.");
+  }
 
   vtkNew<vtkFloatArray> confidence;
   confidence->SetName(names::Confidence);

@@ -259,3 +259,21 @@ TEST(BadInput, MixedUnits)
   EXPECT_NE(r.Warnings.find("is it in the input's units?"), std::string::npos) << r.Warnings;
   EXPECT_ERROR(r, "too small for voxels of 1000"); // and the voxels are larger than the tube
 }
+
+TEST(BadInput, AForcedOrientationThatPointsAwayGetsAWarning)
+{
+  // TubeSurface's normals point outward: Inward casts the rays away from the axis.
+  for (int mode : { vtkNormalAccumulation::INWARD, vtkNormalAccumulation::OUTWARD,
+         vtkNormalAccumulation::AUTOMATIC })
+  {
+    vtkNew<vtkCenterlineExtraction> extract;
+    extract->SetInputData(Tube());
+    extract->SetAccumulationDistance(8);
+    extract->SetOrientationMode(mode);
+    MessageLog log;
+    log.Watch(extract);
+    extract->Update();
+    const bool warned = log.Warnings().find("may point the other way") != std::string::npos;
+    EXPECT_EQ(warned, mode == vtkNormalAccumulation::INWARD) << mode << ": " << log.Warnings();
+  }
+}
