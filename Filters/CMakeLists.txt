@@ -29,6 +29,7 @@ set(private
   Pipeline/Ranks
   Pipeline/Requests
   Rays/Counts
+  Rays/Estimate
   Rays/NormalFitting
   Rays/RayCasting
   Rays/RaySamples

@@ -2,14 +2,15 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkNormalAccumulation.h"
 
+#include "Private/Geometry.h"
 #include "Private/Pipeline/ImageProtocol.h"
 #include "Private/Pipeline/InnerErrors.h"
 #include "Private/Pipeline/Ranks.h"
 #include "Private/Pipeline/Requests.h"
 #include "Private/Rays/Counts.h"
+#include "Private/Rays/Estimate.h"
 #include "Private/Rays/RayCasting.h"
 #include "Private/Rays/RaySamples.h"
-#include "Private/Rays/Votes.h"
 #include "Private/Rays/VoxelGrid.h"
 #include "vtkDataArray.h"
 
@@ -93,12 +94,6 @@ std::string GridAdvice(const double bounds[6], double h, const std::string& name
   }
   advice << ". A shape of separate parts far apart: extract its parts first";
   return advice.str();
-}
-
-double Diagonal(const double b[6])
-{
-  return std::sqrt(
-    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
 }
 
 } // namespace
@@ -271,7 +266,7 @@ int vtkNormalAccumulation::RequestData(
   const double h = this->ResolveVoxelSize(dacc);
   double bounds[6];
   ranks.Bounds(input, bounds);
-  const double diagonal = Diagonal(bounds);
+  const double diagonal = centerlinevote::Diagonal(bounds);
   if (diagonal > 0 && dacc > 2 * diagonal && ranks.Rank() == 0)
   {
     vtkWarningMacro("AccumulationDistance (" << dacc
@@ -440,95 +435,7 @@ double vtkNormalAccumulation::EstimateAccumulationDistance(vtkPolyData* surface)
 double vtkNormalAccumulation::Estimate(
   vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller)
 {
-  const centerlinevote::Ranks ranks(controller);
-  if (ranks.Sum(surface ? surface->GetNumberOfPoints() : vtkIdType(0)) == 0)
-  {
-    return 0;
-  }
-  double bounds[6];
-  ranks.Bounds(surface, bounds);
-  const double diagonal = Diagonal(bounds);
-  if (!(diagonal > 0) || !std::isfinite(diagonal))
-  {
-    error = "Cannot cast rays: the input's faces have no area (all points at one place).";
-    return 0;
-  }
-  vtkNew<vtkPolyData> copy;
-  if (surface)
-  {
-    copy->ShallowCopy(surface);
-  }
-  vtkNew<vtkNormalAccumulation> accumulate;
-  accumulate->SetController(controller);
-  accumulate->SetInputData(copy);
-  accumulate->SetAccumulationDistance(diagonal / 4);
-  accumulate->SetVoxelSize(diagonal / 128);
-  // Its rays are much longer than the tubes are wide: smooth over one voxel only,
-  // not a share of the ray length (that would span whole tubes).
-  accumulate->SetNormalSmoothingRadius(diagonal / 128);
-  centerlinevote::InnerErrors errors;
-  errors.Watch(accumulate);
-  accumulate->Update();
-  error = errors.Messages;
-  vtkImageData* image = accumulate->GetOutput();
-  if (image->GetNumberOfPoints() == 0)
-  {
-    if (error.find("too small for voxels") != std::string::npos)
-    {
-      std::ostringstream why;
-      why << "AccumulationDistance could not be estimated: the input's faces are too small for "
-          << "its extent (bounding-box diagonal " << diagonal
-          << ": separate parts far apart, or thin tubes over a large extent). Set "
-          << "AccumulationDistance, in the input's units, larger than the widest tube's radius.";
-      error = why.str();
-    }
-    return 0;
-  }
-  // The coarse vote, as vtkAccumulationConfidence would cast it (with its default
-  // minimum count, 2): the radius of the confident voxels.
-  centerlinevote::RayCasting casting;
-  std::string voteError;
-  centerlinevote::PrepareRayCasting(image, copy, casting, voteError, ranks);
-  voteError = ranks.FirstError(voteError);
-  if (!voteError.empty())
-  {
-    error += "Cannot vote: " + voteError + ".";
-    return 0;
-  }
-  casting.MinimumCount = 2;
-  std::vector<vtkTypeUInt64> keys = centerlinevote::FindVotes(casting);
-  const std::vector<centerlinevote::Tally> tallies =
-    centerlinevote::TallyVotes(casting, keys, ranks);
-  const VoxelLayout& layout = casting.Layout;
-  std::vector<float> confidence(layout.NumberOfValues), radius(layout.NumberOfValues);
-  centerlinevote::VoteMaps(casting, tallies, confidence.data(), radius.data());
-  std::vector<std::pair<double, double>> votes; // (radius, votes)
-  double total = 0;
-  for (vtkIdType v = 0; v < layout.NumberOfValues; ++v) // held values: 0 elsewhere
-  {
-    const double c = confidence[v];
-    if (c >= 0.5)
-    {
-      const double w = c * static_cast<double>(casting.Counts[v]);
-      votes.emplace_back(static_cast<double>(radius[v]), w);
-      total += w;
-    }
-  }
-  if (votes.empty() || !(total > 0))
-  {
-    return 0;
-  }
-  std::sort(votes.begin(), votes.end());
-  double running = 0;
-  for (const auto& [r, w] : votes)
-  {
-    running += w;
-    if (running >= 0.9 * total)
-    {
-      return 1.5 * r;
-    }
-  }
-  return 1.5 * votes.back().first;
+  return centerlinevote::EstimateAccumulationDistance(surface, error, controller);
 }
 
 //------------------------------------------------------------------------------

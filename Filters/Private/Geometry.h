@@ -3,7 +3,7 @@
 /**
  * Internal to CenterlineVote::Filters (not installed, not wrapped).
  *
- * Small geometry shared by the rays and the graph: a unit vector, and the point
+ * Small geometry shared by the rays and the graph: a unit vector, a box's diagonal, the point
  * nearest a set of lines (where the rays of a tube, or the axes of branches, meet).
  */
 #ifndef CenterlineVoteGeometry_h
@@ -29,6 +29,13 @@ inline bool Normalize(double n[3])
   n[1] /= len;
   n[2] /= len;
   return true;
+}
+
+/** The length of the diagonal of the box `b` (xmin, xmax, ymin, ymax, zmin, zmax). */
+inline double Diagonal(const double b[6])
+{
+  return std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
 }
 
 /**

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * Internal to CenterlineVote::Filters (not installed, not wrapped).
+ *
+ * The automatic ray length (vtkNormalAccumulation, AccumulationDistance 0): a
+ * coarse accumulation and vote over the whole shape, then 1.5 times the radius
+ * within which 90% of the confident voxels' votes lie.
+ */
+#ifndef CenterlineVoteEstimate_h
+#define CenterlineVoteEstimate_h
+
+#include <string>
+
+class vtkMultiProcessController;
+class vtkPolyData;
+
+namespace centerlinevote
+{
+
+/**
+ * The estimated ray length of `surface` (its piece, on each of the processes of
+ * `controller`: collective), 0 when none can be found; `error` then says why when
+ * the input cannot give rays at all.
+ */
+double EstimateAccumulationDistance(
+  vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller);
+
+} // namespace centerlinevote
+
+#endif
