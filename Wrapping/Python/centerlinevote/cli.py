@@ -448,6 +448,8 @@ def main(argv=None):
             )
         try:
             write_outputs(args, outputs, surface, extract)
+            if interrupt.received is not None:
+                return fail(EXIT_INTERRUPTED, "interrupted: no file was written")
             outputs.commit()
         except OSError as error:
             return fail(EXIT_WRITE, "%s; no file was changed" % (error.strerror or error))
