@@ -98,10 +98,15 @@ public:
   }
 
   /**
-   * An AccumulationDistance for `surface`, in its units: 1.5 times the radius that
-   * 90% of the axis votes are within, measured by a first, coarse pass (rays of a
-   * quarter of the bounding-box diagonal, voxels of 1/128 of it). 0 when no axis is
-   * found. Tubes thinner than about 1/100 of the diagonal need a value set by hand.
+   * An AccumulationDistance for `surface`, in its units, from the data's own scale:
+   * 1.5 times the local radius below which 90% of the surface lies, the local radius
+   * being half the distance from a face to the opposite wall along its normal
+   * (every face up to 50 000, a sample of faces beyond). When fewer than half of
+   * the faces see an opposite wall (a scan of one side, a point cloud), 1.5 times
+   * the radius that 90% of the axis votes are within in a first, coarse pass (rays
+   * of a quarter of the bounding-box diagonal, voxels of 1/128 of it); there, tubes
+   * thinner than about 1/100 of the diagonal need a value set by hand. 0 when
+   * neither finds one.
    */
   static double EstimateAccumulationDistance(vtkPolyData* surface);
 

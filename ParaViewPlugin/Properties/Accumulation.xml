@@ -2,7 +2,7 @@
       <DoubleVectorProperty name="AccumulationDistance" command="SetAccumulationDistance"
                             number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" />
-        <Documentation>Ray length, in the units of the input: larger than the radius of the widest tube. 0 (default) estimates it from the data with a coarse first pass (1.5 times the radius of the axis found); set it for real work.</Documentation>
+        <Documentation>Ray length, in the units of the input: larger than the radius of the widest tube. 0 (default) estimates it from the data: 1.5 times the radius of 90% of the surface, half the distance from a face to the opposite wall (on one-sided scans, of the axis a coarse first pass finds); set it for real work.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1"
                             default_values="0">

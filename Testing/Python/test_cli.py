@@ -351,8 +351,9 @@ def test_a_grid_too_large_gets_advice_that_works(tmp_path):
     path = str(tmp_path / "far.off")
     shapes.write_off(both.GetOutput(), path)
     out = str(tmp_path / "g.vtp")
+    # Without -R the ray length comes from the walls (1.5 radii), not the extent.
     code, _, err = run(path, "-o", out)
-    assert code == 4 and "could not be estimated" in err and "Set AccumulationDistance" in err, err
+    assert code == 4 and "the estimated AccumulationDistance / 8" in err, err
     code, _, err = run(path, "-o", out, "-R", "1.5")
     assert code == 4 and "MaximumNumberOfVoxels cannot help" in err, err
     voxel = re.search(r"raise VoxelSize to at least ([0-9.e+-]+)", err).group(1)

@@ -9,20 +9,194 @@
 #include "Private/Rays/Votes.h"
 #include "Private/Rays/VoxelGrid.h"
 
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkGenericCell.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkNormalAccumulation.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkTriangleFilter.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <sstream>
 #include <utility>
 #include <vector>
 
 namespace centerlinevote
 {
+namespace
+{
+// Rays cast from every face, up to this many faces, measure the walls' distances
+// (the result is then exactly that of the same shape in other units); from about
+// this many faces drawn among more.
+constexpr double WallSamples = 50000;
+
+// A number in [0, 1) from a face's centre alone (not its place in the input or
+// the piece it is on): which faces measure does not depend on the split.
+double FaceDraw(const double c[3], const double bounds[6], double cell)
+{
+  uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (int a = 0; a < 3; ++a)
+  {
+    h ^= static_cast<uint64_t>(static_cast<int64_t>(std::floor((c[a] - bounds[2 * a]) / cell)));
+    h += 0x9E3779B97F4A7C15ull; // splitmix64 step
+    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+    h ^= h >> 31;
+  }
+  return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/**
+ * The ray length from the walls: from a sample of the faces (drawn by FaceDraw),
+ * the distance along the face's normal, both ways, to the nearest other wall of the
+ * whole surface (each process measures all the sample's rays on its piece; the
+ * nearest over the processes is the nearest on the surface). The way inward is the
+ * one that meets a wall on more faces; the local radius is half the distance to the
+ * opposite wall that way, and the ray length 1.5 times the radius below which 90%
+ * of the sampled area lies. 0 when fewer than half of the faces see an opposite
+ * wall (a scan of one side, open sheets): the coarse pass decides then. Collective.
+ */
+double FromTheWalls(
+  vtkPolyData* surface, const double bounds[6], double diagonal, const Ranks& ranks)
+{
+  vtkSmartPointer<vtkPolyData> mesh = surface;
+  const bool faces = surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
+  if (faces && (surface->GetNumberOfStrips() > 0 || surface->GetPolys()->IsHomogeneous() != 3))
+  {
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(surface);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    mesh = triangulate->GetOutput();
+  }
+  const double total = static_cast<double>(ranks.Sum(faces ? mesh->GetNumberOfPolys() : 0));
+  if (ranks.Any(!faces) || !(total > 0))
+  {
+    return 0; // a point cloud, or faces on some pieces only: the coarse pass
+  }
+  const double share = total <= WallSamples ? 1.0 : WallSamples / total;
+  // Coarse enough that float rounding of a scaled copy rarely moves a centre to
+  // another cell: the same faces measure in millimetres and in metres.
+  const double cell = diagonal / 4096;
+  std::vector<double> mine; // per sampled face: centre, unit normal, area
+  vtkPoints* points = mesh->GetPoints();
+  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdList* ids = cells->GetCurrentCell();
+    if (ids->GetNumberOfIds() != 3)
+    {
+      continue;
+    }
+    double a[3], b[3], c[3], centre[3], n[3], u[3], v[3];
+    points->GetPoint(ids->GetId(0), a);
+    points->GetPoint(ids->GetId(1), b);
+    points->GetPoint(ids->GetId(2), c);
+    for (int k = 0; k < 3; ++k)
+    {
+      centre[k] = (a[k] + b[k] + c[k]) / 3;
+      u[k] = b[k] - a[k];
+      v[k] = c[k] - a[k];
+    }
+    n[0] = u[1] * v[2] - u[2] * v[1];
+    n[1] = u[2] * v[0] - u[0] * v[2];
+    n[2] = u[0] * v[1] - u[1] * v[0];
+    const double twice = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!Normalize(n) || (share < 1 && FaceDraw(centre, bounds, cell) >= share))
+    {
+      continue;
+    }
+    mine.insert(mine.end(), { centre[0], centre[1], centre[2], n[0], n[1], n[2], 0.5 * twice });
+  }
+  const std::vector<double> rays = ranks.Gather(mine);
+  const size_t m = rays.size() / 7;
+  // Each ray's distance to a wall of this piece, along +n and -n (infinite: none).
+  constexpr double none = std::numeric_limits<double>::infinity();
+  std::vector<double> hits(2 * m, none);
+  if (mesh->GetNumberOfPolys() > 0 && m > 0)
+  {
+    vtkNew<vtkStaticCellLocator> locator;
+    locator->SetDataSet(mesh);
+    locator->BuildLocator();
+    // One thread: VTK 9.1's cell locators do not promise thread-safe line queries.
+    vtkNew<vtkGenericCell> cell;
+    {
+      for (vtkIdType r = 0; r < static_cast<vtkIdType>(m); ++r)
+      {
+        for (int side = 0; side < 2; ++side)
+        {
+          const double sign = side == 0 ? 1 : -1;
+          double p0[3], p1[3], x[3], pc[3], t;
+          int sub;
+          vtkIdType id;
+          for (int k = 0; k < 3; ++k)
+          {
+            p0[k] = rays[7 * r + k] + sign * rays[7 * r + 3 + k] * 1e-6 * diagonal;
+            p1[k] = rays[7 * r + k] + sign * rays[7 * r + 3 + k] * diagonal;
+          }
+          if (locator->IntersectWithLine(p0, p1, 0.0, t, x, pc, sub, id, cell))
+          {
+            const double d[3] = { x[0] - rays[7 * r], x[1] - rays[7 * r + 1],
+              x[2] - rays[7 * r + 2] };
+            hits[2 * r + side] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+          }
+        }
+      }
+    }
+  }
+  const std::vector<double> all = ranks.Gather(hits); // every process's, in rank order
+  std::vector<double> nearest(2 * m, none);
+  for (size_t k = 0; k < all.size(); ++k)
+  {
+    nearest[k % (2 * m)] = std::min(nearest[k % (2 * m)], all[k]);
+  }
+  // The way inward: along the normals or against them, where walls are met alone.
+  size_t along = 0, against = 0;
+  for (size_t r = 0; r < m; ++r)
+  {
+    along += std::isfinite(nearest[2 * r]) && !std::isfinite(nearest[2 * r + 1]);
+    against += std::isfinite(nearest[2 * r + 1]) && !std::isfinite(nearest[2 * r]);
+  }
+  const int inward = along > against ? 0 : 1;
+  std::vector<std::pair<double, double>> radii; // (half the distance, area)
+  double area = 0;
+  for (size_t r = 0; r < m; ++r)
+  {
+    if (std::isfinite(nearest[2 * r + inward]))
+    {
+      radii.emplace_back(0.5 * nearest[2 * r + inward], rays[7 * r + 6]);
+      area += rays[7 * r + 6];
+    }
+  }
+  if (m == 0 || radii.size() < 0.5 * m || !(area > 0))
+  {
+    return 0;
+  }
+  std::sort(radii.begin(), radii.end());
+  double running = 0;
+  for (const auto& [radius, a] : radii)
+  {
+    running += a;
+    if (running >= 0.9 * area)
+    {
+      return 1.5 * radius;
+    }
+  }
+  return 1.5 * radii.back().first;
+}
+} // namespace
+
 double EstimateAccumulationDistance(
   vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller)
 {
@@ -39,6 +213,13 @@ double EstimateAccumulationDistance(
     error = "Cannot cast rays: the input's faces have no area (all points at one place).";
     return 0;
   }
+  // A closed (or nearly closed) surface: its walls give each tube's radius.
+  const double fromWalls = FromTheWalls(surface, bounds, diagonal, ranks);
+  if (fromWalls > 0)
+  {
+    return fromWalls;
+  }
+  // Otherwise a coarse accumulation and vote over the whole shape.
   vtkNew<vtkPolyData> copy;
   if (surface)
   {

@@ -3,9 +3,10 @@
 /**
  * Internal to CenterlineVote::Filters (not installed, not wrapped).
  *
- * The automatic ray length (vtkNormalAccumulation, AccumulationDistance 0): a
- * coarse accumulation and vote over the whole shape, then 1.5 times the radius
- * within which 90% of the confident voxels' votes lie.
+ * The automatic ray length (vtkNormalAccumulation, AccumulationDistance 0), from
+ * the data's own scale: the distances from the faces to the opposite walls, or,
+ * when most faces see none (one-sided scans, clouds), a coarse accumulation and vote
+ * over the whole shape (see vtkNormalAccumulation::EstimateAccumulationDistance).
  */
 #ifndef CenterlineVoteEstimate_h
 #define CenterlineVoteEstimate_h
