@@ -56,70 +56,14 @@ double FaceDraw(const double c[3], const double bounds[6], double cell)
   return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
 }
 
-/**
- * The ray length from the walls: from a sample of the faces (drawn by FaceDraw),
- * the distance along the face's normal, both ways, to the nearest other wall of the
- * whole surface (each process measures all the sample's rays on its piece; the
- * nearest over the processes is the nearest on the surface). The way inward is the
- * one that meets a wall on more faces; the local radius is half the distance to the
- * opposite wall that way, and the ray length 1.5 times the radius below which 90%
- * of the sampled area lies. 0 when fewer than half of the faces see an opposite
- * wall (a scan of one side, open sheets): the coarse pass decides then. Collective.
- */
-double FromTheWalls(
-  vtkPolyData* surface, const double bounds[6], double diagonal, const Ranks& ranks)
+// The distance from each ray's origin (rays: 7 numbers each, origin and unit
+// direction first) to the nearest wall of the whole surface, along the direction
+// and against it (2 per ray; infinite: none). Each process measures every ray on
+// its piece; the nearest over the processes is the nearest on the surface.
+// Collective.
+std::vector<double> NearestWalls(
+  vtkPolyData* mesh, const std::vector<double>& rays, double diagonal, const Ranks& ranks)
 {
-  vtkSmartPointer<vtkPolyData> mesh = surface;
-  const bool faces = surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
-  if (faces && (surface->GetNumberOfStrips() > 0 || surface->GetPolys()->IsHomogeneous() != 3))
-  {
-    vtkNew<vtkTriangleFilter> triangulate;
-    triangulate->SetInputData(surface);
-    triangulate->PassVertsOff();
-    triangulate->PassLinesOff();
-    triangulate->Update();
-    mesh = triangulate->GetOutput();
-  }
-  const double total = static_cast<double>(ranks.Sum(faces ? mesh->GetNumberOfPolys() : 0));
-  if (ranks.Any(!faces) || !(total > 0))
-  {
-    return 0; // a point cloud, or faces on some pieces only: the coarse pass
-  }
-  const double share = total <= WallSamples ? 1.0 : WallSamples / total;
-  // Coarse enough that float rounding of a scaled copy rarely moves a centre to
-  // another cell: the same faces measure in millimetres and in metres.
-  const double cell = diagonal / 4096;
-  std::vector<double> mine; // per sampled face: centre, unit normal, area
-  vtkPoints* points = mesh->GetPoints();
-  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
-  {
-    vtkIdList* ids = cells->GetCurrentCell();
-    if (ids->GetNumberOfIds() != 3)
-    {
-      continue;
-    }
-    double a[3], b[3], c[3], centre[3], n[3], u[3], v[3];
-    points->GetPoint(ids->GetId(0), a);
-    points->GetPoint(ids->GetId(1), b);
-    points->GetPoint(ids->GetId(2), c);
-    for (int k = 0; k < 3; ++k)
-    {
-      centre[k] = (a[k] + b[k] + c[k]) / 3;
-      u[k] = b[k] - a[k];
-      v[k] = c[k] - a[k];
-    }
-    n[0] = u[1] * v[2] - u[2] * v[1];
-    n[1] = u[2] * v[0] - u[0] * v[2];
-    n[2] = u[0] * v[1] - u[1] * v[0];
-    const double twice = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!Normalize(n) || (share < 1 && FaceDraw(centre, bounds, cell) >= share))
-    {
-      continue;
-    }
-    mine.insert(mine.end(), { centre[0], centre[1], centre[2], n[0], n[1], n[2], 0.5 * twice });
-  }
-  const std::vector<double> rays = ranks.Gather(mine);
   const size_t m = rays.size() / 7;
   // Each ray's distance to a wall of this piece, along +n and -n (infinite: none).
   constexpr double none = std::numeric_limits<double>::infinity();
@@ -161,6 +105,105 @@ double FromTheWalls(
   {
     nearest[k % (2 * m)] = std::min(nearest[k % (2 * m)], all[k]);
   }
+  return nearest;
+}
+
+/**
+ * The ray length from the walls: from a sample of the faces (drawn by FaceDraw),
+ * the distance along the face's normal, both ways, to the nearest other wall of the
+ * whole surface (each process measures all the sample's rays on its piece; the
+ * nearest over the processes is the nearest on the surface). The way inward is the
+ * one that meets a wall on more faces; the local radius is half the distance to the
+ * opposite wall that way, and the ray length 1.5 times the radius below which 90%
+ * of the sampled area lies. 0 when fewer than half of the faces see an opposite
+ * wall (a scan of one side, open sheets): the coarse pass decides then. Collective.
+ */
+double FromTheWalls(
+  vtkPolyData* surface, const double bounds[6], double diagonal, const Ranks& ranks)
+{
+  vtkSmartPointer<vtkPolyData> mesh = surface;
+  const bool faces = surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
+  if (faces && (surface->GetNumberOfStrips() > 0 || surface->GetPolys()->IsHomogeneous() != 3))
+  {
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(surface);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    mesh = triangulate->GetOutput();
+  }
+  const double total = static_cast<double>(ranks.Sum(faces ? mesh->GetNumberOfPolys() : 0));
+  if (ranks.Any(!faces) || !(total > 0))
+  {
+    return 0; // a point cloud, or faces on some pieces only: the coarse pass
+  }
+  const double share = total <= WallSamples ? 1.0 : WallSamples / total;
+  // Coarse enough that float rounding of a scaled copy rarely moves a centre to
+  // another cell: the same faces measure in millimetres and in metres.
+  const double cell = diagonal / 4096;
+  std::vector<double> mine;  // per sampled face: centre, unit normal, area
+  std::vector<double> draws; // and its FaceDraw
+  vtkPoints* points = mesh->GetPoints();
+  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdList* ids = cells->GetCurrentCell();
+    if (ids->GetNumberOfIds() != 3)
+    {
+      continue;
+    }
+    double a[3], b[3], c[3], centre[3], n[3], u[3], v[3];
+    points->GetPoint(ids->GetId(0), a);
+    points->GetPoint(ids->GetId(1), b);
+    points->GetPoint(ids->GetId(2), c);
+    for (int k = 0; k < 3; ++k)
+    {
+      centre[k] = (a[k] + b[k] + c[k]) / 3;
+      u[k] = b[k] - a[k];
+      v[k] = c[k] - a[k];
+    }
+    n[0] = u[1] * v[2] - u[2] * v[1];
+    n[1] = u[2] * v[0] - u[0] * v[2];
+    n[2] = u[0] * v[1] - u[1] * v[0];
+    const double twice = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!Normalize(n))
+    {
+      continue;
+    }
+    const double draw = FaceDraw(centre, bounds, cell);
+    if (draw < share)
+    {
+      mine.insert(mine.end(), { centre[0], centre[1], centre[2], n[0], n[1], n[2], 0.5 * twice });
+      draws.push_back(draw);
+    }
+  }
+  // A probe of about a thousand of them first: a scan of one side (few walls seen)
+  // goes to the coarse pass without measuring every face.
+  const double probeShare = std::min(1.0, 1000 / total);
+  std::vector<double> probe;
+  for (size_t f = 0; f < draws.size(); ++f)
+  {
+    if (draws[f] < probeShare)
+    {
+      probe.insert(probe.end(), &mine[7 * f], &mine[7 * f] + 7);
+    }
+  }
+  {
+    const std::vector<double> rays = ranks.Gather(probe);
+    const std::vector<double> nearest = NearestWalls(mesh, rays, diagonal, ranks);
+    size_t seen = 0;
+    for (size_t r = 0; r < nearest.size() / 2; ++r)
+    {
+      seen += std::isfinite(nearest[2 * r]) || std::isfinite(nearest[2 * r + 1]);
+    }
+    if (2 * seen < nearest.size() / 2)
+    {
+      return 0;
+    }
+  }
+  const std::vector<double> rays = ranks.Gather(mine);
+  const size_t m = rays.size() / 7;
+  const std::vector<double> nearest = NearestWalls(mesh, rays, diagonal, ranks);
   // The way inward: along the normals or against them, where walls are met alone.
   size_t along = 0, against = 0;
   for (size_t r = 0; r < m; ++r)
