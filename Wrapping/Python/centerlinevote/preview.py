@@ -43,6 +43,23 @@ class _VirtualDisplay:
             del os.environ["DISPLAY"]
 
 
+def _vertex_spacing(graph):
+    """The median distance between consecutive vertices of the branches (infinite: none)."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    lines = graph.GetLines()
+    if graph.GetNumberOfPoints() == 0 or lines is None or lines.GetNumberOfCells() == 0:
+        return float("inf")
+    points = vtk_to_numpy(graph.GetPoints().GetData())
+    offsets = vtk_to_numpy(lines.GetOffsetsArray())
+    chains = vtk_to_numpy(lines.GetConnectivityArray())
+    inner = np.ones(len(chains) - 1, bool)
+    inner[offsets[1:-1] - 1] = False  # no step from one branch's last vertex to the next's first
+    steps = np.linalg.norm(points[chains[1:]] - points[chains[:-1]], axis=1)[inner]
+    return float(np.median(steps)) if len(steps) else float("inf")
+
+
 def render_png(surface, graph, path, size=(1000, 800)):
     """The surface translucent, the centerline as tubes coloured by radius, to `path`."""
     from vtkmodules.vtkFiltersCore import vtkTubeFilter
@@ -62,6 +79,11 @@ def render_png(surface, graph, path, size=(1000, 800)):
 
     with _VirtualDisplay():
         diagonal = surface.GetLength() or 1.0
+        # Tubes and balls a fraction of the picture, but never wider than the
+        # vertices are apart (a neuron: thousands of vertices over a wide extent).
+        spacing = _vertex_spacing(graph)
+        tube_radius = min(diagonal / 250, spacing / 4)
+        ball_radius = min(diagonal / 160, spacing / 2.5)
         renderer = vtkRenderer()
         renderer.SetBackground(1, 1, 1)
         mesh = vtkPolyDataMapper()
@@ -76,7 +98,7 @@ def render_png(surface, graph, path, size=(1000, 800)):
 
         tubes = vtkTubeFilter()
         tubes.SetInputData(graph)
-        tubes.SetRadius(diagonal / 250)
+        tubes.SetRadius(tube_radius)
         tubes.SetNumberOfSides(16)
         tubes.CappingOn()
         radius = graph.GetPointData().GetArray("Radius")
@@ -93,7 +115,7 @@ def render_png(surface, graph, path, size=(1000, 800)):
 
         # The vertices as small balls, so that ends and junctions show.
         ball = vtkSphereSource()
-        ball.SetRadius(diagonal / 160)
+        ball.SetRadius(ball_radius)
         glyphs = vtkGlyph3D()
         glyphs.SetInputData(graph)
         glyphs.SetSourceConnection(ball.GetOutputPort())
