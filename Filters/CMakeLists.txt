@@ -39,6 +39,7 @@ set(private_headers
   Private/Geometry.h
   Private/Graph/Scales.h
   Private/Pipeline/InnerErrors.h
+  Private/Rays/Faces.h
   Private/Rays/RayWalk.h)
 set(sources)
 foreach (file IN LISTS private)

@@ -5,19 +5,16 @@
 #include "Private/Geometry.h"
 #include "Private/Pipeline/InnerErrors.h"
 #include "Private/Pipeline/Ranks.h"
+#include "Private/Rays/Faces.h"
 #include "Private/Rays/RayCasting.h"
 #include "Private/Rays/Votes.h"
 #include "Private/Rays/VoxelGrid.h"
 
-#include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkGenericCell.h"
-#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkNormalAccumulation.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
@@ -25,8 +22,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -40,39 +37,21 @@ namespace
 // this many faces drawn among more.
 constexpr double WallSamples = 50000;
 
-// A number in [0, 1) from a face's centre alone (not its place in the input or
-// the piece it is on): which faces measure does not depend on the split.
-double FaceDraw(const double c[3], const double bounds[6], double cell)
-{
-  uint64_t h = 0x9E3779B97F4A7C15ull;
-  for (int a = 0; a < 3; ++a)
-  {
-    h ^= static_cast<uint64_t>(static_cast<int64_t>(std::floor((c[a] - bounds[2 * a]) / cell)));
-    h += 0x9E3779B97F4A7C15ull; // splitmix64 step
-    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
-    h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
-    h ^= h >> 31;
-  }
-  return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
-}
-
 // The distance from each ray's origin (rays: 7 numbers each, origin and unit
-// direction first) to the nearest wall of the whole surface, along the direction
+// direction first) to the nearest wall of the whole surface (`locator`: this
+// piece's faces, null without any), along the direction
 // and against it (2 per ray; infinite: none). Each process measures every ray on
 // its piece; the nearest over the processes is the nearest on the surface.
 // Collective.
-std::vector<double> NearestWalls(
-  vtkPolyData* mesh, const std::vector<double>& rays, double diagonal, const Ranks& ranks)
+std::vector<double> NearestWalls(vtkStaticCellLocator* locator, const std::vector<double>& rays,
+  double diagonal, const Ranks& ranks)
 {
   const size_t m = rays.size() / 7;
   // Each ray's distance to a wall of this piece, along +n and -n (infinite: none).
   constexpr double none = std::numeric_limits<double>::infinity();
   std::vector<double> hits(2 * m, none);
-  if (mesh->GetNumberOfPolys() > 0 && m > 0)
+  if (locator && m > 0)
   {
-    vtkNew<vtkStaticCellLocator> locator;
-    locator->SetDataSet(mesh);
-    locator->BuildLocator();
     // One thread: VTK 9.1's cell locators do not promise thread-safe line queries.
     vtkNew<vtkGenericCell> cell;
     {
@@ -108,8 +87,25 @@ std::vector<double> NearestWalls(
   return nearest;
 }
 
+// The value below which `share` of the total weight lies, of (value, weight) pairs
+// (sorted here); `total` is their weight, summed as the caller gathered them.
+double WeightedQuantile(std::vector<std::pair<double, double>>& pairs, double total, double share)
+{
+  std::sort(pairs.begin(), pairs.end());
+  double running = 0;
+  for (const auto& [value, weight] : pairs)
+  {
+    running += weight;
+    if (running >= share * total)
+    {
+      return value;
+    }
+  }
+  return pairs.back().first;
+}
+
 /**
- * The ray length from the walls: from a sample of the faces (drawn by FaceDraw),
+ * The ray length from the walls: from a sample of the faces (FaceHash::Draw),
  * the distance along the face's normal, both ways, to the nearest other wall of the
  * whole surface (each process measures all the sample's rays on its piece; the
  * nearest over the processes is the nearest on the surface). The way inward is the
@@ -121,9 +117,10 @@ std::vector<double> NearestWalls(
 double FromTheWalls(
   vtkPolyData* surface, const double bounds[6], double diagonal, const Ranks& ranks)
 {
+  // The faces as the sampling reads them (Faces.h): strips triangulated, polygons fanned.
   vtkSmartPointer<vtkPolyData> mesh = surface;
   const bool faces = surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
-  if (faces && (surface->GetNumberOfStrips() > 0 || surface->GetPolys()->IsHomogeneous() != 3))
+  if (faces && surface->GetNumberOfStrips() > 0)
   {
     vtkNew<vtkTriangleFilter> triangulate;
     triangulate->SetInputData(surface);
@@ -132,51 +129,43 @@ double FromTheWalls(
     triangulate->Update();
     mesh = triangulate->GetOutput();
   }
-  const double total = static_cast<double>(ranks.Sum(faces ? mesh->GetNumberOfPolys() : 0));
+  std::unique_ptr<Triangles> tri(faces ? new Triangles(mesh) : nullptr);
+  const double total = static_cast<double>(ranks.Sum(tri ? tri->Count : 0));
   if (ranks.Any(!faces) || !(total > 0))
   {
     return 0; // a point cloud, or faces on some pieces only: the coarse pass
   }
   const double share = total <= WallSamples ? 1.0 : WallSamples / total;
-  // Coarse enough that float rounding of a scaled copy rarely moves a centre to
-  // another cell: the same faces measure in millimetres and in metres.
-  const double cell = diagonal / 4096;
+  // Cells coarse enough that float rounding of a scaled copy rarely moves a centre
+  // to another: the same faces measure in millimetres and in metres.
+  const double cellsPerUnit = 4096 / diagonal;
+  const double corner[3] = { bounds[0], bounds[2], bounds[4] };
   std::vector<double> mine;  // per sampled face: centre, unit normal, area
-  std::vector<double> draws; // and its FaceDraw
-  vtkPoints* points = mesh->GetPoints();
-  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  std::vector<double> draws; // and its draw
+  const PointReader points(mesh->GetPoints());
+  for (vtkIdType t = 0; t < tri->Count; ++t)
   {
-    vtkIdList* ids = cells->GetCurrentCell();
-    if (ids->GetNumberOfIds() != 3)
+    double a[3], b[3], c[3], n[3], twice;
+    if (!TriangleGeometry(points, nullptr, *tri, t, a, b, c, twice, n)) // the winding's normal
     {
       continue;
     }
-    double a[3], b[3], c[3], centre[3], n[3], u[3], v[3];
-    points->GetPoint(ids->GetId(0), a);
-    points->GetPoint(ids->GetId(1), b);
-    points->GetPoint(ids->GetId(2), c);
-    for (int k = 0; k < 3; ++k)
-    {
-      centre[k] = (a[k] + b[k] + c[k]) / 3;
-      u[k] = b[k] - a[k];
-      v[k] = c[k] - a[k];
-    }
-    n[0] = u[1] * v[2] - u[2] * v[1];
-    n[1] = u[2] * v[0] - u[0] * v[2];
-    n[2] = u[0] * v[1] - u[1] * v[0];
-    const double twice = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!Normalize(n))
-    {
-      continue;
-    }
-    const double draw = FaceDraw(centre, bounds, cell);
+    const double draw = FaceHash::Draw(a, b, c, corner, cellsPerUnit);
     if (draw < share)
     {
-      mine.insert(mine.end(), { centre[0], centre[1], centre[2], n[0], n[1], n[2], 0.5 * twice });
+      mine.insert(mine.end(),
+        { (a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3, n[0], n[1],
+          n[2], 0.5 * twice });
       draws.push_back(draw);
     }
   }
+  vtkNew<vtkStaticCellLocator> locator; // this piece's faces, built once for both passes
+  if (mesh->GetNumberOfPolys() > 0)
+  {
+    locator->SetDataSet(mesh);
+    locator->BuildLocator();
+  }
+  vtkStaticCellLocator* walls = mesh->GetNumberOfPolys() > 0 ? locator.Get() : nullptr;
   // A probe of about a thousand of them first: a scan of one side (few walls seen)
   // goes to the coarse pass without measuring every face.
   const double probeShare = std::min(1.0, 1000 / total);
@@ -190,7 +179,7 @@ double FromTheWalls(
   }
   {
     const std::vector<double> rays = ranks.Gather(probe);
-    const std::vector<double> nearest = NearestWalls(mesh, rays, diagonal, ranks);
+    const std::vector<double> nearest = NearestWalls(walls, rays, diagonal, ranks);
     size_t seen = 0;
     for (size_t r = 0; r < nearest.size() / 2; ++r)
     {
@@ -203,7 +192,7 @@ double FromTheWalls(
   }
   const std::vector<double> rays = ranks.Gather(mine);
   const size_t m = rays.size() / 7;
-  const std::vector<double> nearest = NearestWalls(mesh, rays, diagonal, ranks);
+  const std::vector<double> nearest = NearestWalls(walls, rays, diagonal, ranks);
   // The way inward: along the normals or against them, where walls are met alone.
   size_t along = 0, against = 0;
   for (size_t r = 0; r < m; ++r)
@@ -226,17 +215,7 @@ double FromTheWalls(
   {
     return 0;
   }
-  std::sort(radii.begin(), radii.end());
-  double running = 0;
-  for (const auto& [radius, a] : radii)
-  {
-    running += a;
-    if (running >= 0.9 * area)
-    {
-      return 1.5 * radius;
-    }
-  }
-  return 1.5 * radii.back().first;
+  return 1.5 * WeightedQuantile(radii, area, 0.9);
 }
 } // namespace
 
@@ -327,17 +306,7 @@ double EstimateAccumulationDistance(
   {
     return 0;
   }
-  std::sort(votes.begin(), votes.end());
-  double running = 0;
-  for (const auto& [r, w] : votes)
-  {
-    running += w;
-    if (running >= 0.9 * total)
-    {
-      return 1.5 * r;
-    }
-  }
-  return 1.5 * votes.back().first;
+  return 1.5 * WeightedQuantile(votes, total, 0.9);
 }
 
 } // namespace centerlinevote
