@@ -302,19 +302,25 @@ def graph_topology(graph):
     return edges, degree, len({find(i) for i in range(n)})
 
 
+def failed_score(**extra):
+    """The scores of a case without a graph."""
+    return {
+        "p95": math.inf,
+        "mean": math.inf,
+        "cover": 0.0,
+        "comp": 0,
+        "ends": 0,
+        "junc": 0,
+        "radius": math.inf,
+        **extra,
+    }
+
+
 def score(graph, truth, scale):
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     if graph.GetNumberOfPoints() == 0:
-        return {
-            "p95": math.inf,
-            "mean": math.inf,
-            "cover": 0.0,
-            "comp": 0,
-            "ends": 0,
-            "junc": 0,
-            "radius": math.inf,
-        }
+        return failed_score()
     points = vtk_to_numpy(graph.GetPoints().GetData()) / scale
     radius = vtk_to_numpy(graph.GetPointData().GetArray("Radius")) / scale
     errors, radius_errors = [], []
@@ -393,16 +399,7 @@ def main():
             try:
                 s = run_case(data, truth, scale)
             except RuntimeError as error:
-                s = {
-                    "p95": math.inf,
-                    "mean": math.inf,
-                    "cover": 0.0,
-                    "comp": 0,
-                    "ends": 0,
-                    "junc": 0,
-                    "radius": math.inf,
-                    "error": str(error),
-                }
+                s = failed_score(error=str(error))
             s.update(
                 shape=name,
                 variant=variant,

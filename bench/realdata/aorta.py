@@ -30,6 +30,8 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 import centerlinevote as cv
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "accuracy"))
+import run as accuracy  # noqa: E402  (graph_topology)
 
 
 def read(path):
@@ -74,10 +76,7 @@ def score(graph, reference):
     covered = (
         [nearest_on(gp, ga, gb, q)[0] <= r for q, r in zip(rp, radius)] if len(ga) else [False]
     )
-    degree = np.zeros(len(gp), int)
-    for i, j in {(min(x, y), max(x, y)) for x, y in zip(ga, gb)}:
-        degree[i] += 1
-        degree[j] += 1
+    _, degree, _ = accuracy.graph_topology(graph)
     return {
         "p95": float(np.percentile(errors, 95)),
         "max": float(np.max(errors)),
@@ -86,6 +85,21 @@ def score(graph, reference):
         "junc": int((degree >= 3).sum()),
         "vertices": len(gp),
     }
+
+
+def row(surface, tool, s, seconds):
+    """A line of the results table."""
+    return "| %s | %s | %.3f | %.3f | %.3f | %d | %d | %d | %.1f |" % (
+        surface,
+        tool,
+        s["p95"],
+        s["max"],
+        s["cover"],
+        s["ends"],
+        s["junc"],
+        s["vertices"],
+        seconds,
+    )
 
 
 def vmtk_network(python, surface_path):
@@ -131,37 +145,12 @@ def main():
             extract.GetEffectiveAccumulationDistance(),
             image.GetSpacing()[0],
         )
-        rows.append(
-            "| %s | %s | %.3f | %.3f | %.3f | %d | %d | %d | %.1f |"
-            % (
-                name,
-                tool,
-                s["p95"],
-                s["max"],
-                s["cover"],
-                s["ends"],
-                s["junc"],
-                s["vertices"],
-                seconds,
-            )
-        )
+        rows.append(row(name, tool, s, seconds))
         print(rows[-1], flush=True)
         if vmtk:
             lines, seconds = vmtk_network(vmtk, path)
             s = score(lines, reference)
-            rows.append(
-                "| %s | VMTK vmtkCenterlinesNetwork | %.3f | %.3f | %.3f | %d | %d | %d | %.1f |"
-                % (
-                    name,
-                    s["p95"],
-                    s["max"],
-                    s["cover"],
-                    s["ends"],
-                    s["junc"],
-                    s["vertices"],
-                    seconds,
-                )
-            )
+            rows.append(row(name, "VMTK vmtkCenterlinesNetwork", s, seconds))
             print(rows[-1], flush=True)
     results = os.path.join(HERE, "..", "results", "aorta.md")
     with open(results, "a") as f:

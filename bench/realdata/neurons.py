@@ -30,6 +30,8 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(HERE, "..", "accuracy"))
+import run as accuracy  # noqa: E402  (graph_topology)
 
 
 def read_swc(path):
@@ -75,6 +77,7 @@ def resolvable(xyz, parent, shortest):
 
 
 def graph_of(path):
+    """The graph in `path`: its points, edges and connected pieces."""
     r = vtkXMLPolyDataReader()
     r.SetFileName(path)
     r.Update()
@@ -84,29 +87,8 @@ def graph_of(path):
         if g.GetNumberOfPoints()
         else np.zeros((0, 3))
     )
-    edges = set()
-    lines = g.GetLines()
-    if lines.GetNumberOfCells():
-        off = vtk_to_numpy(lines.GetOffsetsArray())
-        con = vtk_to_numpy(lines.GetConnectivityArray())
-        for c in range(lines.GetNumberOfCells()):
-            chain = con[off[c] : off[c + 1]]
-            edges |= {(min(a, b), max(a, b)) for a, b in zip(chain, chain[1:])}
-    return points, sorted(edges)
-
-
-def components(n, edges):
-    parent = list(range(n))
-
-    def find(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    for a, b in edges:
-        parent[find(a)] = find(b)
-    return len({find(i) for i in range(n)})
+    edges, _, pieces = accuracy.graph_topology(g)
+    return points, sorted(edges), pieces
 
 
 def cover(points, edges, xyz, reach):
@@ -160,11 +142,10 @@ def main():
             if run.returncode != 0:
                 rows.append("| %s | failed: %s |" % (name, run.stderr.strip().splitlines()[0]))
                 continue
-            points, edges = graph_of(out)
+            points, edges, pieces = graph_of(out)
             with open(out + ".json") as f:
                 used = json.load(f)["parameters"]
         vertices = sum(1 for l in open(obj) if l.startswith("v "))
-        pieces = components(len(points), edges)
         loops = len(edges) - len(points) + pieces
         c = cover(points, edges, xyz[keep], np.maximum(radius[keep], edge))
         dacc = "%.0f" % used["accumulation_distance"]
