@@ -6,6 +6,7 @@ files (``ParaViewPlugin/Properties/*.xml``, shipped in this package), which the
 tests check against the C++ setters; defaults come from the C++ filters
 themselves. The command line tool builds its options from this list.
 """
+import functools
 import os
 import xml.etree.ElementTree as ElementTree
 
@@ -83,6 +84,12 @@ class Parameter:
 
 def parameters(stage=None):
     """The parameters of one step ("Accumulation", "Confidence", "Graph"), or of all three in order."""
+    return list(_read(stage))
+
+
+@functools.lru_cache(maxsize=None)
+def _read(stage):
+    """The property files, read once (the command line asks for them several times)."""
     found = []
     for name, _ in STAGES:
         if stage not in (None, name):
@@ -91,4 +98,4 @@ def parameters(stage=None):
             # A fragment (several elements), included as it is in the proxies' XML.
             root = ElementTree.fromstring("<Properties>" + f.read() + "</Properties>")
         found.extend(Parameter(name, e) for e in root if e.tag in _KINDS)
-    return found
+    return tuple(found)
