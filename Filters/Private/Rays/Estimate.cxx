@@ -163,6 +163,37 @@ double FromTheWalls(
   if (mesh->GetNumberOfPolys() > 0)
   {
     locator->SetDataSet(mesh);
+    // Bins of about two faces across: the automatic ones divide the bounding box
+    // by the number of faces, and over a sparse shape (a neuron: neurites of
+    // radius 20 over 20 000) each then holds hundreds of faces for every line
+    // that crosses it to test. At most 64 bins a face, 4 million in all (32 MB).
+    std::vector<double> sizes;
+    for (size_t f = 0; f < mine.size() / 7; ++f)
+    {
+      sizes.push_back(std::sqrt(mine[7 * f + 6]));
+    }
+    double box[6];
+    mesh->GetBounds(box);
+    if (!sizes.empty())
+    {
+      std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+      const double bin = 2 * sizes[sizes.size() / 2];
+      double divisions[3], product = 1;
+      for (int a = 0; a < 3; ++a)
+      {
+        divisions[a] = std::max(1.0, std::ceil((box[2 * a + 1] - box[2 * a]) / bin));
+        product *= divisions[a];
+      }
+      const double cap = std::min(64.0 * static_cast<double>(mesh->GetNumberOfPolys()), 4194304.0);
+      const double shrink = product > cap ? std::cbrt(cap / product) : 1.0;
+      int bins[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        bins[a] = static_cast<int>(std::max(1.0, std::floor(divisions[a] * shrink)));
+      }
+      locator->AutomaticOff();
+      locator->SetDivisions(bins);
+    }
     locator->BuildLocator();
   }
   vtkStaticCellLocator* walls = mesh->GetNumberOfPolys() > 0 ? locator.Get() : nullptr;
