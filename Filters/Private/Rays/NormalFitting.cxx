@@ -7,13 +7,12 @@
 
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
-#include "vtkKdTreePointLocator.h"
-#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
+#include "vtkStaticPointLocator.h"
 #include "vtk_eigen.h"
 #include VTK_EIGEN(Eigenvalues)
 
@@ -157,31 +156,9 @@ bool SmoothNormals(
   }
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(points);
-  // A k-d tree, as it adapts to where the samples are: a grid of buckets spans the
-  // bounding box, and over a sparse shape (a neuron: neurites of radius 20 over
-  // 20 000) each bucket holds a thousand samples for the 30 a query wants.
-  vtkNew<vtkKdTreePointLocator> locator;
+  vtkNew<vtkStaticPointLocator> locator;
   locator->SetDataSet(cloud);
   locator->BuildLocator(); // once, on this thread: the queries below are then thread safe
-  // The tree holds its points in single precision: ask it for a little more than
-  // the radius (its rounding at the largest coordinate), keep the points within
-  // the radius exactly, in sample order.
-  double extent = 0;
-  for (vtkIdType k = 0; k < 3 * (n + nGhosts); ++k)
-  {
-    extent = std::max(extent, std::abs(xyz[k]));
-  }
-  const double slack = 8 * (extent + radius) * std::numeric_limits<float>::epsilon();
-  auto neighboursOf = [&](const double* x, vtkIdList* ids)
-  {
-    locator->FindPointsWithinRadius(radius + slack, x, ids);
-    vtkIdType* id = ids->GetPointer(0);
-    vtkIdType* kept = std::remove_if(id, id + ids->GetNumberOfIds(),
-      [&](vtkIdType q)
-      { return vtkMath::Distance2BetweenPoints(x, xyz + 3 * q) > radius * radius; });
-    ids->SetNumberOfIds(kept - id);
-    std::sort(id, kept);
-  };
   std::vector<float> smoothed(samples.Normals.size());
   vtkSMPThreadLocalObject<vtkIdList> neighbours;
   const bool done = ForInBatches(
@@ -192,7 +169,7 @@ bool SmoothNormals(
       for (vtkIdType s = begin; s < end; ++s)
       {
         const float* own = &normals[3 * s];
-        neighboursOf(&samples.Origins[3 * s], ids);
+        locator->FindPointsWithinRadius(radius, &samples.Origins[3 * s], ids);
         double sum[3] = { 0, 0, 0 };
         const vtkIdType m = ids->GetNumberOfIds();
         if (m >= 8) // the plane of the neighbours: the direction of least spread
