@@ -31,11 +31,7 @@ import centerlinevote as cv
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-import run  # noqa: E402  (Truth, score, passes, one_sided, noise)
-
-from vtkmodules.util import numpy_support  # noqa: E402
-from vtkmodules.vtkCommonCore import vtkPoints  # noqa: E402
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData  # noqa: E402
+import run  # noqa: E402  (Truth, score, passes, one_sided, noise; shapes)
 
 
 # ---------------------------------------------------------------- the axes
@@ -166,13 +162,6 @@ def tube(a, b, ra, rb, caps, around=24):
     return points, tris
 
 
-def distance_to_segment(p, a, b):
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    d = b - a
-    t = np.clip((p - a) @ d / (d @ d), 0, 1)
-    return np.linalg.norm(p - (a + t[:, None] * d), axis=1), t
-
-
 def mesh(axis, flat):
     """The tubes of `axis`, each meshed alone, without the faces inside another tube."""
     all_points, all_tris, offset = [], [], 0
@@ -181,24 +170,12 @@ def mesh(axis, flat):
         centroids = points[tris].mean(axis=1)
         inside = np.zeros(len(tris), bool)
         for j, (c, e, rc, re) in enumerate(axis):
-            if j != i:
-                dist, t = distance_to_segment(centroids, c, e)
-                inside |= dist < 0.999 * (rc + t * (re - rc))
+            if j != i:  # within 99.9% of the other tube's radius
+                inside |= run.shapes._segment_field(centroids, (c, e, 0.999 * rc, 0.999 * re)) < 0
         all_points.append(points)
         all_tris.append(tris[~inside] + offset)
         offset += len(points)
-    points, tris = np.concatenate(all_points), np.concatenate(all_tris)
-    pd = vtkPolyData()
-    vp = vtkPoints()
-    vp.SetData(numpy_support.numpy_to_vtk(points, deep=True))
-    pd.SetPoints(vp)
-    cells = vtkCellArray()
-    cells.SetData(
-        numpy_support.numpy_to_vtkIdTypeArray(np.arange(0, 3 * len(tris) + 1, 3), deep=True),
-        numpy_support.numpy_to_vtkIdTypeArray(tris.ravel().astype(np.int64), deep=True),
-    )
-    pd.SetPolys(cells)
-    return pd
+    return run.shapes.polydata(np.concatenate(all_points), np.concatenate(all_tris))
 
 
 def variants(surface, truth, view):

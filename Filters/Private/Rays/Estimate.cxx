@@ -172,10 +172,10 @@ double FromTheWalls(
     {
       sizes.push_back(std::sqrt(mine[7 * f + 6]));
     }
-    double box[6];
-    mesh->GetBounds(box);
     if (!sizes.empty())
     {
+      double box[6];
+      mesh->GetBounds(box);
       std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
       const double bin = 2 * sizes[sizes.size() / 2];
       double divisions[3], product = 1;
