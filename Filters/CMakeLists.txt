@@ -1,6 +1,7 @@
 set(classes
   vtkAccumulationConfidence
   vtkCenterlineExtraction
+  vtkCenterlineGeometry
   vtkGeodesicCenterlineGraph
   vtkNormalAccumulation
   vtkOFFReader)
@@ -9,6 +10,7 @@ set(classes
 # topic (see DEVELOPERS.md):
 #   Rays/      the rays: grid and blocks, samples, normal fitting, walk, casting again, votes
 #   Graph/     the graph type and the graph's stages, one a file
+#   Measures/  vtkCenterlineGeometry's: a branch's derivatives and frames, sections, junction angles
 #   Pipeline/  what flows between filters (the image protocol) and processes (Ranks),
 #              pipeline requests, inner filters' messages
 set(private
@@ -25,6 +27,9 @@ set(private
   Graph/Seeds
   Graph/SmoothBranches
   Graph/TraceBranches
+  Measures/Curve
+  Measures/Junctions
+  Measures/Sections
   Pipeline/ImageProtocol
   Pipeline/Ranks
   Pipeline/Requests

@@ -8,6 +8,7 @@ add_executable(CenterlineVoteTests
   TestGeodesicCenterlineGraph.cxx
   TestGraphStages.cxx
   TestCenterlineExtraction.cxx
+  TestCenterlineGeometry.cxx
   TestOFFReader.cxx
   TestBadInput.cxx
   TestThreads.cxx)

@@ -24,6 +24,7 @@ __version__ = "0.1.0"
 _NAMES = {
     "vtkAccumulationConfidence": ".CenterlineVoteFilters",
     "vtkCenterlineExtraction": ".CenterlineVoteFilters",
+    "vtkCenterlineGeometry": ".CenterlineVoteFilters",
     "vtkGeodesicCenterlineGraph": ".CenterlineVoteFilters",
     "vtkNormalAccumulation": ".CenterlineVoteFilters",
     "vtkOFFReader": ".CenterlineVoteFilters",

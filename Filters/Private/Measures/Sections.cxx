@@ -1,0 +1,592 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+#include "Private/Measures/Sections.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkIdList.h"
+#include "vtkMath.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include "vtk_eigen.h"
+#include VTK_EIGEN(Dense)
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace centerlinevote
+{
+namespace measures
+{
+namespace
+{
+using P2 = std::array<double, 2>;
+
+double Cross2(const P2& o, const P2& a, const P2& b)
+{
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+double Distance2(const P2& a, const P2& b)
+{
+  return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]);
+}
+
+// Where a plane crosses a face's edge (a, b): the edge, as a key both faces share.
+struct Crossing
+{
+  uint64_t Key;
+  vtkIdType A, B;
+  P2 X;
+};
+
+// One piece of the section: the segment of one face, between two crossings.
+struct Segment
+{
+  vtkIdType Face;
+  Crossing End[2];
+};
+
+// A chain of segments: its points in the plane, closed or not, and for an open one
+// the face and edge at each end.
+struct Chain
+{
+  std::vector<P2> Points;
+  bool Closed = false;
+  vtkIdType EndFace[2] = { -1, -1 };
+  vtkIdType EndA[2] = { -1, -1 }, EndB[2] = { -1, -1 };
+};
+
+// Twice the signed area of a closed polygon (its points once).
+double TwiceArea(const std::vector<P2>& p)
+{
+  double a = 0;
+  for (size_t i = 0, n = p.size(); i < n; ++i)
+  {
+    const P2& x = p[i];
+    const P2& y = p[(i + 1) % n];
+    a += x[0] * y[1] - x[1] * y[0];
+  }
+  return a;
+}
+
+// Whether the closed polygon p winds around the origin.
+bool Encloses(const std::vector<P2>& p)
+{
+  int winding = 0;
+  for (size_t i = 0, n = p.size(); i < n; ++i)
+  {
+    const P2& a = p[i];
+    const P2& b = p[(i + 1) % n];
+    if (a[1] <= 0)
+    {
+      if (b[1] > 0 && Cross2(a, b, P2{ 0, 0 }) > 0)
+      {
+        ++winding;
+      }
+    }
+    else if (b[1] <= 0 && Cross2(a, b, P2{ 0, 0 }) < 0)
+    {
+      --winding;
+    }
+  }
+  return winding != 0;
+}
+
+// The distance from the origin to the polyline p (closed: back to its first point).
+double DistanceToOrigin(const std::vector<P2>& p, bool closed)
+{
+  double best = std::sqrt(Distance2(p[0], P2{ 0, 0 }));
+  const size_t n = p.size(), last = closed ? n : n - 1;
+  for (size_t i = 0; i < last; ++i)
+  {
+    const P2& a = p[i];
+    const P2& b = p[(i + 1) % n];
+    const double dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
+    double s = l2 > 0 ? -(a[0] * dx + a[1] * dy) / l2 : 0;
+    s = std::max(0.0, std::min(1.0, s));
+    best = std::min(best, std::hypot(a[0] + s * dx, a[1] + s * dy));
+  }
+  return best;
+}
+
+// The circle nearest the points by algebraic least squares (Kasa): x^2 + y^2 + D x + E y + F =
+// 0. False when they are fewer than 3 or on a line.
+bool FitCircle(const std::vector<P2>& p, P2& centre, double& radius)
+{
+  if (p.size() < 3)
+  {
+    return false;
+  }
+  // Centred for conditioning.
+  P2 mean{ 0, 0 };
+  for (const P2& x : p)
+  {
+    mean[0] += x[0] / p.size();
+    mean[1] += x[1] / p.size();
+  }
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const P2& x : p)
+  {
+    const double u = x[0] - mean[0], v = x[1] - mean[1];
+    const Eigen::Vector3d row(u, v, 1);
+    a += row * row.transpose();
+    b -= row * (u * u + v * v);
+  }
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(a);
+  if (lu.rank() < 3)
+  {
+    return false;
+  }
+  const Eigen::Vector3d s = lu.solve(b);
+  const double r2 = 0.25 * (s[0] * s[0] + s[1] * s[1]) - s[2];
+  if (!(r2 > 0) || !std::isfinite(r2))
+  {
+    return false;
+  }
+  centre = P2{ mean[0] - 0.5 * s[0], mean[1] - 0.5 * s[1] };
+  radius = std::sqrt(r2);
+  return true;
+}
+
+// The angle (degrees) the points span around `centre`: 360 less the widest gap between them.
+double Span(const std::vector<P2>& p, const P2& centre)
+{
+  std::vector<double> angles;
+  angles.reserve(p.size());
+  for (const P2& x : p)
+  {
+    angles.push_back(std::atan2(x[1] - centre[1], x[0] - centre[0]));
+  }
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * vtkMath::Pi() - angles.back();
+  for (size_t i = 1; i < angles.size(); ++i)
+  {
+    gap = std::max(gap, angles[i] - angles[i - 1]);
+  }
+  return (2 * vtkMath::Pi() - gap) * 180 / vtkMath::Pi();
+}
+
+uint64_t EdgeKey(vtkIdType a, vtkIdType b)
+{
+  const uint64_t lo = static_cast<uint64_t>(std::min(a, b));
+  const uint64_t hi = static_cast<uint64_t>(std::max(a, b));
+  return (hi << 32) ^ lo ^ (hi >> 32);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+struct SectionCutter::Scratch
+{
+  std::vector<uint32_t> Seen; // per face: the cut that saw it last
+  uint32_t Cut = 0;
+  vtkNew<vtkIdList> Near;
+  std::vector<Segment> Segments;
+  std::vector<std::pair<uint64_t, size_t>> Ends; // (edge key, 2 segment + end)
+  std::vector<Chain> Chains;
+};
+
+std::shared_ptr<SectionCutter::Scratch> SectionCutter::MakeScratch() const
+{
+  auto s = std::make_shared<Scratch>();
+  s->Seen.assign(this->FaceOffsets.empty() ? 0 : this->FaceOffsets.size() - 1, 0);
+  return s;
+}
+
+//------------------------------------------------------------------------------
+SectionCutter::SectionCutter(vtkPolyData* surface)
+{
+  this->Surface = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->ShallowCopy(surface->GetPoints() ? surface->GetPoints() : points.Get());
+  this->Surface->SetPoints(points);
+  const vtkIdType nPoints = surface->GetNumberOfPoints();
+  // Points of equal coordinates are one (meshes made in pieces repeat their seams): faces
+  // that meet there share their edges.
+  std::vector<vtkIdType> same(nPoints);
+  if (nPoints > 0)
+  {
+    this->Locator->SetDataSet(this->Surface);
+    this->Locator->BuildLocator();
+    this->Locator->MergePoints(0.0, same.data());
+    double b[6];
+    this->Surface->GetBounds(b);
+    this->Diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
+  }
+  this->Same = same;
+  this->FaceOffsets.push_back(0);
+  if (vtkCellArray* polys = surface->GetPolys())
+  {
+    auto it = vtk::TakeSmartPointer(polys->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      if (n < 3)
+      {
+        continue;
+      }
+      // Corners that merged are one (a face of zero area is no face).
+      const size_t begin = this->FacePoints.size();
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        const vtkIdType id = same[ids[k]];
+        if (this->FacePoints.size() == begin || this->FacePoints.back() != id)
+        {
+          this->FacePoints.push_back(id);
+        }
+      }
+      while (
+        this->FacePoints.size() > begin + 1 && this->FacePoints.back() == this->FacePoints[begin])
+      {
+        this->FacePoints.pop_back();
+      }
+      if (this->FacePoints.size() - begin < 3)
+      {
+        this->FacePoints.resize(begin);
+        continue;
+      }
+      this->FaceOffsets.push_back(static_cast<vtkIdType>(this->FacePoints.size()));
+    }
+  }
+  const vtkIdType nFaces = static_cast<vtkIdType>(this->FaceOffsets.size()) - 1;
+  this->PointOffsets.assign(nPoints + 1, 0);
+  for (vtkIdType p : this->FacePoints)
+  {
+    ++this->PointOffsets[p + 1];
+  }
+  for (vtkIdType p = 0; p < nPoints; ++p)
+  {
+    this->PointOffsets[p + 1] += this->PointOffsets[p];
+  }
+  this->PointFaces.resize(this->FacePoints.size());
+  std::vector<vtkIdType> next(this->PointOffsets.begin(), this->PointOffsets.end() - 1);
+  for (vtkIdType f = 0; f < nFaces; ++f)
+  {
+    for (vtkIdType k = this->FaceOffsets[f]; k < this->FaceOffsets[f + 1]; ++k)
+    {
+      this->PointFaces[next[this->FacePoints[k]]++] = f;
+    }
+  }
+}
+
+SectionCutter::~SectionCutter() = default;
+
+//------------------------------------------------------------------------------
+bool SectionCutter::HasOtherFace(vtkIdType face, vtkIdType a, vtkIdType b) const
+{
+  for (vtkIdType k = this->PointOffsets[a]; k < this->PointOffsets[a + 1]; ++k)
+  {
+    const vtkIdType f = this->PointFaces[k];
+    if (f == face)
+    {
+      continue;
+    }
+    const vtkIdType first = this->FaceOffsets[f], n = this->FaceOffsets[f + 1] - first;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const vtkIdType x = this->FacePoints[first + i], y = this->FacePoints[first + (i + 1) % n];
+      if ((x == a && y == b) || (x == b && y == a))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+Section SectionCutter::Cut(
+  const Point& centre, const Point& tangent, const Point& u, Scratch& scratch) const
+{
+  Section result;
+  if (this->FaceOffsets.size() < 2)
+  {
+    return result;
+  }
+  const Point w{ tangent[1] * u[2] - tangent[2] * u[1], tangent[2] * u[0] - tangent[0] * u[2],
+    tangent[0] * u[1] - tangent[1] * u[0] };
+  vtkPoints* points = this->Surface->GetPoints();
+  double x[3];
+  const vtkIdType nearest = this->Locator->FindClosestPoint(centre.data());
+  points->GetPoint(nearest, x);
+  const double d0 = std::sqrt(vtkMath::Distance2BetweenPoints(x, centre.data()));
+  double radius = std::max(2 * d0, 1e-9 * this->Diagonal);
+
+  for (;;)
+  {
+    if (++scratch.Cut == 0)
+    {
+      std::fill(scratch.Seen.begin(), scratch.Seen.end(), 0);
+      scratch.Cut = 1;
+    }
+    this->Locator->FindPointsWithinRadius(radius, centre.data(), scratch.Near);
+    scratch.Segments.clear();
+    for (vtkIdType i = 0, n = scratch.Near->GetNumberOfIds(); i < n; ++i)
+    {
+      const vtkIdType p = this->Same[scratch.Near->GetId(i)];
+      for (vtkIdType k = this->PointOffsets[p]; k < this->PointOffsets[p + 1]; ++k)
+      {
+        const vtkIdType f = this->PointFaces[k];
+        if (scratch.Seen[f] == scratch.Cut)
+        {
+          continue;
+        }
+        scratch.Seen[f] = scratch.Cut;
+        // The face's crossings with the plane, in its order; a point on the plane counts as
+        // above it, on every face alike, so that neighbours share their crossings.
+        const vtkIdType first = this->FaceOffsets[f], m = this->FaceOffsets[f + 1] - first;
+        Crossing found[2];
+        int count = 0;
+        for (vtkIdType e = 0; e < m; ++e)
+        {
+          const vtkIdType a = this->FacePoints[first + e];
+          const vtkIdType b = this->FacePoints[first + (e + 1) % m];
+          double xa[3], xb[3];
+          points->GetPoint(a, xa);
+          points->GetPoint(b, xb);
+          const double da = (xa[0] - centre[0]) * tangent[0] + (xa[1] - centre[1]) * tangent[1] +
+            (xa[2] - centre[2]) * tangent[2];
+          const double db = (xb[0] - centre[0]) * tangent[0] + (xb[1] - centre[1]) * tangent[1] +
+            (xb[2] - centre[2]) * tangent[2];
+          if ((da >= 0) == (db >= 0))
+          {
+            continue;
+          }
+          const double s = da / (da - db);
+          double c[3];
+          for (int j = 0; j < 3; ++j)
+          {
+            c[j] = xa[j] + s * (xb[j] - xa[j]) - centre[j];
+          }
+          Crossing& out = found[count % 2];
+          out.Key = EdgeKey(a, b);
+          out.A = a;
+          out.B = b;
+          out.X =
+            P2{ c[0] * u[0] + c[1] * u[1] + c[2] * u[2], c[0] * w[0] + c[1] * w[1] + c[2] * w[2] };
+          if (++count % 2 == 0)
+          {
+            scratch.Segments.push_back(Segment{ f, { found[0], found[1] } });
+          }
+        }
+      }
+    }
+
+    // Segments that share an edge join (the first two at a non-manifold edge).
+    const size_t nSegments = scratch.Segments.size();
+    scratch.Ends.clear();
+    for (size_t s = 0; s < nSegments; ++s)
+    {
+      for (size_t e = 0; e < 2; ++e)
+      {
+        scratch.Ends.emplace_back(scratch.Segments[s].End[e].Key, 2 * s + e);
+      }
+    }
+    std::sort(scratch.Ends.begin(), scratch.Ends.end());
+    std::vector<size_t> partner(2 * nSegments, SIZE_MAX);
+    for (size_t i = 0; i + 1 < scratch.Ends.size(); ++i)
+    {
+      if (scratch.Ends[i].first == scratch.Ends[i + 1].first &&
+        (i == 0 || scratch.Ends[i - 1].first != scratch.Ends[i].first))
+      {
+        partner[scratch.Ends[i].second] = scratch.Ends[i + 1].second;
+        partner[scratch.Ends[i + 1].second] = scratch.Ends[i].second;
+      }
+    }
+    // Chains: from each free end first (open ones), then the loops left.
+    scratch.Chains.clear();
+    std::vector<char> used(nSegments, 0);
+    auto walk = [&](size_t start, size_t startEnd)
+    {
+      Chain chain;
+      const Crossing& c0 = scratch.Segments[start].End[startEnd];
+      chain.Points.push_back(c0.X);
+      chain.EndFace[0] = scratch.Segments[start].Face;
+      chain.EndA[0] = c0.A;
+      chain.EndB[0] = c0.B;
+      size_t s = start, e = startEnd;
+      for (;;)
+      {
+        used[s] = 1;
+        const size_t out = 1 - e;
+        const Crossing& c = scratch.Segments[s].End[out];
+        const size_t next = partner[2 * s + out];
+        if (next == SIZE_MAX)
+        {
+          chain.Points.push_back(c.X);
+          chain.EndFace[1] = scratch.Segments[s].Face;
+          chain.EndA[1] = c.A;
+          chain.EndB[1] = c.B;
+          break;
+        }
+        if (used[next / 2])
+        {
+          chain.Closed = next / 2 == start; // back where it started
+          if (!chain.Closed)
+          {
+            chain.Points.push_back(c.X);
+          }
+          break;
+        }
+        chain.Points.push_back(c.X);
+        s = next / 2;
+        e = next % 2;
+      }
+      scratch.Chains.push_back(std::move(chain));
+    };
+    for (size_t s = 0; s < nSegments; ++s)
+    {
+      for (size_t e = 0; e < 2 && !used[s]; ++e)
+      {
+        if (partner[2 * s + e] == SIZE_MAX)
+        {
+          walk(s, e);
+        }
+      }
+    }
+    for (size_t s = 0; s < nSegments; ++s)
+    {
+      if (!used[s])
+      {
+        walk(s, 0);
+      }
+    }
+
+    // The smallest closed curve around the point, else the nearest curve.
+    const Chain* chosen = nullptr;
+    double best = 0;
+    for (const Chain& c : scratch.Chains)
+    {
+      if (c.Closed && c.Points.size() >= 3 && Encloses(c.Points))
+      {
+        const double area = 0.5 * std::abs(TwiceArea(c.Points));
+        if (!chosen || area < best)
+        {
+          chosen = &c;
+          best = area;
+        }
+      }
+    }
+    const bool encloses = chosen != nullptr;
+    if (!encloses)
+    {
+      for (const Chain& c : scratch.Chains)
+      {
+        const double d = DistanceToOrigin(c.Points, c.Closed);
+        if (!chosen || d < best)
+        {
+          chosen = &c;
+          best = d;
+        }
+      }
+    }
+    const bool everything = radius >= this->Diagonal + d0;
+    if (!everything &&
+      (!chosen ||
+        (!chosen->Closed &&
+          (this->HasOtherFace(chosen->EndFace[0], chosen->EndA[0], chosen->EndB[0]) ||
+            this->HasOtherFace(chosen->EndFace[1], chosen->EndA[1], chosen->EndB[1])))))
+    {
+      radius *= 2; // the curve may go on beyond the faces looked at
+      continue;
+    }
+    if (!chosen)
+    {
+      return result;
+    }
+
+    const std::vector<P2>& p = chosen->Points;
+    double width = 0, diameter = 0;
+    Calipers(p, width, diameter);
+    result.MaxSize = diameter;
+    if (encloses)
+    {
+      result.Closed = true;
+      result.Area = 0.5 * std::abs(TwiceArea(p));
+      result.Radius = std::sqrt(result.Area / vtkMath::Pi());
+      result.MinSize = width;
+      result.Arc = 360;
+    }
+    else
+    {
+      P2 c;
+      double r;
+      if (FitCircle(p, c, r))
+      {
+        result.Radius = r;
+        result.Arc = Span(p, c);
+      }
+    }
+    return result;
+  }
+}
+
+//------------------------------------------------------------------------------
+void Calipers(std::vector<std::array<double, 2>> p, double& minimumWidth, double& diameter)
+{
+  minimumWidth = diameter = 0;
+  std::sort(p.begin(), p.end());
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  const size_t n = p.size();
+  if (n < 2)
+  {
+    return;
+  }
+  // The convex hull, counter-clockwise (Andrew's monotone chain).
+  std::vector<P2> h(2 * n);
+  size_t k = 0;
+  for (size_t i = 0; i < n; ++i)
+  {
+    while (k >= 2 && Cross2(h[k - 2], h[k - 1], p[i]) <= 0)
+    {
+      --k;
+    }
+    h[k++] = p[i];
+  }
+  for (size_t i = n - 1, t = k + 1; i-- > 0;)
+  {
+    while (k >= t && Cross2(h[k - 2], h[k - 1], p[i]) <= 0)
+    {
+      --k;
+    }
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);
+  const size_t m = h.size();
+  if (m < 3)
+  {
+    diameter = std::sqrt(Distance2(p.front(), p.back()));
+    return;
+  }
+  // Rotating calipers: for each edge its farthest vertex (the width across that edge), and
+  // the antipodal pairs met on the way (the diameter).
+  minimumWidth = HUGE_VAL;
+  size_t j = 1;
+  for (size_t i = 0; i < m; ++i)
+  {
+    const P2& a = h[i];
+    const P2& b = h[(i + 1) % m];
+    while (std::abs(Cross2(a, b, h[(j + 1) % m])) > std::abs(Cross2(a, b, h[j])))
+    {
+      j = (j + 1) % m;
+    }
+    const double edge = std::sqrt(Distance2(a, b));
+    if (edge > 0)
+    {
+      minimumWidth = std::min(minimumWidth, std::abs(Cross2(a, b, h[j])) / edge);
+    }
+    diameter = std::max({ diameter, std::sqrt(Distance2(a, h[j])), std::sqrt(Distance2(b, h[j])) });
+  }
+  if (!std::isfinite(minimumWidth))
+  {
+    minimumWidth = 0;
+  }
+}
+
+} // namespace measures
+} // namespace centerlinevote

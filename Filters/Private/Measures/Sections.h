@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+/**
+ * Internal to CenterlineVote::Filters (not installed, not wrapped).
+ *
+ * The cross-sections of a surface by the normal planes of a centerline
+ * (vtkCenterlineGeometry, when the surface is given): the closed curve of the
+ * plane and the surface around the centerline point, its area and sizes, or for an
+ * open scan the arc nearest the point and the circle through it.
+ */
+#ifndef CenterlineVoteMeasuresSections_h
+#define CenterlineVoteMeasuresSections_h
+
+#include "Private/Measures/Curve.h"
+
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkType.h"
+
+#include <memory>
+#include <vector>
+
+class vtkPolyData;
+
+namespace centerlinevote
+{
+namespace measures
+{
+
+/** One section. Lengths in world units, the area in their square. */
+struct Section
+{
+  /** The curve encloses the centerline point (else it is the nearest open arc, or none). */
+  bool Closed = false;
+  /** The enclosed area (0 for an arc). */
+  double Area = 0;
+  /** sqrt(Area / pi) for a closed curve; for an arc, the radius of the circle fitted to it
+   * (algebraic least squares); 0 when the plane meets no surface near the point. */
+  double Radius = 0;
+  /** The smallest and largest widths of the curve's convex hull (caliper diameters); for an
+   * arc, 0 and the largest distance between two of its points. */
+  double MinSize = 0;
+  double MaxSize = 0;
+  /** The angle the curve spans around its fitted circle's centre (degrees): 360 when
+   * closed, 180 for a half-cylinder scan. */
+  double Arc = 0;
+};
+
+/**
+ * Cuts one surface by planes, from any thread once made (each thread with its own
+ * Scratch). The surface's faces are its polygons (strips and lines are ignored).
+ * A plane's candidate faces are those of the surface points within a radius of the
+ * centerline point (twice its distance to the nearest surface point, to begin
+ * with), and the radius doubles until the chosen curve is closed or ends on the
+ * surface's own boundary, never where the candidates stop.
+ */
+class SectionCutter
+{
+public:
+  explicit SectionCutter(vtkPolyData* surface);
+  ~SectionCutter();
+
+  /** What one thread reuses from cut to cut. */
+  struct Scratch;
+  std::shared_ptr<Scratch> MakeScratch() const;
+
+  /** The section of the plane through `centre` perpendicular to the unit `tangent`; `u` is a unit
+   * vector in the plane (the 2D frame of the section). */
+  Section Cut(const Point& centre, const Point& tangent, const Point& u, Scratch& scratch) const;
+
+private:
+  vtkSmartPointer<vtkPolyData> Surface; // its points, and the locator's data set
+  vtkNew<vtkStaticPointLocator> Locator;
+  // Each point's first point of equal coordinates; the polygons over those (CSR), and for each
+  // point the polygons that use it (CSR).
+  std::vector<vtkIdType> Same;
+  std::vector<vtkIdType> FaceOffsets, FacePoints, PointOffsets, PointFaces;
+  double Diagonal = 0;
+
+  bool HasOtherFace(vtkIdType face, vtkIdType a, vtkIdType b) const;
+};
+
+/** The convex hull's smallest width and its diameter, of points in a plane (x, y pairs). */
+void Calipers(std::vector<std::array<double, 2>> points, double& minimumWidth, double& diameter);
+
+} // namespace measures
+} // namespace centerlinevote
+
+#endif
