@@ -307,6 +307,16 @@ int vtkCenterlineGeometry::RequestData(
     vtkNew<vtkUnsignedCharArray> closed;
     closed->SetName("CenterlineSectionClosed");
     closed->SetNumberOfTuples(nPoints);
+    // Pieces of at most 256 points of a line, each cut in order from its first point: a
+    // section is looked for near the one before (the pieces do not depend on the threads).
+    std::vector<std::pair<vtkIdType, vtkIdType>> pieces;
+    for (const auto& r : ranges)
+    {
+      for (vtkIdType k = 0; k < r.second; k += 256)
+      {
+        pieces.emplace_back(r.first + k, std::min<vtkIdType>(256, r.second - k));
+      }
+    }
     vtkSMPThreadLocal<std::shared_ptr<measures::SectionCutter::Scratch>> scratch;
     auto cut = [&](vtkIdType b, vtkIdType e)
     {
@@ -315,23 +325,28 @@ int vtkCenterlineGeometry::RequestData(
       {
         s = cutter.MakeScratch();
       }
-      for (vtkIdType q = b; q < e; ++q)
+      for (vtkIdType piece = b; piece < e; ++piece)
       {
-        Point x, t, u;
-        points->GetPoint(q, x.data());
-        tangent->GetTypedTuple(q, t.data());
-        transport->GetTypedTuple(q, u.data());
-        const measures::Section c = cutter.Cut(x, t, u, *s);
-        area->SetValue(q, c.Area);
-        sectionRadius->SetValue(q, c.Radius);
-        minSize->SetValue(q, c.MinSize);
-        maxSize->SetValue(q, c.MaxSize);
-        shape->SetValue(q, c.MaxSize > 0 ? c.MinSize / c.MaxSize : 0.0);
-        arc->SetValue(q, c.Arc);
-        closed->SetValue(q, c.Closed ? 1 : 0);
+        vtkIdType hint = -1;
+        for (vtkIdType q = pieces[piece].first; q < pieces[piece].first + pieces[piece].second; ++q)
+        {
+          Point x, t, u;
+          points->GetPoint(q, x.data());
+          tangent->GetTypedTuple(q, t.data());
+          transport->GetTypedTuple(q, u.data());
+          const measures::Section c = cutter.Cut(x, t, u, *s, hint);
+          area->SetValue(q, c.Area);
+          sectionRadius->SetValue(q, c.Radius);
+          minSize->SetValue(q, c.MinSize);
+          maxSize->SetValue(q, c.MaxSize);
+          shape->SetValue(q, c.MaxSize > 0 ? c.MinSize / c.MaxSize : 0.0);
+          arc->SetValue(q, c.Arc);
+          closed->SetValue(q, c.Closed ? 1 : 0);
+        }
       }
     };
-    if (!centerlinevote::ForInBatches(nPoints, cut, progress.Part(0.3, 0.95)))
+    if (!centerlinevote::ForInBatches(
+          static_cast<vtkIdType>(pieces.size()), cut, progress.Part(0.3, 0.95)))
     {
       return 1;
     }

@@ -7,6 +7,8 @@
 // of 180 degrees and its radius), a Y of known angles.
 #include "TestShapes.h"
 
+#include "Private/Measures/Sections.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCenterlineGeometry.h"
@@ -370,4 +372,22 @@ TEST(CenterlineGeometry, BadInputGivesAnErrorAndAnEmptyOutput)
     EXPECT_EQ(out->GetNumberOfLines(), 1);
     EXPECT_EQ(out->GetNumberOfPoints(), 2);
   }
+}
+
+TEST(CenterlineGeometry, CalipersOfAPolygonInItsOrderOrNot)
+{
+  // An L-shaped hexagon (not convex). Its hull is a pentagon: 2 wide between its parallel
+  // sides (the cut corner's side is 3 / sqrt(2) from the far corner), sqrt(8) across.
+  const std::vector<std::array<double, 2>> l = { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 },
+    { 0, 2 } };
+  double width = 0, diameter = 0;
+  centerlinevote::measures::Calipers(l, width, diameter);
+  EXPECT_NEAR(width, 2, 1e-12);
+  EXPECT_NEAR(diameter, std::sqrt(8.0), 1e-12);
+  // Starting on a straight run (three points on a line): the other hull, the same answer.
+  const std::vector<std::array<double, 2>> run = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 },
+    { 1, 2 }, { 0, 2 } };
+  centerlinevote::measures::Calipers(run, width, diameter);
+  EXPECT_NEAR(width, 2, 1e-12);
+  EXPECT_NEAR(diameter, std::sqrt(8.0), 1e-12);
 }

@@ -8,6 +8,7 @@
 #include "vtkMath.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include "vtk_eigen.h"
 #include VTK_EIGEN(Dense)
@@ -32,31 +33,6 @@ double Distance2(const P2& a, const P2& b)
 {
   return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]);
 }
-
-// Where a plane crosses a face's edge (a, b): the edge, as a key both faces share.
-struct Crossing
-{
-  uint64_t Key;
-  vtkIdType A, B;
-  P2 X;
-};
-
-// One piece of the section: the segment of one face, between two crossings.
-struct Segment
-{
-  vtkIdType Face;
-  Crossing End[2];
-};
-
-// A chain of segments: its points in the plane, closed or not, and for an open one
-// the face and edge at each end.
-struct Chain
-{
-  std::vector<P2> Points;
-  bool Closed = false;
-  vtkIdType EndFace[2] = { -1, -1 };
-  vtkIdType EndA[2] = { -1, -1 }, EndB[2] = { -1, -1 };
-};
 
 // Twice the signed area of a closed polygon (its points once).
 double TwiceArea(const std::vector<P2>& p)
@@ -177,6 +153,53 @@ uint64_t EdgeKey(vtkIdType a, vtkIdType b)
 }
 } // namespace
 
+// The plane of a section: through Centre, normal Tangent; (U, W) its 2D frame.
+struct SectionCutter::Plane
+{
+  Point Centre, Tangent, U, W;
+  P2 In(const double x[3]) const
+  {
+    const double c[3] = { x[0] - Centre[0], x[1] - Centre[1], x[2] - Centre[2] };
+    return P2{ c[0] * U[0] + c[1] * U[1] + c[2] * U[2], c[0] * W[0] + c[1] * W[1] + c[2] * W[2] };
+  }
+  double Side(const double x[3]) const
+  {
+    return (x[0] - Centre[0]) * Tangent[0] + (x[1] - Centre[1]) * Tangent[1] +
+      (x[2] - Centre[2]) * Tangent[2];
+  }
+};
+
+// Where a plane crosses a face's edge (a, b): the edge, as a key both faces share.
+struct SectionCutter::Crossing
+{
+  uint64_t Key;
+  vtkIdType A, B;
+  vtkIdType Slot; // the face's corner the edge starts from (FacePoints' place)
+  P2 X;
+  double DA, DB; // the sides of A and B (signed distances to the plane)
+};
+
+// A chain of face segments: its points in the plane, closed or not, and for an open one
+// the face and edge at each end.
+struct SectionCutter::Chain
+{
+  std::vector<P2> Points;
+  bool Closed = false;
+  vtkIdType EndFace[2] = { -1, -1 };
+  vtkIdType EndA[2] = { -1, -1 }, EndB[2] = { -1, -1 };
+};
+
+namespace
+{
+// One piece of the section: the segment of one face, between two crossings.
+struct Segment
+{
+  vtkIdType Face;
+  SectionCutter::Crossing End[2];
+};
+
+} // namespace
+
 //------------------------------------------------------------------------------
 struct SectionCutter::Scratch
 {
@@ -185,7 +208,9 @@ struct SectionCutter::Scratch
   vtkNew<vtkIdList> Near;
   std::vector<Segment> Segments;
   std::vector<std::pair<uint64_t, size_t>> Ends; // (edge key, 2 segment + end)
-  std::vector<Chain> Chains;
+  std::vector<SectionCutter::Chain> Chains;
+  SectionCutter::Chain Traced;
+  std::vector<vtkIdType> Ring;
 };
 
 std::shared_ptr<SectionCutter::Scratch> SectionCutter::MakeScratch() const
@@ -254,6 +279,11 @@ SectionCutter::SectionCutter(vtkPolyData* surface)
     }
   }
   const vtkIdType nFaces = static_cast<vtkIdType>(this->FaceOffsets.size()) - 1;
+  this->X.resize(3 * nPoints);
+  for (vtkIdType i = 0; i < nPoints; ++i)
+  {
+    this->Surface->GetPoint(i, &this->X[3 * i]);
+  }
   this->PointOffsets.assign(nPoints + 1, 0);
   for (vtkIdType p : this->FacePoints)
   {
@@ -272,51 +302,332 @@ SectionCutter::SectionCutter(vtkPolyData* surface)
       this->PointFaces[next[this->FacePoints[k]]++] = f;
     }
   }
+  // Across each face's edge (from its corner k to the next), the face on the other side: the
+  // first other face with that edge.
+  const vtkIdType nSlots = static_cast<vtkIdType>(this->FacePoints.size());
+  std::vector<std::pair<uint64_t, vtkIdType>> edges(nSlots);
+  vtkSMPTools::For(0, nFaces,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType f = b; f < e; ++f)
+      {
+        const vtkIdType first = this->FaceOffsets[f], n = this->FaceOffsets[f + 1] - first;
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          edges[first + i] = {
+            EdgeKey(this->FacePoints[first + i], this->FacePoints[first + (i + 1) % n]), first + i
+          };
+        }
+      }
+    });
+  vtkSMPTools::Sort(edges.begin(), edges.end());
+  this->Across.assign(nSlots, -1);
+  this->SlotFace.resize(nSlots);
+  for (vtkIdType f = 0; f < nFaces; ++f)
+  {
+    std::fill(this->SlotFace.begin() + this->FaceOffsets[f],
+      this->SlotFace.begin() + this->FaceOffsets[f + 1], f);
+  }
+  for (vtkIdType i = 0; i + 1 < nSlots;)
+  {
+    vtkIdType j = i + 1;
+    while (j < nSlots && edges[j].first == edges[i].first)
+    {
+      ++j;
+    }
+    // Within a run of one edge each slot's other side is the run's next slot (cyclically):
+    // two faces see each other, a non-manifold edge is crossed in turn.
+    if (j - i >= 2)
+    {
+      for (vtkIdType k = i; k < j; ++k)
+      {
+        const vtkIdType other = edges[k + 1 < j ? k + 1 : i].second;
+        this->Across[edges[k].second] = this->SlotFace[other];
+      }
+    }
+    i = j;
+  }
 }
 
 SectionCutter::~SectionCutter() = default;
 
 //------------------------------------------------------------------------------
-bool SectionCutter::HasOtherFace(vtkIdType face, vtkIdType a, vtkIdType b) const
+vtkIdType SectionCutter::OtherFace(vtkIdType face, vtkIdType a, vtkIdType b) const
 {
-  for (vtkIdType k = this->PointOffsets[a]; k < this->PointOffsets[a + 1]; ++k)
+  const vtkIdType first = this->FaceOffsets[face], n = this->FaceOffsets[face + 1] - first;
+  for (vtkIdType i = 0; i < n; ++i)
   {
-    const vtkIdType f = this->PointFaces[k];
-    if (f == face)
+    const vtkIdType x = this->FacePoints[first + i], y = this->FacePoints[first + (i + 1) % n];
+    if ((x == a && y == b) || (x == b && y == a))
     {
-      continue;
-    }
-    const vtkIdType first = this->FaceOffsets[f], n = this->FaceOffsets[f + 1] - first;
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const vtkIdType x = this->FacePoints[first + i], y = this->FacePoints[first + (i + 1) % n];
-      if ((x == a && y == b) || (x == b && y == a))
-      {
-        return true;
-      }
+      return this->Across[first + i];
     }
   }
-  return false;
+  return -1;
 }
 
 //------------------------------------------------------------------------------
-Section SectionCutter::Cut(
-  const Point& centre, const Point& tangent, const Point& u, Scratch& scratch) const
+int SectionCutter::Crossings(vtkIdType face, const Plane& plane, Crossing found[4]) const
+{
+  const vtkIdType first = this->FaceOffsets[face], m = this->FaceOffsets[face + 1] - first;
+  int count = 0;
+  for (vtkIdType e = 0; e < m; ++e)
+  {
+    const vtkIdType a = this->FacePoints[first + e];
+    const vtkIdType b = this->FacePoints[first + (e + 1) % m];
+    const double* xa = &this->X[3 * a];
+    const double* xb = &this->X[3 * b];
+    const double da = plane.Side(xa), db = plane.Side(xb);
+    if ((da >= 0) == (db >= 0))
+    {
+      continue;
+    }
+    if (count == 4)
+    {
+      return 5; // more than a simple face has
+    }
+    const double t = da / (da - db);
+    const double c[3] = { xa[0] + t * (xb[0] - xa[0]), xa[1] + t * (xb[1] - xa[1]),
+      xa[2] + t * (xb[2] - xa[2]) };
+    found[count++] = Crossing{ EdgeKey(a, b), a, b, first + e, plane.In(c), da, db };
+  }
+  return count;
+}
+
+//------------------------------------------------------------------------------
+bool SectionCutter::Trace(vtkIdType face, const Plane& plane, Chain& chain) const
+{
+  Crossing start[4];
+  if (this->Crossings(face, plane, start) != 2)
+  {
+    return false;
+  }
+  const vtkIdType limit = static_cast<vtkIdType>(this->FaceOffsets.size());
+  // From the start face out through `exit`, face to face; the points passed appended to
+  // `points`; true when it came back to the start face.
+  auto follow = [&](const Crossing& exit0, std::vector<P2>& points, int side)
+  {
+    Crossing exit = exit0;
+    vtkIdType f = face;
+    for (vtkIdType steps = 0; steps < limit; ++steps)
+    {
+      const vtkIdType g = this->Across[exit.Slot];
+      if (g < 0)
+      {
+        chain.EndFace[side] = f;
+        chain.EndA[side] = exit.A;
+        chain.EndB[side] = exit.B;
+        return 0; // the boundary
+      }
+      if (g == face)
+      {
+        return 1; // closed
+      }
+      const vtkIdType first = this->FaceOffsets[g];
+      int opposite = -1;
+      if (this->FaceOffsets[g + 1] - first == 3)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          const vtkIdType q = this->FacePoints[first + i];
+          if (q != exit.A && q != exit.B)
+          {
+            opposite = opposite < 0 ? i : 3; // 3: not a triangle on this edge
+          }
+        }
+      }
+      if (opposite >= 0 && opposite < 3)
+      {
+        // A triangle entered through an edge: it leaves through the edge from the corner
+        // opposite to whichever end of the entry edge is on the other side of the plane.
+        const vtkIdType o = this->FacePoints[first + opposite];
+        const double* xo = &this->X[3 * o];
+        const double dO = plane.Side(xo);
+        const bool fromA = (dO >= 0) != (exit.DA >= 0);
+        const vtkIdType a = fromA ? exit.A : exit.B;
+        const double da = fromA ? exit.DA : exit.DB;
+        const double* xa = &this->X[3 * a];
+        const double t = da / (da - dO);
+        const double c[3] = { xa[0] + t * (xo[0] - xa[0]), xa[1] + t * (xo[1] - xa[1]),
+          xa[2] + t * (xo[2] - xa[2]) };
+        // The edge (a, o) starts at o's corner or at a's, whichever comes first round the face.
+        const int ia = this->FacePoints[first + (opposite + 1) % 3] == a ? (opposite + 1) % 3
+                                                                         : (opposite + 2) % 3;
+        const int start = (opposite + 1) % 3 == ia ? opposite : ia;
+        exit = Crossing{ EdgeKey(a, o), a, o, first + start, plane.In(c), da, dO };
+      }
+      else
+      {
+        Crossing c[4];
+        if (this->Crossings(g, plane, c) != 2)
+        {
+          return -1;
+        }
+        exit = c[0].Key == exit.Key ? c[1] : c[0];
+      }
+      points.push_back(exit.X);
+      f = g;
+    }
+    return -1;
+  };
+  chain.Points.clear();
+  chain.Points.push_back(start[0].X);
+  chain.Points.push_back(start[1].X);
+  const int forward = follow(start[1], chain.Points, 1);
+  if (forward < 0)
+  {
+    return false;
+  }
+  if (forward == 1)
+  {
+    chain.Closed = true;
+    chain.Points.pop_back(); // the start's first crossing again
+    return true;
+  }
+  std::vector<P2> back;
+  if (follow(start[0], back, 0) != 0)
+  {
+    return false;
+  }
+  chain.Closed = false;
+  chain.Points.insert(chain.Points.begin(), back.rbegin(), back.rend());
+  return true;
+}
+
+//------------------------------------------------------------------------------
+Section SectionCutter::Measure(const Chain& chain, bool encloses)
+{
+  Section result;
+  const std::vector<P2>& p = chain.Points;
+  double width = 0, diameter = 0;
+  Calipers(p, width, diameter);
+  result.MaxSize = diameter;
+  if (encloses)
+  {
+    result.Closed = true;
+    result.Area = 0.5 * std::abs(TwiceArea(p));
+    result.Radius = std::sqrt(result.Area / vtkMath::Pi());
+    result.MinSize = width;
+    result.Arc = 360;
+  }
+  else
+  {
+    P2 c;
+    double r;
+    if (FitCircle(p, c, r))
+    {
+      result.Radius = r;
+      result.Arc = Span(p, c);
+    }
+  }
+  return result;
+}
+
+//------------------------------------------------------------------------------
+Section SectionCutter::Cut(const Point& centre, const Point& tangent, const Point& u,
+  Scratch& scratch, vtkIdType& hint) const
 {
   Section result;
   if (this->FaceOffsets.size() < 2)
   {
     return result;
   }
-  const Point w{ tangent[1] * u[2] - tangent[2] * u[1], tangent[2] * u[0] - tangent[0] * u[2],
+  Plane plane;
+  plane.Centre = centre;
+  plane.Tangent = tangent;
+  plane.U = u;
+  plane.W = Point{ tangent[1] * u[2] - tangent[2] * u[1], tangent[2] * u[0] - tangent[0] * u[2],
     tangent[0] * u[1] - tangent[1] * u[0] };
-  vtkPoints* points = this->Surface->GetPoints();
-  double x[3];
-  const vtkIdType nearest = this->Locator->FindClosestPoint(centre.data());
-  points->GetPoint(nearest, x);
-  const double d0 = std::sqrt(vtkMath::Distance2BetweenPoints(x, centre.data()));
-  double radius = std::max(2 * d0, 1e-9 * this->Diagonal);
+  double d0 = -1; // the distance to the nearest surface point, once it is asked for
+  bool usedHint = false;
+  auto nearestPoint = [&]()
+  {
+    const vtkIdType nearest = this->Locator->FindClosestPoint(centre.data());
+    const double* x = &this->X[3 * nearest];
+    d0 = std::sqrt(vtkMath::Distance2BetweenPoints(x, centre.data()));
+    return nearest;
+  };
 
+  // Most sections: the curve through the wall nearest the point, followed from face to
+  // face. A face crossed by the plane near the nearest surface point, by rings of faces
+  // around it.
+  {
+    if (++scratch.Cut == 0)
+    {
+      std::fill(scratch.Seen.begin(), scratch.Seen.end(), 0);
+      scratch.Cut = 1;
+    }
+    std::vector<vtkIdType>& ring = scratch.Ring;
+    ring.clear();
+    usedHint = hint >= 0;
+    if (hint >= 0)
+    {
+      ring.push_back(hint);
+      scratch.Seen[hint] = scratch.Cut;
+    }
+    else
+    {
+      const vtkIdType v = this->Same[nearestPoint()];
+      for (vtkIdType k = this->PointOffsets[v]; k < this->PointOffsets[v + 1]; ++k)
+      {
+        ring.push_back(this->PointFaces[k]);
+        scratch.Seen[this->PointFaces[k]] = scratch.Cut;
+      }
+    }
+    vtkIdType start = -1;
+    for (size_t i = 0; i < ring.size() && i < 256 && start < 0; ++i)
+    {
+      const vtkIdType f = ring[i];
+      Crossing c[4];
+      if (this->Crossings(f, plane, c) == 2)
+      {
+        start = f;
+        break;
+      }
+      for (vtkIdType k = this->FaceOffsets[f]; k < this->FaceOffsets[f + 1]; ++k)
+      {
+        const vtkIdType q = this->FacePoints[k];
+        for (vtkIdType j = this->PointOffsets[q]; j < this->PointOffsets[q + 1]; ++j)
+        {
+          const vtkIdType g = this->PointFaces[j];
+          if (scratch.Seen[g] != scratch.Cut)
+          {
+            scratch.Seen[g] = scratch.Cut;
+            ring.push_back(g);
+          }
+        }
+      }
+    }
+    Chain& chain = scratch.Traced;
+    hint = -1;
+    if (start >= 0 && this->Trace(start, plane, chain))
+    {
+      hint = start;
+      if (chain.Closed && chain.Points.size() >= 3 && Encloses(chain.Points))
+      {
+        return Measure(chain, true);
+      }
+      if (!chain.Closed)
+      {
+        return Measure(chain, false); // an open scan's arc, through its nearest wall
+      }
+    }
+  }
+
+  if (usedHint)
+  {
+    hint = -1; // the curve near the previous section's is not this one: from the nearest wall
+    return this->Cut(centre, tangent, u, scratch, hint);
+  }
+
+  // Else (the nearest wall's curve does not go round the point: near a junction, or a
+  // surface crossed more than twice by a face): every curve of the plane within a
+  // radius of the point, the radius doubling until the chosen one is whole.
+  if (d0 < 0)
+  {
+    nearestPoint();
+  }
+  double radius = std::max(2 * d0, 1e-9 * this->Diagonal);
   for (;;)
   {
     if (++scratch.Cut == 0)
@@ -337,42 +648,10 @@ Section SectionCutter::Cut(
           continue;
         }
         scratch.Seen[f] = scratch.Cut;
-        // The face's crossings with the plane, in its order; a point on the plane counts as
-        // above it, on every face alike, so that neighbours share their crossings.
-        const vtkIdType first = this->FaceOffsets[f], m = this->FaceOffsets[f + 1] - first;
-        Crossing found[2];
-        int count = 0;
-        for (vtkIdType e = 0; e < m; ++e)
+        Crossing found[4];
+        if (this->Crossings(f, plane, found) == 2)
         {
-          const vtkIdType a = this->FacePoints[first + e];
-          const vtkIdType b = this->FacePoints[first + (e + 1) % m];
-          double xa[3], xb[3];
-          points->GetPoint(a, xa);
-          points->GetPoint(b, xb);
-          const double da = (xa[0] - centre[0]) * tangent[0] + (xa[1] - centre[1]) * tangent[1] +
-            (xa[2] - centre[2]) * tangent[2];
-          const double db = (xb[0] - centre[0]) * tangent[0] + (xb[1] - centre[1]) * tangent[1] +
-            (xb[2] - centre[2]) * tangent[2];
-          if ((da >= 0) == (db >= 0))
-          {
-            continue;
-          }
-          const double s = da / (da - db);
-          double c[3];
-          for (int j = 0; j < 3; ++j)
-          {
-            c[j] = xa[j] + s * (xb[j] - xa[j]) - centre[j];
-          }
-          Crossing& out = found[count % 2];
-          out.Key = EdgeKey(a, b);
-          out.A = a;
-          out.B = b;
-          out.X =
-            P2{ c[0] * u[0] + c[1] * u[1] + c[2] * u[2], c[0] * w[0] + c[1] * w[1] + c[2] * w[2] };
-          if (++count % 2 == 0)
-          {
-            scratch.Segments.push_back(Segment{ f, { found[0], found[1] } });
-          }
+          scratch.Segments.push_back(Segment{ f, { found[0], found[1] } });
         }
       }
     }
@@ -489,8 +768,8 @@ Section SectionCutter::Cut(
     if (!everything &&
       (!chosen ||
         (!chosen->Closed &&
-          (this->HasOtherFace(chosen->EndFace[0], chosen->EndA[0], chosen->EndB[0]) ||
-            this->HasOtherFace(chosen->EndFace[1], chosen->EndA[1], chosen->EndB[1])))))
+          (this->OtherFace(chosen->EndFace[0], chosen->EndA[0], chosen->EndB[0]) >= 0 ||
+            this->OtherFace(chosen->EndFace[1], chosen->EndA[1], chosen->EndB[1]) >= 0))))
     {
       radius *= 2; // the curve may go on beyond the faces looked at
       continue;
@@ -500,63 +779,90 @@ Section SectionCutter::Cut(
       return result;
     }
 
-    const std::vector<P2>& p = chosen->Points;
-    double width = 0, diameter = 0;
-    Calipers(p, width, diameter);
-    result.MaxSize = diameter;
-    if (encloses)
-    {
-      result.Closed = true;
-      result.Area = 0.5 * std::abs(TwiceArea(p));
-      result.Radius = std::sqrt(result.Area / vtkMath::Pi());
-      result.MinSize = width;
-      result.Arc = 360;
-    }
-    else
-    {
-      P2 c;
-      double r;
-      if (FitCircle(p, c, r))
-      {
-        result.Radius = r;
-        result.Arc = Span(p, c);
-      }
-    }
-    return result;
+    return Measure(*chosen, encloses);
   }
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// The convex hull of a simple polyline (a section, in its order), counter-clockwise, in
+// linear time (Melkman's algorithm); false when its first three points are on a line.
+bool ChainHull(const std::vector<P2>& p, std::vector<P2>& hull)
+{
+  const size_t n = p.size();
+  if (n < 3 || Cross2(p[0], p[1], p[2]) == 0)
+  {
+    return false;
+  }
+  // A deque in a buffer: [bottom, top], its ends the same point.
+  std::vector<P2> d(2 * n + 1);
+  size_t bottom = n, top = n + 3;
+  if (Cross2(p[0], p[1], p[2]) > 0)
+  {
+    d[n] = p[2], d[n + 1] = p[0], d[n + 2] = p[1], d[n + 3] = p[2];
+  }
+  else
+  {
+    d[n] = p[2], d[n + 1] = p[1], d[n + 2] = p[0], d[n + 3] = p[2];
+  }
+  for (size_t i = 3; i < n; ++i)
+  {
+    const P2& x = p[i];
+    if (Cross2(d[bottom], d[bottom + 1], x) > 0 && Cross2(d[top - 1], d[top], x) > 0)
+    {
+      continue; // inside
+    }
+    while (top - bottom > 2 && Cross2(d[bottom], d[bottom + 1], x) <= 0)
+    {
+      ++bottom;
+    }
+    d[--bottom] = x;
+    while (top - bottom > 2 && Cross2(d[top - 1], d[top], x) <= 0)
+    {
+      --top;
+    }
+    d[++top] = x;
+  }
+  hull.assign(d.begin() + bottom, d.begin() + top); // the last is the first again
+  return hull.size() >= 3;
+}
+} // namespace
+
 void Calipers(std::vector<std::array<double, 2>> p, double& minimumWidth, double& diameter)
 {
   minimumWidth = diameter = 0;
-  std::sort(p.begin(), p.end());
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  const size_t n = p.size();
-  if (n < 2)
+  std::vector<P2> h;
+  if (!ChainHull(p, h))
   {
-    return;
-  }
-  // The convex hull, counter-clockwise (Andrew's monotone chain).
-  std::vector<P2> h(2 * n);
-  size_t k = 0;
-  for (size_t i = 0; i < n; ++i)
-  {
-    while (k >= 2 && Cross2(h[k - 2], h[k - 1], p[i]) <= 0)
+    std::sort(p.begin(), p.end());
+    p.erase(std::unique(p.begin(), p.end()), p.end());
+    const size_t n = p.size();
+    if (n < 2)
     {
-      --k;
+      return;
     }
-    h[k++] = p[i];
-  }
-  for (size_t i = n - 1, t = k + 1; i-- > 0;)
-  {
-    while (k >= t && Cross2(h[k - 2], h[k - 1], p[i]) <= 0)
+    // The convex hull, counter-clockwise (Andrew's monotone chain).
+    h.assign(2 * n, P2{ 0, 0 });
+    size_t k = 0;
+    for (size_t i = 0; i < n; ++i)
     {
-      --k;
+      while (k >= 2 && Cross2(h[k - 2], h[k - 1], p[i]) <= 0)
+      {
+        --k;
+      }
+      h[k++] = p[i];
     }
-    h[k++] = p[i];
+    for (size_t i = n - 1, t = k + 1; i-- > 0;)
+    {
+      while (k >= t && Cross2(h[k - 2], h[k - 1], p[i]) <= 0)
+      {
+        --k;
+      }
+      h[k++] = p[i];
+    }
+    h.resize(k - 1);
   }
-  h.resize(k - 1);
   const size_t m = h.size();
   if (m < 3)
   {

@@ -65,9 +65,18 @@ public:
   struct Scratch;
   std::shared_ptr<Scratch> MakeScratch() const;
 
-  /** The section of the plane through `centre` perpendicular to the unit `tangent`; `u` is a unit
-   * vector in the plane (the 2D frame of the section). */
-  Section Cut(const Point& centre, const Point& tangent, const Point& u, Scratch& scratch) const;
+  struct Plane;
+  struct Crossing;
+  struct Chain;
+
+  /**
+   * The section of the plane through `centre` perpendicular to the unit `tangent`; `u` is a unit
+   * vector in the plane (the 2D frame of the section). The curve is looked for first through
+   * the surface's face `hint` or near it (the previous section's, along a line), else (hint
+   * -1) through the wall nearest `centre`; `hint` is then this section's face, or -1.
+   */
+  Section Cut(const Point& centre, const Point& tangent, const Point& u, Scratch& scratch,
+    vtkIdType& hint) const;
 
 private:
   vtkSmartPointer<vtkPolyData> Surface; // its points, and the locator's data set
@@ -76,9 +85,25 @@ private:
   // point the polygons that use it (CSR).
   std::vector<vtkIdType> Same;
   std::vector<vtkIdType> FaceOffsets, FacePoints, PointOffsets, PointFaces;
+  // Per corner of each face (FacePoints' places): its face, and the face across the edge from
+  // it to the next corner (-1: the boundary).
+  std::vector<vtkIdType> SlotFace, Across;
+  // The points' coordinates.
+  std::vector<double> X;
   double Diagonal = 0;
 
-  bool HasOtherFace(vtkIdType face, vtkIdType a, vtkIdType b) const;
+  /** The crossings of the plane with the face's edges, in its order (a point on the plane
+   * counts as above it, on every face alike, so that neighbours share their crossings); at
+   * most 4 written, their number returned. */
+  int Crossings(vtkIdType face, const Plane& plane, Crossing found[4]) const;
+  /** A face other than `face` with the edge (a, b), else -1. */
+  vtkIdType OtherFace(vtkIdType face, vtkIdType a, vtkIdType b) const;
+  /** The chain of the plane through `face` (which it crosses twice), followed from face to
+   * face across the crossed edges both ways, until it closes or meets the boundary; false
+   * when a face on the way is crossed more than twice. */
+  bool Trace(vtkIdType face, const Plane& plane, Chain& chain) const;
+  /** The section of a chain: closed around the point (`encloses`), or an arc. */
+  static Section Measure(const Chain& chain, bool encloses);
 };
 
 /** The convex hull's smallest width and its diameter, of points in a plane (x, y pairs). */
