@@ -7,6 +7,7 @@
 #include "vtkAccumulationConfidence.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCenterlineGeometry.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
@@ -111,6 +112,9 @@ FORWARD(Graph, MinimumComponentSize, int)
 FORWARD(Graph, SpurLength, double)
 FORWARD(Graph, GapLength, double)
 FORWARD(Graph, BranchSmoothing, int)
+FORWARD(Geometry, Spacing, double)
+FORWARD(Geometry, SmoothingLength, double)
+FORWARD(Geometry, AngleDistance, double)
 #undef FORWARD
 
 //------------------------------------------------------------------------------
@@ -124,6 +128,7 @@ vtkCenterlineExtraction::vtkCenterlineExtraction()
   this->Confidence->SetSurfaceData(this->Surface);
   this->Graph->SetInputConnection(this->Confidence->GetOutputPort());
   this->Graph->SetSurfaceData(this->Surface);
+  this->Geometry->SetInputConnection(this->Graph->GetOutputPort());
 }
 
 vtkCenterlineExtraction::~vtkCenterlineExtraction()
@@ -147,7 +152,7 @@ void vtkCenterlineExtraction::SetController(vtkMultiProcessController* controlle
 vtkMTimeType vtkCenterlineExtraction::GetMTime()
 {
   return std::max({ this->Superclass::GetMTime(), this->Accumulation->GetMTime(),
-    this->Confidence->GetMTime(), this->Graph->GetMTime() });
+    this->Confidence->GetMTime(), this->Graph->GetMTime(), this->Geometry->GetMTime() });
 }
 
 //------------------------------------------------------------------------------
@@ -279,8 +284,31 @@ int vtkCenterlineExtraction::RequestData(
   {
     return 1;
   }
-  graph->ShallowCopy(this->Graph->GetOutput());
   image->ShallowCopy(this->Confidence->GetOutput());
+  if (!this->ComputeGeometry && !this->ComputeSections)
+  {
+    graph->ShallowCopy(this->Graph->GetOutput());
+    return 1;
+  }
+  // The measures: on the graph, and for the sections on the whole surface (one process).
+  const bool sections =
+    this->ComputeSections && !centerlinevote::Ranks(this->Controller).Parallel();
+  if (this->ComputeSections && !sections)
+  {
+    vtkWarningMacro("ComputeSections: each process holds a piece of the surface, so no "
+                    "sections were cut; measure the graph against the whole surface with "
+                    "vtkCenterlineGeometry on one process");
+  }
+  this->Geometry->SetSurfaceData(sections ? this->Surface.Get() : nullptr);
+  this->Geometry->SetAbortExecute(0);
+  errors.Watch(this->Geometry);
+  this->Geometry->Update();
+  if (!errors.Messages.empty())
+  {
+    vtkErrorMacro(<< errors.Messages);
+    return 0;
+  }
+  graph->ShallowCopy(this->Geometry->GetOutput());
   return 1;
 }
 
@@ -295,4 +323,8 @@ void vtkCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
   this->Confidence->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Graph:\n";
   this->Graph->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "ComputeGeometry: " << this->ComputeGeometry << "\n";
+  os << indent << "ComputeSections: " << this->ComputeSections << "\n";
+  os << indent << "Geometry:\n";
+  this->Geometry->PrintSelf(os, indent.GetNextIndent());
 }

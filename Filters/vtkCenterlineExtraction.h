@@ -6,23 +6,29 @@
  *
  * Runs vtkNormalAccumulation, vtkAccumulationConfidence and
  * vtkGeodesicCenterlineGraph one after the other on its input, with the parameters
- * below (each documented on the filter it belongs to). Use the three filters when
- * you want to look at or reuse the intermediate images.
+ * below (each documented on the filter it belongs to), and with ComputeGeometry or
+ * ComputeSections vtkCenterlineGeometry on the graph. Use the filters one by one
+ * when you want to look at or reuse the intermediate images.
  *
  * Input: a surface or an oriented point cloud (vtkPolyData), as for
  * vtkNormalAccumulation. Output port 0: the centerline graph, as
- * vtkGeodesicCenterlineGraph makes it. Output port 1: the confidence image
+ * vtkGeodesicCenterlineGraph makes it, or with ComputeGeometry (or ComputeSections)
+ * measured by vtkCenterlineGeometry (each branch with points of its own, and the
+ * measures' arrays; the graph itself stays at GetGraphFilter()->GetOutput()).
+ * Output port 1: the confidence image
  * (`Accumulation`, `Confidence`, `Radius`) the graph was extracted from.
  *
  * Errors of the inner filters are reported by this filter, and give empty outputs.
  *
  * @sa vtkNormalAccumulation vtkAccumulationConfidence vtkGeodesicCenterlineGraph
+ * vtkCenterlineGeometry
  */
 #ifndef vtkCenterlineExtraction_h
 #define vtkCenterlineExtraction_h
 
 #include "CenterlineVoteFiltersModule.h" // for export macro
 #include "vtkAccumulationConfidence.h"   // for members
+#include "vtkCenterlineGeometry.h"       // for members
 #include "vtkGeodesicCenterlineGraph.h"  // for members
 #include "vtkNew.h"                      // for members
 #include "vtkNormalAccumulation.h"       // for members
@@ -136,6 +142,47 @@ public:
   ///@}
 
   /** The ray length used by the last run: AccumulationDistance or its estimate. */
+  ///@{
+  /** Resampling spacing of the measured branches, world units; 0: as they are. See
+   * vtkCenterlineGeometry::SetSpacing (range, default). */
+  void SetSpacing(double value);
+  double GetSpacing();
+  ///@}
+  ///@{
+  /** Smoothing of the measured branches, world units; 0: none. See
+   * vtkCenterlineGeometry::SetSmoothingLength (range, default). */
+  void SetSmoothingLength(double value);
+  double GetSmoothingLength();
+  ///@}
+  ///@{
+  /** How far along a branch its direction at a junction is taken, world units. See
+   * vtkCenterlineGeometry::SetAngleDistance (range, default). */
+  void SetAngleDistance(double value);
+  double GetAngleDistance();
+  ///@}
+
+  ///@{
+  /**
+   * Measure the graph with vtkCenterlineGeometry (output port 0 is then the measured
+   * centerline). Off by default: off costs nothing.
+   */
+  vtkSetMacro(ComputeGeometry, bool);
+  vtkGetMacro(ComputeGeometry, bool);
+  vtkBooleanMacro(ComputeGeometry, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Also cut the input surface by the planes normal to the branches (section area,
+   * radius, sizes; arcs for an open scan), which implies ComputeGeometry. Off by
+   * default. With several processes each holds only a piece of the surface: the
+   * sections are then not computed (a warning says so).
+   */
+  vtkSetMacro(ComputeSections, bool);
+  vtkGetMacro(ComputeSections, bool);
+  vtkBooleanMacro(ComputeSections, bool);
+  ///@}
+
   double GetEffectiveAccumulationDistance();
 
   ///@{
@@ -147,6 +194,7 @@ public:
   vtkNormalAccumulation* GetAccumulationFilter() { return this->Accumulation; }
   vtkAccumulationConfidence* GetConfidenceFilter() { return this->Confidence; }
   vtkGeodesicCenterlineGraph* GetGraphFilter() { return this->Graph; }
+  vtkCenterlineGeometry* GetGeometryFilter() { return this->Geometry; }
   ///@}
 
   /** The latest modification of this filter or of its inner filters' parameters. */
@@ -184,6 +232,9 @@ protected:
   vtkNew<vtkNormalAccumulation> Accumulation;
   vtkNew<vtkAccumulationConfidence> Confidence;
   vtkNew<vtkGeodesicCenterlineGraph> Graph;
+  vtkNew<vtkCenterlineGeometry> Geometry;
+  bool ComputeGeometry = false;
+  bool ComputeSections = false;
   vtkNew<vtkPolyData> Surface;
   vtkPolyData* SurfaceOf = nullptr; // the input Surface was copied from, when
   vtkTimeStamp SurfaceTime;

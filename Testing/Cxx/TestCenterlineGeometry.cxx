@@ -11,6 +11,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCenterlineExtraction.h"
 #include "vtkCenterlineGeometry.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -23,6 +24,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -390,4 +392,43 @@ TEST(CenterlineGeometry, CalipersOfAPolygonInItsOrderOrNot)
   centerlinevote::measures::Calipers(run, width, diameter);
   EXPECT_NEAR(width, 2, 1e-12);
   EXPECT_NEAR(diameter, std::sqrt(8.0), 1e-12);
+}
+
+TEST(CenterlineGeometry, CompositeMeasuresItsGraphOnlyWhenAsked)
+{
+  // A torus (circle of radius 10, tube radius 2): its centerline's curvature is 1/10, its
+  // sections discs of radius 2.
+  vtkSmartPointer<vtkPolyData> torus = TubeSurface(TorusAxis(10, 2), 0.4);
+  vtkNew<vtkCenterlineExtraction> extract;
+  MessageLog log;
+  log.Watch(extract);
+  extract->SetInputData(torus);
+  extract->SetAccumulationDistance(3);
+  extract->Update();
+  ASSERT_TRUE(log.Errors().empty()) << log.Errors();
+  EXPECT_EQ(extract->GetOutput()->GetPointData()->GetArray("Curvature"), nullptr); // off: the graph
+  const vtkIdType graphPoints = extract->GetOutput()->GetNumberOfPoints();
+
+  extract->ComputeSectionsOn();
+  extract->SetSpacing(0.5);
+  extract->SetSmoothingLength(2);
+  extract->Update();
+  ASSERT_TRUE(log.Errors().empty()) << log.Errors();
+  vtkPolyData* out = extract->GetOutput();
+  vtkDataArray* k = out->GetPointData()->GetArray("Curvature");
+  vtkDataArray* r = out->GetPointData()->GetArray("CenterlineSectionRadius");
+  ASSERT_TRUE(k && r);
+  EXPECT_GT(out->GetNumberOfPoints(), graphPoints); // resampled at 0.5 along 63
+  std::vector<double> ks, rs;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    ks.push_back(k->GetComponent(i, 0));
+    rs.push_back(r->GetComponent(i, 0));
+  }
+  std::sort(ks.begin(), ks.end());
+  std::sort(rs.begin(), rs.end());
+  EXPECT_NEAR(ks[ks.size() / 2], 0.1, 0.005);
+  EXPECT_NEAR(rs[rs.size() / 2], 2, 0.04);
+  // The graph itself is still there.
+  EXPECT_EQ(extract->GetGraphFilter()->GetOutput()->GetNumberOfPoints(), graphPoints);
 }

@@ -96,6 +96,37 @@ check(
     "the composite's port 1 is the confidence image",
 )
 
+# The measures: their own filter on the graph (with the surface), and the composite's switch.
+measured_proxy = CenterlineGeometry(Input=graph_proxy, Surface=reader, Spacing=1.0)
+measured = servermanager.Fetch(measured_proxy)
+check(
+    all(
+        measured.GetPointData().GetArray(name) is not None
+        for name in (
+            "Curvature",
+            "Abscissas",
+            "ParallelTransportNormals",
+            "CenterlineSectionRadius",
+        )
+    )
+    and measured.GetCellData().GetArray("Tortuosity") is not None,
+    "Centerline Geometry adds the curvature, frames, sections and tortuosity",
+)
+angles = measured.GetFieldData().GetArray("JunctionAngle")
+check(
+    angles is not None
+    and angles.GetNumberOfTuples() == 3
+    and all(abs(angles.GetValue(i) - 120) < 5 for i in range(3)),
+    "the junction's three angles are 120 degrees",
+)
+switched = servermanager.Fetch(
+    CenterlineExtraction(Input=reader, AccumulationDistance=8.0, ComputeSections=1)
+)
+check(
+    switched.GetPointData().GetArray("CenterlineSectionArc") is not None,
+    "the composite measures with Compute Sections",
+)
+
 # Same graph as the C++ library built against Debian's VTK.
 expected_reader = vtkXMLPolyDataReader()
 expected_reader.SetFileName(baseline)

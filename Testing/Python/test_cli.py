@@ -35,6 +35,9 @@ def test_help_gives_units_and_defaults():
         "--json",
         "--maps",
         "--png",
+        "--geometry",
+        "--sections",
+        "--table",
         "input units",
         "default 0.5",
         "exit codes",
@@ -142,6 +145,38 @@ def test_every_parameter_reaches_the_filters(tmp_path):
         False,
         0,
     )
+
+
+def test_measures_with_sections_and_a_table(tmp_path):
+    # The sample Y (arms of radius 5, 30 long, 120 degrees apart, a one-sided scan): its
+    # branches measured, their sections arcs of radius 5, the angles 120 degrees.
+    graph, doc, table = (str(tmp_path / n) for n in ("g.vtp", "g.json", "b.csv"))
+    code, out, err = run(
+        SAMPLE, "-o", graph, "-R", "8", "--sections", "--json", doc, "--table", table
+    )
+    assert code == 0, err
+    assert "3 branches" in out  # the summary counts the graph, not the measured points
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(graph)
+    reader.Update()
+    measured = reader.GetOutput()
+    pd = measured.GetPointData()
+    for name in ("Curvature", "Torsion", "Abscissas", "ParallelTransportNormals"):
+        assert pd.GetArray(name) is not None, name
+    radius = numpy_support.vtk_to_numpy(pd.GetArray("CenterlineSectionRadius"))
+    closed = numpy_support.vtk_to_numpy(pd.GetArray("CenterlineSectionClosed"))
+    assert not closed.any()  # a one-sided scan has no closed section
+    assert abs(np.median(radius) - 5) < 0.15
+    with open(doc) as f:
+        measures = json.load(f)["measures"]
+    angles = sorted(a["angle"] for a in measures["junction_angles"])
+    assert len(angles) == 3 and all(abs(a - 120) < 5 for a in angles), angles
+    with open(table) as f:
+        rows = f.read().splitlines()
+    assert rows[0].split(",")[:4] == ["BranchId", "Length", "Chord", "Tortuosity"]
+    assert len(rows) == 4
+    lengths = [float(r.split(",")[1]) for r in rows[1:]]
+    assert all(abs(length - 30) < 2 for length in lengths), lengths
 
 
 @pytest.mark.parametrize(

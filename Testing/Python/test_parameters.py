@@ -41,7 +41,7 @@ def test_property_defaults_are_the_filters(p):
 
 @pytest.mark.parametrize("p", params.parameters(), ids=repr)
 def test_property_ranges_are_the_clamps(p):
-    f = getattr(cv, dict(params.STAGES)[p.stage])()
+    f = getattr(cv, params.filter_class(p.stage))()
     setter, getter = getattr(f, "Set" + p.name), getattr(f, "Get" + p.name)
     if p.boolean:
         return
@@ -90,10 +90,22 @@ def test_each_proxy_has_its_filters_properties_and_the_composite_all():
     assert names("vtkCenterlineExtraction") == [p.name for p in params.parameters()]
 
 
+def test_the_composite_prints_its_own_parameters():
+    stage, cls = params.COMPOSITE
+    printed = {
+        line.split(":")[0].strip()
+        for line in str(getattr(cv, cls)()).splitlines()
+        if line.startswith("  ") and not line.startswith("   ") and ":" in line
+    }
+    assert {p.name for p in params.parameters(stage)} <= printed
+
+
 def test_the_composite_forwards_every_parameter():
     composite = cv.vtkCenterlineExtraction()
     for p in params.parameters():
         assert getattr(composite, "Get" + p.name)() == p.default()
+        if p.stage == params.COMPOSITE[0]:
+            continue  # its own, not forwarded
         inner = getattr(composite, "Get%sFilter" % p.stage)()
         value = 1 if p.boolean else (p.maximum if p.maximum is not None else 7)
         getattr(composite, "Set" + p.name)(value)

@@ -250,10 +250,82 @@ def vs_vmtk(data, vmtk_python, out):
     return centerline, surface
 
 
+def picture(surface, measured, path):
+    """The surface, translucent, and the measured centerline as tubes coloured by section area."""
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+    from vtkmodules.vtkFiltersCore import vtkTubeFilter
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
+    from vtkmodules.vtkRenderingCore import (
+        vtkActor,
+        vtkPolyDataMapper,
+        vtkRenderer,
+        vtkRenderWindow,
+        vtkWindowToImageFilter,
+    )
+
+    renderer = vtkRenderer()
+    renderer.SetBackground(1, 1, 1)
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputData(surface)
+    mapper.ScalarVisibilityOff()
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(0.75, 0.75, 0.8)
+    actor.GetProperty().SetOpacity(0.25)
+    renderer.AddActor(actor)
+    measured.GetPointData().SetActiveScalars("CenterlineSectionArea")
+    tube = vtkTubeFilter()
+    tube.SetInputData(measured)
+    tube.SetRadius(0.8)
+    tube.SetNumberOfSides(12)
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(tube.GetOutputPort())
+    mapper.SetScalarModeToUsePointData()
+    area = vtk_to_numpy(measured.GetPointData().GetArray("CenterlineSectionArea"))
+    mapper.SetScalarRange(np.percentile(area, 2), np.percentile(area, 98))
+    lut = mapper.GetLookupTable()
+    lut.SetHueRange(0.667, 0.0)
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    renderer.AddActor(actor)
+    bar = vtkScalarBarActor()
+    bar.SetLookupTable(lut)
+    bar.SetTitle("section area (mm^2)")
+    bar.GetTitleTextProperty().SetColor(0, 0, 0)
+    bar.GetLabelTextProperty().SetColor(0, 0, 0)
+    bar.SetNumberOfLabels(5)
+    bar.SetWidth(0.12)
+    bar.SetHeight(0.5)
+    renderer.AddActor2D(bar)
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.AddRenderer(renderer)
+    window.SetSize(800, 900)
+    # Across the vessel's plane (it runs along y, its bifurcation spreads along x).
+    b = surface.GetBounds()
+    centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+    camera = renderer.GetActiveCamera()
+    camera.SetFocalPoint(centre)
+    camera.SetPosition(centre[0], centre[1], centre[2] - 300)
+    camera.SetViewUp(0, -1, 0)
+    renderer.ResetCamera()
+    camera.Zoom(1.2)
+    window.Render()
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.Update()
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+
+
 def own_centerline(centerline, surface, out):
     """Part 2: CenterlineVote's centerline of the same surface, measured."""
     graph, _, _ = cv.extract_centerline(surface)
     ours = measure(graph, surface, Spacing=0.5)
+    picture(surface, ours, os.path.join(HERE, "..", "results", "geometry.png"))
     lengths = array(ours, "Length", cells=True)
     tort = array(ours, "Tortuosity", cells=True)
     mean_r = array(ours, "MeanRadius", cells=True)
@@ -261,6 +333,7 @@ def own_centerline(centerline, surface, out):
     sec = array(ours, "CenterlineSectionRadius")
     closed = array(ours, "CenterlineSectionClosed")
     out.append("## 2. CenterlineVote's own centerline of the aorta, measured\n")
+    out.append("![the aorta's centerline coloured by section area](geometry.png)\n")
     out.append(
         "`extract_centerline(aorta-surface.vtp)` at defaults, then vtkCenterlineGeometry with "
         "Spacing 0.5 mm and the surface. Sections closed at %.1f%% of the points.\n"

@@ -30,6 +30,8 @@ _NAMES = {
     "vtkOFFReader": ".CenterlineVoteFilters",
     "ErrorLog": ".errors",
     "graph_to_dict": ".export",
+    "measures_to_dict": ".export",
+    "branch_table": ".export",
     "SURFACE_FORMATS": ".reading",
     "InputError": ".reading",
     "read_surface": ".reading",

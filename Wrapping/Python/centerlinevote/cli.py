@@ -24,12 +24,16 @@ OUTPUTS = (
     ("--json", "json", ".json"),
     ("--maps", "maps", ".vti"),
     ("--png", "png", ".png"),
+    ("--table", "table", ".csv"),
 )
 
 EPILOG = """\
 lengths are in the units of the input file; defaults are the filters' own. Output:
 a VTK PolyData (.vtp) whose points are the graph vertices (point data Radius,
-Confidence, Degree) and whose lines are its branches (cell data BranchId, Length).
+Confidence, Degree) and whose lines are its branches (cell data BranchId, Length);
+with --geometry each branch has points of its own and the measures (Abscissas,
+Curvature, Torsion, frames; Tortuosity, MeanRadius per branch; junction angles in
+field data), with --sections also the cross-sections of the input surface.
 
 exit codes: 0 done, 2 bad arguments or an output that cannot be written (found
 before any work), 3 input file missing or unreadable, 4 the input or the
@@ -46,6 +50,8 @@ FLAGS = {
     "OrientationMode": ("--orientation", "--orientation-mode"),
     "SmoothNormals": ("--no-normal-smoothing", "--no-smooth-normals"),
     "MaximumNumberOfVoxels": ("--max-voxels", "--maximum-number-of-voxels"),
+    "ComputeGeometry": ("--geometry", "--compute-geometry"),
+    "ComputeSections": ("--sections", "--compute-sections"),
 }
 
 
@@ -138,8 +144,10 @@ def parser():
         "Accumulation": "step 1, accumulation",
         "Confidence": "step 2, vote",
         "Graph": "step 3, graph",
+        "Geometry": "measures on the centerline (with --geometry, --sections or --table)",
+        "Extraction": "measures: what to compute",
     }
-    for stage, _ in _parameters.STAGES:
+    for stage, _ in _parameters.STAGES + (_parameters.COMPOSITE,):
         group = p.add_argument_group("%s (lengths in input units)" % titles[stage])
         for parameter in _parameters.parameters(stage):
             add_parameter(group, parameter)
@@ -156,6 +164,12 @@ def parser():
         "--png",
         metavar="FILE",
         help="a preview: the surface, and the centerline as tubes coloured by radius",
+    )
+    o.add_argument(
+        "--table",
+        metavar="FILE.csv",
+        help="one row per branch (length, chord, tortuosity, curvature, radius; with "
+        "--sections the mean section area): implies --geometry",
     )
     p.add_argument(
         "--threads", type=thread_count, metavar="N", help="threads to use (default: all cores)"
@@ -276,6 +290,8 @@ def configure(extract, args):
         value = getattr(args, p.name)
         if value is not None:
             getattr(extract, "Set" + p.name)(p.choices[value] if p.choices else value)
+    if getattr(args, "table", None):
+        extract.SetComputeGeometry(True)
 
 
 def used_parameters(extract):
@@ -292,10 +308,12 @@ def write_outputs(args, outputs, surface, extract):
     """The graph and the other outputs asked for, into their temporary files."""
     from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataWriter
 
-    from .export import graph_to_dict
+    from .export import branch_table, graph_to_dict, measures_to_dict
 
-    graph = extract.GetOutput()
-    outputs.write(args.output, vtk_writer(vtkXMLPolyDataWriter, graph, args.output))
+    centerline = extract.GetOutput()  # the graph, or measured with --geometry / --sections
+    graph = extract.GetGraphFilter().GetOutput()
+    measured = extract.GetComputeGeometry() or extract.GetComputeSections()
+    outputs.write(args.output, vtk_writer(vtkXMLPolyDataWriter, centerline, args.output))
     if args.maps:
         image = extract.GetConfidenceImage()
         if image.GetPointData().GetNumberOfArrays() == 0:
@@ -307,6 +325,8 @@ def write_outputs(args, outputs, surface, extract):
         outputs.write(args.maps, vtk_writer(vtkXMLImageDataWriter, image, args.maps))
     if args.json:
         document = graph_to_dict(graph)
+        if measured:
+            document["measures"] = measures_to_dict(centerline)
         document["parameters"] = used_parameters(extract)
         document["input"] = os.path.abspath(args.input)
 
@@ -315,6 +335,13 @@ def write_outputs(args, outputs, surface, extract):
                 json.dump(document, f, indent=1)
 
         outputs.write(args.json, write_json)
+    if args.table:
+
+        def write_table(temporary):
+            with open(temporary, "w", newline="") as f:
+                branch_table(centerline, f)
+
+        outputs.write(args.table, write_table)
     if args.png:
         from . import preview
 
@@ -327,7 +354,7 @@ def write_outputs(args, outputs, surface, extract):
 def summary(args, extract):
     from .export import graph_to_dict
 
-    stats = graph_to_dict(extract.GetOutput())
+    stats = graph_to_dict(extract.GetGraphFilter().GetOutput())
     ends = sum(1 for n in stats["nodes"] if n["degree"] == 1)
     junctions = sum(1 for n in stats["nodes"] if n["degree"] >= 3)
     return (
@@ -439,7 +466,7 @@ def main(argv=None):
             sys.stderr.write("centerlinevote: warning: %s\n" % warning)
         if errors.messages:
             return fail(EXIT_FAILED, errors.messages[0])
-        if extract.GetOutput().GetNumberOfPoints() == 0:
+        if extract.GetGraphFilter().GetOutput().GetNumberOfPoints() == 0:
             return fail(
                 EXIT_EMPTY,
                 "no centerline found in %s: check the accumulation distance "

@@ -10,12 +10,22 @@ import functools
 import os
 import xml.etree.ElementTree as ElementTree
 
-#: The three steps: their property file and their filter class.
+#: The filters the composite runs: their property file and their class (the three steps,
+#: then the measures).
 STAGES = (
     ("Accumulation", "vtkNormalAccumulation"),
     ("Confidence", "vtkAccumulationConfidence"),
     ("Graph", "vtkGeodesicCenterlineGraph"),
+    ("Geometry", "vtkCenterlineGeometry"),
 )
+#: The composite's own parameters (its switches), in a property file of their own.
+COMPOSITE = ("Extraction", "vtkCenterlineExtraction")
+
+
+def filter_class(stage):
+    """The name of the class whose parameters a property file holds."""
+    return dict(STAGES + (COMPOSITE,))[stage]
+
 
 _KINDS = {
     "DoubleVectorProperty": "double",
@@ -75,7 +85,7 @@ class Parameter:
         """The C++ default: what a new filter of its class holds."""
         import centerlinevote
 
-        value = getattr(getattr(centerlinevote, dict(STAGES)[self.stage])(), "Get" + self.name)()
+        value = getattr(getattr(centerlinevote, filter_class(self.stage))(), "Get" + self.name)()
         return bool(value) if self.boolean else value
 
     def __repr__(self):
@@ -83,7 +93,8 @@ class Parameter:
 
 
 def parameters(stage=None):
-    """The parameters of one step ("Accumulation", "Confidence", "Graph"), or of all three in order."""
+    """The parameters of one property file ("Accumulation", "Confidence", "Graph", "Geometry",
+    "Extraction"), or of all of them in that order: every parameter of the composite."""
     return list(_read(stage))
 
 
@@ -91,7 +102,7 @@ def parameters(stage=None):
 def _read(stage):
     """The property files, read once (the command line asks for them several times)."""
     found = []
-    for name, _ in STAGES:
+    for name, _ in STAGES + (COMPOSITE,):
         if stage not in (None, name):
             continue
         with open(os.path.join(properties_folder(), name + ".xml")) as f:
