@@ -8,6 +8,7 @@
 #include "Private/Graph/Graph.h"
 #include "Private/Graph/JoinGaps.h"
 #include "Private/Graph/MergeJunctions.h"
+#include "Private/Graph/PlaceJunctions.h"
 #include "Private/Graph/PruneSpurs.h"
 #include "Private/Graph/PruneUnvotedTips.h"
 #include "Private/Graph/SmoothBranches.h"
@@ -242,6 +243,67 @@ TEST(GraphStages, SmoothBranchesKeepsEndsAndJunctionsAndFlattensZigzags)
     g.Vertices[v].Position(x);
     EXPECT_LT(std::abs(x[1]), 0.1) << v;
   }
+}
+
+TEST(GraphStages, PlaceJunctionsPutsAJunctionWhereTheAxesMeetAndDropsTheHookBehindIt)
+{
+  // A parent along x up to the fork, its last two vertices past the point (10, 0) where
+  // the two children's axes (along +y and -y from x = 10) meet: the junction piece at
+  // (11.5, 0), as bands put it, with the parent running on to it.
+  Graph g;
+  AddPath(g, 10, 0, 1);                   // 0..9, x = 0..9
+  g.Vertices.push_back(At(10.6, 0.3, 0)); // 10: past the meeting point, behind it after
+  g.Vertices.push_back(At(11.5, 0, 0));   // 11: the junction
+  g.Edges.emplace_back(9, 10);
+  g.Edges.emplace_back(10, 11);
+  for (int side : { 1, -1 })
+  {
+    int32_t previous = 11;
+    for (int k = 1; k <= 6; ++k)
+    {
+      g.Vertices.push_back(At(10, side * (1.0 + k), 0));
+      const int32_t v = static_cast<int32_t>(g.Vertices.size()) - 1;
+      g.Edges.emplace_back(previous, v);
+      previous = v;
+    }
+  }
+  g.SortEdges();
+  PlaceJunctions(g, 3);
+  ASSERT_EQ(CountDegree(g, 3), 1);
+  const std::vector<size_t> degree = g.Degrees();
+  int32_t junction = -1;
+  for (size_t v = 0; v < degree.size(); ++v)
+  {
+    junction = degree[v] == 3 ? static_cast<int32_t>(v) : junction;
+  }
+  double x[3];
+  g.Vertices[junction].Position(x);
+  EXPECT_NEAR(x[0], 10, 1e-3); // (LinesMeet's pull towards the piece: 1e-3)
+  EXPECT_NEAR(x[1], 0, 1e-3);
+  // The hook is gone: every vertex left of the junction is on the parent, behind none.
+  EXPECT_EQ(g.GetNumberOfVertices(), 24u - 1u); // 10 + the hook + the junction + 12
+  for (const Vertex& v : g.Vertices)
+  {
+    v.Position(x);
+    EXPECT_FALSE(x[0] > 10 + 1e-3) << x[0] << " " << x[1];
+  }
+  // The parent's last vertex (9, 0) now joins the junction.
+  const std::vector<std::vector<int32_t>> neighbours = g.Neighbours();
+  bool joined = false;
+  for (int32_t w : neighbours[junction])
+  {
+    g.Vertices[w].Position(x);
+    joined = joined || (std::abs(x[0] - 9) < 1e-9 && std::abs(x[1]) < 1e-9);
+  }
+  EXPECT_TRUE(joined);
+}
+
+TEST(GraphStages, TrimBehindJunctionsLeavesBranchesThatGoAhead)
+{
+  Graph g = Tee(5);
+  g.Vertices[5].Placed = true;
+  EXPECT_FALSE(TrimBehindJunctions(g, 3));
+  EXPECT_EQ(g.GetNumberOfVertices(), 16u);
 }
 
 TEST(GraphStages, TraceBranchesSplitsAtJunctionsAndKeepsRingsWhole)

@@ -9,7 +9,10 @@ namespace centerlinevote
 namespace graph
 {
 
-void PlaceJunctions(Graph& graph, double maximumMove)
+namespace
+{
+// The junctions' moves to where their branches' axes meet (see PlaceJunctions).
+void MoveJunctions(Graph& graph, double maximumMove)
 {
   std::vector<Vertex>& vertices = graph.Vertices;
   using Vector = Eigen::Vector3d;
@@ -74,5 +77,93 @@ void PlaceJunctions(Graph& graph, double maximumMove)
     }
   }
 }
+} // namespace
+
+void PlaceJunctions(Graph& graph, double maximumMove)
+{
+  MoveJunctions(graph, maximumMove);
+  if (TrimBehindJunctions(graph, maximumMove))
+  {
+    MoveJunctions(graph, maximumMove);
+  }
+}
+
+bool TrimBehindJunctions(Graph& graph, double reach)
+{
+  using Vector = Eigen::Vector3d;
+  std::vector<Vertex>& vertices = graph.Vertices;
+  const size_t n = vertices.size();
+  const std::vector<std::vector<int32_t>> neighbours = graph.Neighbours();
+  auto position = [&](int32_t v)
+  {
+    double x[3];
+    vertices[v].Position(x);
+    return Vector(x[0], x[1], x[2]);
+  };
+  std::vector<char> removed(n, 0);
+  std::vector<Edge> added;
+  for (size_t j = 0; j < n; ++j)
+  {
+    if (neighbours[j].size() < 3 || !vertices[j].Placed)
+    {
+      continue;
+    }
+    const int32_t junction = static_cast<int32_t>(j);
+    const Vector centre = position(junction);
+    for (int32_t first : neighbours[j])
+    {
+      // The branch's vertices within reach, then the first one beyond (or its end).
+      std::vector<int32_t> near;
+      int32_t previous = junction, current = first;
+      while (neighbours[current].size() == 2 && !removed[current] &&
+        (position(current) - centre).norm() <= reach)
+      {
+        near.push_back(current);
+        const int32_t next =
+          neighbours[current][0] == previous ? neighbours[current][1] : neighbours[current][0];
+        previous = current;
+        current = next;
+      }
+      if (near.empty() || current == junction || removed[current])
+      {
+        continue;
+      }
+      const Vector ahead = position(current) - centre;
+      std::vector<int32_t> kept;
+      for (int32_t v : near)
+      {
+        if ((position(v) - centre).dot(ahead) > 0)
+        {
+          kept.push_back(v);
+        }
+        else
+        {
+          removed[v] = 1;
+        }
+      }
+      if (kept.size() == near.size())
+      {
+        continue;
+      }
+      // The branch again: junction, the vertices ahead in their order, the one beyond.
+      int32_t from = junction;
+      kept.push_back(current);
+      for (int32_t v : kept)
+      {
+        added.emplace_back(std::min(from, v), std::max(from, v));
+        from = v;
+      }
+    }
+  }
+  if (added.empty())
+  {
+    return false;
+  }
+  graph.Edges.insert(graph.Edges.end(), added.begin(), added.end());
+  graph.Remove(removed);
+  graph.SortEdges();
+  return true;
+}
+
 } // namespace graph
 } // namespace centerlinevote
