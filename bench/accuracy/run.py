@@ -11,7 +11,9 @@ shape would set). Scores, distances in units of the local radius:
   p95 / mean   distance from the graph vertices to the true axis;
   cover        share of the true axis within one radius of the graph;
   comp, ends, junc   connected components, degree-1 and degree-3+ vertices, against the truth;
-  radius       median relative error of the vertices' radius.
+  radius       median relative error of the vertices' radius;
+  end error    the largest distance from a true end (a round cap's centre) to the
+               nearest end vertex (reported, not a pass criterion).
 A case passes when p95 <= 0.25, cover >= 0.95, comp, ends and junc are exact and the
 radius error is <= 0.10. The noisy one-sided clouds run again with three other
 noise seeds (not with --quick). Writes bench/results/accuracy.md and accuracy.json.
@@ -106,6 +108,12 @@ class Truth:
             ka, kb = find(key(s[0])), find(key(s[1]))
             parent[ka] = kb
         self.ends = sum(1 for d in degree.values() if d == 1)
+        # The ends' points (the centre of a round cap) and the radius there.
+        radius_at = {}
+        for s in axis:
+            radius_at.setdefault(key(s[0]), s[2])
+            radius_at.setdefault(key(s[1]), s[3])
+        self.end_points = [(np.array(k), radius_at[k]) for k, d in degree.items() if d == 1]
         self.junctions = sum(1 for d in degree.values() if d >= 3)
         self.components = len({find(k) for k in parent})
         self.max_radius = float(max(self.ra.max(), self.rb.max()))
@@ -338,7 +346,15 @@ def score(graph, truth, scale):
         dd = np.maximum(np.einsum("ij,ij->i", d, d), 1e-300)
         t = np.clip(np.einsum("ij,ij->i", q - a, d) / dd, 0, 1)
         covered += np.min(np.linalg.norm(a + t[:, None] * d - q, axis=1)) <= rq
+    # Ends: each true end's distance to the nearest end vertex, in radii there (reported, not a
+    # criterion: issue 14's target is 0.1).
+    tips = points[degree == 1] if (degree == 1).any() else points[:0]
+    end_errors = [
+        (np.min(np.linalg.norm(tips - q, axis=1)) / rq if len(tips) else math.inf)
+        for q, rq in truth.end_points
+    ]
     return {
+        "end": float(max(end_errors)) if end_errors else 0.0,
         "p95": float(np.percentile(errors, 95)),
         "mean": float(np.mean(errors)),
         "cover": covered / len(samples),
@@ -436,13 +452,13 @@ def main():
         "limits: p95 <= %.2f, cover >= %.2f, components, ends and junctions exact, radius error <= %.2f."
         % (len(rows), passed, LIMITS["p95"], LIMITS["cover"], LIMITS["radius"]),
         "",
-        "| shape | variant | p95 | mean | cover | components | ends | junctions | radius error | result |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---|",
+        "| shape | variant | p95 | mean | cover | components | ends | junctions | radius error | end error | result |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|",
     ]
     for r in rows:
         t = r["truth"]
         lines.append(
-            "| %s | %s | %.2f | %.2f | %.2f | %d / %d | %d / %d | %d / %d | %.2f | %s |"
+            "| %s | %s | %.2f | %.2f | %.2f | %d / %d | %d / %d | %d / %d | %.2f | %.2f | %s |"
             % (
                 r["shape"],
                 r["variant"],
@@ -456,6 +472,7 @@ def main():
                 r["junc"],
                 t["junc"],
                 r["radius"],
+                r.get("end", math.inf),
                 "pass" if r["passed"] else "**fail**",
             )
         )
