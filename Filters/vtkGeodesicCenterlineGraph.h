@@ -88,7 +88,8 @@ public:
   ///@}
 
   ///@{
-  /** Connected parts with fewer confident voxels than this are dropped as noise; default 8. */
+  /** Connected parts with fewer confident voxels than this are dropped as noise; default 4 (an
+   * axis as short as half the ray length still counts: a wide, short can). */
   vtkSetClampMacro(MinimumComponentSize, int, 1, VTK_INT_MAX);
   vtkGetMacro(MinimumComponentSize, int);
   ///@}
@@ -150,7 +151,7 @@ protected:
   double ConfidenceThreshold = 0.5;
   double DilationRadius = 0.0;
   double GeodesicStep = 0.0;
-  int MinimumComponentSize = 8;
+  int MinimumComponentSize = 4;
   double SpurLength = 2.0;
   double GapLength = 2.0;
   int BranchSmoothing = 3;

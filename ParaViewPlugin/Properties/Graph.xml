@@ -15,9 +15,9 @@
         <Documentation>Width of the geodesic bands, about the spacing of the vertices along a branch, in the units of the input. 0 (default) is 3 voxels.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MinimumComponentSize" command="SetMinimumComponentSize"
-                         number_of_elements="1" default_values="8" panel_visibility="advanced">
+                         number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" />
-        <Documentation>Connected parts with fewer confident voxels are dropped as noise (default 8).</Documentation>
+        <Documentation>Connected parts with fewer confident voxels are dropped as noise (default 4).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SpurLength" command="SetSpurLength" number_of_elements="1"
                             default_values="2" panel_visibility="advanced">
