@@ -11,19 +11,23 @@ namespace graph
 
 namespace
 {
+using Vector = Eigen::Vector3d;
+
+// Where the vertex is (see Vertex::Position), as a vector.
+Vector Where(const Vertex& v)
+{
+  double x[3];
+  v.Position(x);
+  return Vector(x[0], x[1], x[2]);
+}
+
 // The junctions' moves to where their branches' axes meet (see PlaceJunctions).
 void MoveJunctions(Graph& graph, double maximumMove)
 {
   std::vector<Vertex>& vertices = graph.Vertices;
-  using Vector = Eigen::Vector3d;
   const size_t n = vertices.size();
   const std::vector<std::vector<int32_t>> neighbours = graph.Neighbours();
-  auto position = [&](int32_t v)
-  {
-    double x[3];
-    vertices[v].Position(x);
-    return Vector(x[0], x[1], x[2]);
-  };
+  auto position = [&](int32_t v) { return Where(vertices[v]); };
   std::vector<std::pair<size_t, Vector>> moves;
   for (size_t j = 0; j < n; ++j)
   {
@@ -90,16 +94,10 @@ void PlaceJunctions(Graph& graph, double maximumMove)
 
 bool TrimBehindJunctions(Graph& graph, double reach)
 {
-  using Vector = Eigen::Vector3d;
   std::vector<Vertex>& vertices = graph.Vertices;
   const size_t n = vertices.size();
   const std::vector<std::vector<int32_t>> neighbours = graph.Neighbours();
-  auto position = [&](int32_t v)
-  {
-    double x[3];
-    vertices[v].Position(x);
-    return Vector(x[0], x[1], x[2]);
-  };
+  auto position = [&](int32_t v) { return Where(vertices[v]); };
   std::vector<char> removed(n, 0);
   std::vector<Edge> added;
   for (size_t j = 0; j < n; ++j)
