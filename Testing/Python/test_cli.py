@@ -353,7 +353,11 @@ def test_an_interrupt_stops_the_run_and_changes_no_file(tmp_path, signal_name):
         stderr=subprocess.PIPE,
         text=True,
     )
-    time.sleep(3)
+    # Into the run's long stage (the normal fitting, in batches), as in a release build at
+    # any time past its first second: under the sanitizers everything runs 4 to 5 times
+    # slower, and at 3 s the signal met the end of the samples' locator build (one call,
+    # about 0.5 s here and 2.5 s there, that nothing can interrupt).
+    time.sleep(6)
     sent = time.perf_counter()
     process.send_signal(getattr(signal, signal_name))
     _, err = process.communicate(timeout=30)
