@@ -185,8 +185,7 @@ struct SectionCutter::Chain
 {
   std::vector<P2> Points;
   bool Closed = false;
-  vtkIdType EndFace[2] = { -1, -1 };
-  vtkIdType EndA[2] = { -1, -1 }, EndB[2] = { -1, -1 };
+  vtkIdType EndSlot[2] = { -1, -1 }; // an open end's crossed edge (see Crossing::Slot)
 };
 
 namespace
@@ -194,7 +193,6 @@ namespace
 // One piece of the section: the segment of one face, between two crossings.
 struct Segment
 {
-  vtkIdType Face;
   SectionCutter::Crossing End[2];
 };
 
@@ -352,21 +350,6 @@ SectionCutter::SectionCutter(vtkPolyData* surface)
 SectionCutter::~SectionCutter() = default;
 
 //------------------------------------------------------------------------------
-vtkIdType SectionCutter::OtherFace(vtkIdType face, vtkIdType a, vtkIdType b) const
-{
-  const vtkIdType first = this->FaceOffsets[face], n = this->FaceOffsets[face + 1] - first;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const vtkIdType x = this->FacePoints[first + i], y = this->FacePoints[first + (i + 1) % n];
-    if ((x == a && y == b) || (x == b && y == a))
-    {
-      return this->Across[first + i];
-    }
-  }
-  return -1;
-}
-
-//------------------------------------------------------------------------------
 int SectionCutter::Crossings(vtkIdType face, const Plane& plane, Crossing found[4]) const
 {
   const vtkIdType first = this->FaceOffsets[face], m = this->FaceOffsets[face + 1] - first;
@@ -414,9 +397,7 @@ bool SectionCutter::Trace(vtkIdType face, const Plane& plane, Chain& chain) cons
       const vtkIdType g = this->Across[exit.Slot];
       if (g < 0)
       {
-        chain.EndFace[side] = f;
-        chain.EndA[side] = exit.A;
-        chain.EndB[side] = exit.B;
+        chain.EndSlot[side] = exit.Slot;
         return 0; // the boundary
       }
       if (g == face)
@@ -651,7 +632,7 @@ Section SectionCutter::Cut(const Point& centre, const Point& tangent, const Poin
         Crossing found[4];
         if (this->Crossings(f, plane, found) == 2)
         {
-          scratch.Segments.push_back(Segment{ f, { found[0], found[1] } });
+          scratch.Segments.push_back(Segment{ { found[0], found[1] } });
         }
       }
     }
@@ -685,9 +666,7 @@ Section SectionCutter::Cut(const Point& centre, const Point& tangent, const Poin
       Chain chain;
       const Crossing& c0 = scratch.Segments[start].End[startEnd];
       chain.Points.push_back(c0.X);
-      chain.EndFace[0] = scratch.Segments[start].Face;
-      chain.EndA[0] = c0.A;
-      chain.EndB[0] = c0.B;
+      chain.EndSlot[0] = c0.Slot;
       size_t s = start, e = startEnd;
       for (;;)
       {
@@ -698,9 +677,7 @@ Section SectionCutter::Cut(const Point& centre, const Point& tangent, const Poin
         if (next == SIZE_MAX)
         {
           chain.Points.push_back(c.X);
-          chain.EndFace[1] = scratch.Segments[s].Face;
-          chain.EndA[1] = c.A;
-          chain.EndB[1] = c.B;
+          chain.EndSlot[1] = c.Slot;
           break;
         }
         if (used[next / 2])
@@ -768,8 +745,7 @@ Section SectionCutter::Cut(const Point& centre, const Point& tangent, const Poin
     if (!everything &&
       (!chosen ||
         (!chosen->Closed &&
-          (this->OtherFace(chosen->EndFace[0], chosen->EndA[0], chosen->EndB[0]) >= 0 ||
-            this->OtherFace(chosen->EndFace[1], chosen->EndA[1], chosen->EndB[1]) >= 0))))
+          (this->Across[chosen->EndSlot[0]] >= 0 || this->Across[chosen->EndSlot[1]] >= 0))))
     {
       radius *= 2; // the curve may go on beyond the faces looked at
       continue;

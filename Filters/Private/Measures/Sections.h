@@ -50,10 +50,13 @@ struct Section
 /**
  * Cuts one surface by planes, from any thread once made (each thread with its own
  * Scratch). The surface's faces are its polygons (strips and lines are ignored).
- * A plane's candidate faces are those of the surface points within a radius of the
- * centerline point (twice its distance to the nearest surface point, to begin
- * with), and the radius doubles until the chosen curve is closed or ends on the
- * surface's own boundary, never where the candidates stop.
+ * A section is the curve of the plane followed from face to face across the edges
+ * it crosses (an edge adjacency built once), from a face near the previous
+ * section's or near the surface point nearest the centerline point. Where that
+ * curve does not go round the point, the candidates are the faces of the surface
+ * points within a radius of it (twice its distance to the nearest surface point,
+ * to begin with), the radius doubling until the chosen curve is closed or ends on
+ * the surface's own boundary, never where the candidates stop.
  */
 class SectionCutter
 {
@@ -96,8 +99,6 @@ private:
    * counts as above it, on every face alike, so that neighbours share their crossings); at
    * most 4 written, their number returned. */
   int Crossings(vtkIdType face, const Plane& plane, Crossing found[4]) const;
-  /** A face other than `face` with the edge (a, b), else -1. */
-  vtkIdType OtherFace(vtkIdType face, vtkIdType a, vtkIdType b) const;
   /** The chain of the plane through `face` (which it crosses twice), followed from face to
    * face across the crossed edges both ways, until it closes or meets the boundary; false
    * when a face on the way is crossed more than twice. */
