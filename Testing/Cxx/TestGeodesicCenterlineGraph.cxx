@@ -448,16 +448,33 @@ TEST(GeodesicCenterlineGraph, VerticesAreSubVoxelWithTheSurface)
 
 TEST(GeodesicCenterlineGraph, EndsSitAtTheCapCentres)
 {
-  // The rays of a round cap meet at its centre: the end vertices are there.
-  auto graph = Centerline(TubeSurface(StraightAxis(R, 40), 0.5), Dacc);
-  double zmin = 1e9, zmax = -1e9;
-  for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
-  {
-    zmin = std::min(zmin, graph->GetPoint(i)[2]);
-    zmax = std::max(zmax, graph->GetPoint(i)[2]);
-  }
-  EXPECT_NEAR(zmin, 0, Voxel);
-  EXPECT_NEAR(zmax, 40, Voxel);
+  // The rays of a round cap point at its centre from one radius away: the end
+  // vertices are there, within a tenth of the radius (not where the rays of the
+  // walls around them start). The same with the tube's axis off the voxel centres
+  // and off the grid's directions, and for a scan of one side.
+  const Vec3 tilt = { 0.3, 0.2, 1.0 };
+  const double n = std::sqrt(tilt[0] * tilt[0] + tilt[1] * tilt[1] + tilt[2] * tilt[2]);
+  for (const Vec3& end :
+    { Vec3{ 0, 0, 40 }, Vec3{ 40 * tilt[0] / n + 0.37, 40 * tilt[1] / n, 40 * tilt[2] / n } })
+    for (const bool oneSided : { false, true })
+    {
+      const Vec3 start = { end[0] > 1 ? 0.37 : 0.0, 0, 0 };
+      auto surface = TubeSurface({ { start, end, R, R } }, 0.5);
+      auto graph = Centerline(oneSided ? OneSided(surface, { 0, 1, 0 }) : surface, Dacc);
+      for (const Vec3& cap : { start, end })
+      {
+        double nearest = 1e9;
+        for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+        {
+          const double* p = graph->GetPoint(i);
+          nearest = std::min(nearest,
+            std::sqrt((p[0] - cap[0]) * (p[0] - cap[0]) + (p[1] - cap[1]) * (p[1] - cap[1]) +
+              (p[2] - cap[2]) * (p[2] - cap[2])));
+        }
+        EXPECT_LT(nearest, 0.1 * R)
+          << cap[0] << " " << cap[1] << " " << cap[2] << " one-sided " << oneSided;
+      }
+    }
 }
 
 TEST(GeodesicCenterlineGraph, NoisyOneSidedScanIsNotPulledToTheScannedSide)

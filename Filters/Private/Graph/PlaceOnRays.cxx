@@ -37,17 +37,54 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
         rayVertex[r] = i >= 0 ? vertexOfVoxel[i] : -1;
       }
     });
-  const std::vector<size_t> degree = graph.Degrees();
-  std::vector<char> placeable(vertices.size());
-  for (size_t k = 0; k < vertices.size(); ++k)
-  {
-    placeable[k] = degree[k] <= 2;
-  }
-
-  using Vector = Eigen::Vector3d;
+  const std::vector<std::vector<int32_t>> neighbours = graph.Neighbours();
   const size_t n = vertices.size();
+
+  // An end's direction: from its neighbour to it, out of the tube.
+  using Vector = Eigen::Vector3d;
+  std::vector<Vector> outwards(n, Vector::Zero());
+  for (size_t k = 0; k < n; ++k)
+  {
+    if (neighbours[k].size() == 1)
+    {
+      double c[3], b[3];
+      vertices[k].Barycentre(c);
+      vertices[neighbours[k][0]].Barycentre(b);
+      const Vector a(c[0] - b[0], c[1] - b[1], c[2] - b[2]);
+      if (a.norm() > 0)
+      {
+        outwards[k] = a.normalized();
+      }
+    }
+  }
+  const auto origin = [&](vtkIdType s)
+  {
+    return Vector(casting.Samples.Origins[3 * s], casting.Samples.Origins[3 * s + 1],
+      casting.Samples.Origins[3 * s + 2]);
+  };
+  const auto direction = [&](vtkIdType s)
+  {
+    float d[3];
+    casting.Direction(s, d);
+    return Vector(d[0], d[1], d[2]);
+  };
+  // A ray of an end's cap goes back into the tube; a ray of its walls, across it.
+  const auto capRay = [&](int32_t k, const Vector& d) { return d.dot(outwards[k]) <= -0.5; };
+  const auto wallRay = [&](int32_t k, const Vector& d)
+  { return outwards[k].squaredNorm() > 0 && std::abs(d.dot(outwards[k])) < 0.2; };
+
+  // Per vertex, the lines of its rays and, at an end, its cap's rays: how many, and
+  // the sums of a . o and a . d over them (a: the end's direction).
+  enum : size_t
+  {
+    Voters = 12,
+    CapVoters,
+    CapHeight,
+    CapReach,
+    Size
+  };
+  std::vector<double> sums(Size * n, 0.0);
   std::vector<LinesMeet> lines(n);
-  std::vector<vtkIdType> voters(n, 0);
   const vtkIdType nRays = static_cast<vtkIdType>(rayVertex.size());
   for (vtkIdType s = 0; s < nRays; ++s)
   {
@@ -56,34 +93,34 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
     {
       continue;
     }
-    float df[3];
-    casting.Direction(s, df);
-    const Vector d(df[0], df[1], df[2]);
-    const Vector o(casting.Samples.Origins[3 * s], casting.Samples.Origins[3 * s + 1],
-      casting.Samples.Origins[3 * s + 2]);
+    const Vector d = direction(s);
+    const Vector o = origin(s);
     lines[k].Add(o, d);
-    ++voters[k];
-  }
-  if (ranks.Parallel())
-  {
-    std::vector<double> flat(13 * n);
-    for (size_t k = 0; k < n; ++k)
+    double* sum = &sums[Size * k];
+    sum[Voters] += 1;
+    if (capRay(k, d))
     {
-      std::copy(lines[k].A.data(), lines[k].A.data() + 9, &flat[13 * k]);
-      std::copy(lines[k].B.data(), lines[k].B.data() + 3, &flat[13 * k + 9]);
-      flat[13 * k + 12] = static_cast<double>(voters[k]);
-    }
-    ranks.Sum(flat.data(), static_cast<vtkIdType>(flat.size()));
-    for (size_t k = 0; k < n; ++k)
-    {
-      std::copy(&flat[13 * k], &flat[13 * k] + 9, lines[k].A.data());
-      std::copy(&flat[13 * k + 9], &flat[13 * k] + 12, lines[k].B.data());
-      voters[k] = static_cast<vtkIdType>(flat[13 * k + 12]);
+      sum[CapVoters] += 1;
+      sum[CapHeight] += outwards[k].dot(o);
+      sum[CapReach] += outwards[k].dot(d);
     }
   }
   for (size_t k = 0; k < n; ++k)
   {
-    if (voters[k] < 3 || !placeable[k])
+    std::copy(lines[k].A.data(), lines[k].A.data() + 9, &sums[Size * k]);
+    std::copy(lines[k].B.data(), lines[k].B.data() + 3, &sums[Size * k + 9]);
+  }
+  ranks.Sum(sums.data(), static_cast<vtkIdType>(sums.size()));
+  for (size_t k = 0; k < n; ++k)
+  {
+    std::copy(&sums[Size * k], &sums[Size * k] + 9, lines[k].A.data());
+    std::copy(&sums[Size * k + 9], &sums[Size * k] + 12, lines[k].B.data());
+  }
+
+  // The point nearest the lines.
+  for (size_t k = 0; k < n; ++k)
+  {
+    if (sums[Size * k + Voters] < 3 || neighbours[k].size() > 2)
     {
       continue;
     }
@@ -97,22 +134,63 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
       std::copy(x.data(), x.data() + 3, vertices[k].Point);
     }
   }
-  std::vector<double> distance(n, 0);
+
+  // The radius: the mean distance from there to the rays' origins; at an end, also
+  // that to its walls' origins, across the tube.
+  enum : size_t
+  {
+    Distance,
+    Walls,
+    WallDistance,
+    RadiusSize
+  };
+  std::vector<double> radii(RadiusSize * n, 0.0);
   for (vtkIdType s = 0; s < nRays; ++s)
   {
     const int32_t k = rayVertex[s];
-    if (k >= 0 && vertices[k].Placed)
+    if (k < 0 || !vertices[k].Placed)
     {
-      distance[k] += std::sqrt(
-        vtkMath::Distance2BetweenPoints(&casting.Samples.Origins[3 * s], vertices[k].Point));
+      continue;
+    }
+    const Vector u = origin(s) - Vector(vertices[k].Point);
+    double* radius = &radii[RadiusSize * k];
+    radius[Distance] += u.norm();
+    if (wallRay(k, direction(s)))
+    {
+      const Vector& a = outwards[k];
+      radius[Walls] += 1;
+      radius[WallDistance] += (u - a * a.dot(u)).norm();
     }
   }
-  ranks.Sum(distance.data(), static_cast<vtkIdType>(n));
+  ranks.Sum(radii.data(), static_cast<vtkIdType>(radii.size()));
   for (size_t k = 0; k < n; ++k)
   {
-    if (vertices[k].Placed)
+    if (!vertices[k].Placed)
     {
-      vertices[k].PointRadius = distance[k] / voters[k];
+      continue;
+    }
+    const double* sum = &sums[Size * k];
+    const double* radius = &radii[RadiusSize * k];
+    vertices[k].PointRadius = radius[Distance] / sum[Voters];
+    // An end: the walls' rays lie in the planes of their origins, so that along the
+    // tube they hold it at their mean height, short of the tube's end. A round cap's
+    // rays point at its centre from one radius r (the walls') away: along the tube,
+    // it goes to their mean origin + r d (not to where the cap's lines meet, which
+    // noise and the one-sided normals at a partial cap's edge throw far).
+    const double m = sum[CapVoters];
+    if (m >= std::max(3.0, 0.1 * sum[Voters]) && radius[Walls] >= 3)
+    {
+      const double r = radius[WallDistance] / radius[Walls];
+      const Vector& a = outwards[k];
+      Vector x(vertices[k].Point);
+      x += a * ((sum[CapHeight] + r * sum[CapReach]) / m - a.dot(x));
+      double c[3];
+      vertices[k].Barycentre(c);
+      if ((x - Vector(c[0], c[1], c[2])).norm() <= maximumMove)
+      {
+        std::copy(x.data(), x.data() + 3, vertices[k].Point);
+        vertices[k].PointRadius = r;
+      }
     }
   }
 }

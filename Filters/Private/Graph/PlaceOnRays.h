@@ -26,6 +26,12 @@ namespace graph
  * the barycentre along the directions the lines leave free (along the tube) by a
  * small pull towards it, unless that is farther than `maximumMove` from it. The
  * radius becomes the mean distance from that point to the rays' origins.
+ * An end is then moved along its tube (the direction from its neighbour) to its
+ * cap's centre when it has a round cap: the walls' rays, in the planes of their
+ * origins, hold it at their mean height, half a band short; the cap's rays (those
+ * that go back into the tube, at 60 degrees or less from its axis) point at the
+ * centre from one radius away, the radius of the walls' rays across the tube. An
+ * open end (no cap's rays) stays where its walls put it.
  * Junctions are left at their barycentre: there the rays of several tubes meet on
  * several axes, not at one point. A ray belongs to the vertex of the voxel it votes
  * for (`vertexOfVoxel`, per voxel of `set`). Sums run over rays in order, so the
