@@ -55,18 +55,16 @@ using centerlinevote::VoxelGrid;
 using centerlinevote::VoxelLayout;
 
 // Whether a planned grid of `voxels` can be made: held whole within `limit`, or
-// in blocks when its list of blocks stays small (1/64 of the limit); never more
-// than 2^32 voxels (their ids are 32 bits in the votes).
+// in blocks when its table of pages of blocks stays small (1/64 of the limit).
 bool Accepted(const VoxelGrid& grid, double voxels, double limit)
 {
-  return std::isfinite(voxels) && voxels < 4294967296.0 &&
-    (voxels <= limit || VoxelLayout::CountBlocks(grid) <= limit / 64);
+  return std::isfinite(voxels) &&
+    ((voxels <= limit && voxels < 4294967296.0) || VoxelLayout::CountPages(grid) <= limit / 64);
 }
 
 // What to set for a grid that is refused: the smallest VoxelSize (5% steps) that
-// makes it acceptable, and a MaximumNumberOfVoxels that would, when one can (no
-// grid is indexed past 2^32 voxels). `h` is the voxel size in use, `named` says
-// where it came from.
+// makes it acceptable, and a MaximumNumberOfVoxels that would. `h` is the voxel
+// size in use, `named` says where it came from.
 std::string GridAdvice(const double bounds[6], double h, const std::string& named, double dacc,
   double limit, const VoxelGrid& refused, double voxels)
 {
@@ -82,15 +80,11 @@ std::string GridAdvice(const double bounds[6], double h, const std::string& name
     }
   }
   advice << "raise VoxelSize to at least " << larger << " (it is " << h << named << ")";
-  if (voxels < 4294967296.0)
+  const double needed = std::min(voxels, 64 * VoxelLayout::CountPages(refused));
+  if (needed < static_cast<double>(VTK_ID_MAX))
   {
-    const double needed = std::min(voxels, 64 * VoxelLayout::CountBlocks(refused));
-    advice << ", or MaximumNumberOfVoxels to at least "
-           << static_cast<vtkIdType>(std::ceil(needed));
-  }
-  else
-  {
-    advice << "; MaximumNumberOfVoxels cannot help: no grid has more than 2^32 voxels";
+    advice << ", or MaximumNumberOfVoxels to at least " << static_cast<vtkIdType>(std::ceil(needed))
+           << (needed < voxels ? " (the blocks the rays cross may need more)" : "");
   }
   advice << ". A shape of separate parts far apart: extract its parts first";
   return advice.str();
@@ -281,15 +275,17 @@ int vtkNormalAccumulation::RequestData(
   VoxelGrid grid;
   const double voxels = centerlinevote::PlanVoxelGrid(bounds, h, dacc, grid);
   const double limit = static_cast<double>(this->MaximumNumberOfVoxels);
-  const bool inBlocks = voxels > limit;
+  // (Whole, a voxel's place is its id, which the votes' keys hold in 32 bits.)
+  const bool inBlocks = voxels > limit || voxels >= 4294967296.0;
   if (!Accepted(grid, voxels, limit))
   {
     std::ostringstream msg;
     msg << "The accumulation grid would be " << grid.Dimensions[0] << " x " << grid.Dimensions[1]
         << " x " << grid.Dimensions[2] << " = " << voxels << " voxels at VoxelSize " << h
         << ", more than can be held in blocks under MaximumNumberOfVoxels ("
-        << this->MaximumNumberOfVoxels << ") or indexed (2^32): "
-        << GridAdvice(bounds, h, this->VoxelSizeOrigin(), dacc, limit, grid, voxels) << ".";
+        << this->MaximumNumberOfVoxels
+        << "): " << GridAdvice(bounds, h, this->VoxelSizeOrigin(), dacc, limit, grid, voxels)
+        << ".";
     vtkErrorMacro(<< msg.str());
     return 0;
   }
@@ -304,6 +300,51 @@ int vtkNormalAccumulation::RequestData(
   // Progress: samples and normals to 0.3, then the passes over the rays.
   const bool alone = !ranks.Parallel();
   using centerlinevote::StageProgress;
+
+  // In blocks, the marking stops once the blocks would hold more than the guard
+  // allows; on a surface, a probe of one ray per block face area (no normal
+  // fitting) is marked first, so that a grid far over it is refused before the
+  // samples are made (a point cloud's points are its samples: no probe).
+  const vtkIdType maximumBlocks = this->MaximumNumberOfVoxels / VoxelLayout::BlockVoxels;
+  const auto tooManyBlocks = [&](const std::vector<vtkIdType>& blocks)
+  {
+    if (static_cast<vtkIdType>(blocks.size()) <= maximumBlocks)
+    {
+      return false;
+    }
+    // (The marking stopped at the guard: the blocks held are at least these.)
+    const double held = static_cast<double>(blocks.size()) * VoxelLayout::BlockVoxels;
+    vtkErrorMacro("The accumulation grid ("
+      << grid.Dimensions[0] << " x " << grid.Dimensions[1] << " x " << grid.Dimensions[2]
+      << " voxels at VoxelSize " << h << ") is held in blocks where rays go, but they would "
+      << "hold more than " << static_cast<vtkIdType>(held)
+      << " voxels, more than MaximumNumberOfVoxels (" << this->MaximumNumberOfVoxels
+      << "): raise VoxelSize to at least "
+      << h * std::cbrt(held / static_cast<double>(this->MaximumNumberOfVoxels)) << " (it is " << h
+      << this->VoxelSizeOrigin()
+      << "; the voxels held fall as its cube), or MaximumNumberOfVoxels to more than "
+      << static_cast<vtkIdType>(held) << ".");
+    return true;
+  };
+  if (inBlocks && input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
+  {
+    RaySamples probe;
+    VoxelLayout shape;
+    shape.Shape(grid);
+    std::vector<vtkIdType> blocks;
+    constexpr double oneRayPerBlockFace = 1.0 / (1 << (2 * VoxelLayout::Shift));
+    if (centerlinevote::BuildRaySamples(
+          input, grid, oneRayPerBlockFace, 0, maximumRays, probe, error, ranks))
+    {
+      centerlinevote::MarkBlocks(grid, shape, probe, dacc, nullptr, maximumBlocks, blocks);
+    }
+    error.clear(); // the samples will say it again
+    ranks.Union(blocks);
+    if (tooManyBlocks(blocks))
+    {
+      return 0;
+    }
+  }
   centerlinevote::BuildRaySamples(input, grid, this->SamplingDensity, smoothing, maximumRays,
     samples, error, ranks, StageProgress(this, 0, 0.3, alone));
   error = ranks.FirstError(error);
@@ -360,28 +401,20 @@ int vtkNormalAccumulation::RequestData(
   else
   {
     layout.Shape(grid);
-    std::vector<vtkTypeUInt32> touched(static_cast<size_t>(VoxelLayout::CountBlocks(grid)), 0);
+    std::vector<vtkIdType> blocks;
     centerlinevote::MarkBlocks(grid, layout, samples, dacc,
-      this->OrientationMode == AUTOMATIC ? nullptr : &alongNormal, touched,
+      this->OrientationMode == AUTOMATIC ? nullptr : &alongNormal, maximumBlocks, blocks,
       StageProgress(this, 0.3, 0.4, alone));
     if (ranks.Any(centerlinevote::AbortRequested(this)))
     {
       return 1;
     }
-    ranks.Sum(touched.data(), static_cast<vtkIdType>(touched.size())); // blocks any process needs
-    layout.Blocks(grid, touched);
-    if (layout.NumberOfValues > this->MaximumNumberOfVoxels)
+    ranks.Union(blocks); // the blocks any process needs
+    if (tooManyBlocks(blocks))
     {
-      vtkErrorMacro("The accumulation grid ("
-        << grid.Dimensions[0] << " x " << grid.Dimensions[1] << " x " << grid.Dimensions[2]
-        << " voxels at VoxelSize " << h << ") is held in blocks "
-        << "where rays go, but they hold " << layout.NumberOfValues << " voxels, more than "
-        << "MaximumNumberOfVoxels (" << this->MaximumNumberOfVoxels
-        << "): raise MaximumNumberOfVoxels to at least " << layout.NumberOfValues
-        << ", or VoxelSize (it is " << h << this->VoxelSizeOrigin()
-        << "; the voxels held fall as its cube).");
       return 0;
     }
+    layout.Blocks(grid, blocks.data(), static_cast<vtkIdType>(blocks.size()));
   }
   const vtkIdType nValues = layout.NumberOfValues;
   vtkNew<vtkUnsignedIntArray> counts;

@@ -156,8 +156,9 @@ public:
    * keep their grid but no point-data arrays, and carry the maps in field data
    * (with names::Blocks, the list of blocks), which the next filters read. A
    * grid whose blocks hold more than this, or that has more than 64 times this
-   * many blocks, or more than 2^32 voxels, is refused with an error naming its
-   * size; raise VoxelSize or this limit.
+   * many pages of 8^3 blocks (at the default, grids of up to about 8e12 voxels
+   * are accepted), is refused with an error naming its size; raise VoxelSize or
+   * this limit.
    */
   vtkSetClampMacro(MaximumNumberOfVoxels, vtkIdType, 1, VTK_ID_MAX);
   vtkGetMacro(MaximumNumberOfVoxels, vtkIdType);

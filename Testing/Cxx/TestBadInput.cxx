@@ -244,9 +244,13 @@ TEST(BadInput, VoxelSizeOverTheMemoryGuard)
 {
   Result r = Extract(Tube(), 8, 0.001);
   EXPECT_ERROR(r, "MaximumNumberOfVoxels");
-  // The advice names the value to set, and that raising the guard cannot help there.
+  // The advice names the values to set (a grid this large, 4e13 voxels, is held in
+  // blocks only if the guard allows its table of pages of blocks, and then only if
+  // the blocks the rays cross fit: the advice says so).
   EXPECT_NE(r.Errors.find("raise VoxelSize to at least "), std::string::npos) << r.Errors;
-  EXPECT_NE(r.Errors.find("MaximumNumberOfVoxels cannot help"), std::string::npos) << r.Errors;
+  EXPECT_NE(r.Errors.find("or MaximumNumberOfVoxels to at least "), std::string::npos) << r.Errors;
+  EXPECT_NE(r.Errors.find("the blocks the rays cross may need more"), std::string::npos)
+    << r.Errors;
 }
 
 TEST(BadInput, MixedUnits)

@@ -369,7 +369,8 @@ def test_an_interrupt_stops_the_run_and_changes_no_file(tmp_path, signal_name):
 
 
 def test_a_grid_too_large_gets_advice_that_works(tmp_path):
-    """Two tubes 1e6 apart: the errors name what to set, and the value suggested works."""
+    """Two tubes 1e6 apart: held in blocks, both found; under a smaller guard, the
+    errors name what to set, and the value suggested works."""
     import re
 
     import shapes
@@ -390,13 +391,15 @@ def test_a_grid_too_large_gets_advice_that_works(tmp_path):
     path = str(tmp_path / "far.off")
     shapes.write_off(both.GetOutput(), path)
     out = str(tmp_path / "g.vtp")
-    # Without -R the ray length comes from the walls (1.5 radii), not the extent.
-    code, _, err = run(path, "-o", out)
+    # Without -R the ray length comes from the walls (1.5 radii), not the extent; the
+    # grid (5e6 voxels long: 1.6e10 voxels, past 2^32) is held in the few blocks its rays cross.
+    code, summary, err = run(path, "-o", out)
+    assert code == 0, err
+    assert "2 branches, 4 ends" in summary, summary
+    code, _, err = run(path, "-o", out, "--max-voxels", "1000000")
     assert code == 4 and "the estimated AccumulationDistance / 8" in err, err
-    code, _, err = run(path, "-o", out, "-R", "1.5")
-    assert code == 4 and "MaximumNumberOfVoxels cannot help" in err, err
     voxel = re.search(r"raise VoxelSize to at least ([0-9.e+-]+)", err).group(1)
-    code, summary, err = run(path, "-o", out, "-R", "1.5", "--voxel-size", voxel)
+    code, summary, err = run(path, "-o", out, "--max-voxels", "1000000", "--voxel-size", voxel)
     assert code == 0, err
     assert "4 ends" in summary
 

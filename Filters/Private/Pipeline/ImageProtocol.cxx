@@ -67,18 +67,24 @@ bool ReadLayout(vtkImageData* image, VoxelGrid& grid, VoxelLayout& layout, std::
     grid.Origin[a] = origin[a] + extent[2 * a] * spacing[0];
     grid.Dimensions[a] = std::max(0, extent[2 * a + 1] - extent[2 * a] + 1);
   }
-  const vtkIdType nVoxels = grid.GetNumberOfVoxels();
-  if (nVoxels >= (vtkIdType(1) << 32))
-  {
-    error = "the image has " + std::to_string(nVoxels) + " voxels, more than the 2^32 supported";
-    return false;
-  }
   auto* blocks =
     vtkIdTypeArray::SafeDownCast(image->GetFieldData()->GetAbstractArray(names::Blocks));
   if (!blocks)
   {
+    const vtkIdType nVoxels = grid.GetNumberOfVoxels();
+    if (nVoxels >= (vtkIdType(1) << 32)) // the votes' keys hold where a voxel is in 32 bits
+    {
+      error = "the image has " + std::to_string(nVoxels) +
+        " voxels, more than the 2^32 supported for a grid held whole";
+      return false;
+    }
     layout.Whole(grid);
     return true;
+  }
+  if (VoxelLayout::CountPages(grid) >= 2147483648.0)
+  {
+    error = "the image's grid has too many blocks to be held in blocks";
+    return false;
   }
   if (blocks->GetNumberOfComponents() != 1 ||
     !layout.Blocks(grid, blocks->GetPointer(0), blocks->GetNumberOfTuples()))

@@ -158,6 +158,26 @@ std::vector<double> Ranks::Gather(const std::vector<double>& mine) const
   return all;
 }
 
+void Ranks::Union(std::vector<vtkIdType>& ids) const
+{
+  if (!this->Parallel())
+  {
+    return;
+  }
+  vtkIdType length = static_cast<vtkIdType>(ids.size());
+  std::vector<vtkIdType> lengths(this->Size), offsets(this->Size, 0);
+  this->Controller->AllGather(&length, lengths.data(), 1);
+  for (int r = 1; r < this->Size; ++r)
+  {
+    offsets[r] = offsets[r - 1] + lengths[r - 1];
+  }
+  std::vector<vtkIdType> all(static_cast<size_t>(offsets.back() + lengths.back()));
+  this->Controller->AllGatherV(ids.data(), all.data(), length, lengths.data(), offsets.data());
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  ids.swap(all);
+}
+
 void Ranks::RequestPiece(vtkInformation* inputInfo) const
 {
   if (this->Parallel() && inputInfo)

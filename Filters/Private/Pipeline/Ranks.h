@@ -51,6 +51,8 @@ public:
   void Bounds(vtkPolyData* piece, double bounds[6]) const;
   /** Every process's values, concatenated in rank order, on every process. */
   std::vector<double> Gather(const std::vector<double>& mine) const;
+  /** The sorted ids of all the processes, without repeats, on every process (`ids` sorted). */
+  void Union(std::vector<vtkIdType>& ids) const;
 
   /**
    * For RequestUpdateExtent: ask the input for this process's piece (with

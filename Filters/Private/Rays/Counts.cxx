@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <memory>
 
 namespace centerlinevote
 {
@@ -103,8 +104,108 @@ struct ChooseFunctor
   }
 };
 
-// For a grid held in blocks: marks the blocks the rays cross (both ways unless
-// the orientation is given). Stores of 1 commute: the same for any threads.
+// For a grid held in blocks: the marks of the blocks rays cross, a byte per block
+// of the pages they reach. A page is made by the first ray to reach it (a copy
+// made at the same time by another thread is dropped); stores of 1 commute: the
+// same marks for any threads.
+class BlockMarks
+{
+public:
+  BlockMarks(const VoxelLayout& shape, size_t pages, vtkIdType maximum)
+    : Maximum(maximum)
+    , Shape(shape)
+    , Pages(new std::atomic<std::atomic<vtkTypeUInt8>*>[pages])
+    , Count(pages)
+  {
+    for (size_t p = 0; p < pages; ++p)
+    {
+      this->Pages[p].store(nullptr, std::memory_order_relaxed);
+    }
+  }
+  ~BlockMarks()
+  {
+    for (size_t p = 0; p < this->Count; ++p)
+    {
+      delete[] this->Pages[p].load(std::memory_order_relaxed);
+    }
+  }
+  BlockMarks(const BlockMarks&) = delete;
+  BlockMarks& operator=(const BlockMarks&) = delete;
+
+  void Mark(int bi, int bj, int bk) const
+  {
+    int place;
+    std::atomic<std::atomic<vtkTypeUInt8>*>& slot =
+      this->Pages[this->Shape.PageOfBlock(bi, bj, bk, place)];
+    std::atomic<vtkTypeUInt8>* page = slot.load(std::memory_order_acquire);
+    if (!page)
+    {
+      auto* fresh = new std::atomic<vtkTypeUInt8>[VoxelLayout::PageBlocks];
+      for (vtkIdType b = 0; b < VoxelLayout::PageBlocks; ++b)
+      {
+        fresh[b].store(0, std::memory_order_relaxed);
+      }
+      if (slot.compare_exchange_strong(page, fresh, std::memory_order_acq_rel))
+      {
+        page = fresh;
+      }
+      else
+      {
+        delete[] fresh; // another thread made it first: `page` is its
+      }
+    }
+    if (page[place].exchange(1, std::memory_order_relaxed) == 0)
+    {
+      this->Marked.fetch_add(1, std::memory_order_relaxed);
+    }
+  }
+  /** More than the maximum are marked. */
+  bool Full() const { return this->Marked.load(std::memory_order_relaxed) > this->Maximum; }
+
+  /** The marked blocks' ids, in increasing order. */
+  std::vector<vtkIdType> List() const
+  {
+    constexpr int m = (1 << VoxelLayout::PageShift) - 1;
+    const vtkIdType px = this->Shape.PageDimensions[0], py = this->Shape.PageDimensions[1];
+    std::vector<vtkIdType> blocks;
+    for (size_t p = 0; p < this->Count; ++p)
+    {
+      const std::atomic<vtkTypeUInt8>* page = this->Pages[p].load(std::memory_order_acquire);
+      if (!page)
+      {
+        continue;
+      }
+      const vtkIdType pi = static_cast<vtkIdType>(p) % px;
+      const vtkIdType pj = (static_cast<vtkIdType>(p) / px) % py;
+      const vtkIdType pk = static_cast<vtkIdType>(p) / (px * py);
+      for (int place = 0; place < VoxelLayout::PageBlocks; ++place)
+      {
+        if (page[place].load(std::memory_order_relaxed))
+        {
+          const vtkIdType bi = (pi << VoxelLayout::PageShift) + (place & m);
+          const vtkIdType bj =
+            (pj << VoxelLayout::PageShift) + ((place >> VoxelLayout::PageShift) & m);
+          const vtkIdType bk =
+            (pk << VoxelLayout::PageShift) + (place >> (2 * VoxelLayout::PageShift));
+          blocks.push_back(bi +
+            this->Shape.BlockDimensions[0] *
+              (bj + static_cast<vtkIdType>(this->Shape.BlockDimensions[1]) * bk));
+        }
+      }
+    }
+    std::sort(blocks.begin(), blocks.end());
+    return blocks;
+  }
+
+private:
+  const vtkIdType Maximum;
+  mutable std::atomic<vtkIdType> Marked{ 0 };
+  const VoxelLayout& Shape;
+  std::unique_ptr<std::atomic<std::atomic<vtkTypeUInt8>*>[]> Pages;
+  size_t Count;
+};
+
+// Marks the blocks the rays cross (both ways unless the orientation is given).
 struct MarkFunctor
 {
   const VoxelGrid& Grid;
@@ -112,11 +213,12 @@ struct MarkFunctor
   const RaySamples& Samples;
   const double Length;
   const std::vector<char>* AlongNormal; // null: both ways
-  std::atomic<vtkTypeUInt32>* Touched;
+  const BlockMarks& Marks;
 
   void operator()(vtkIdType begin, vtkIdType end) const
   {
-    for (vtkIdType s = begin; s < end; ++s)
+    constexpr int Shift = VoxelLayout::Shift;
+    for (vtkIdType s = begin; s < end && !this->Marks.Full(); ++s)
     {
       vtkIdType last = -1; // consecutive voxels are mostly in one block
       WalkSample(this->Grid, this->Samples, this->Length, this->AlongNormal, s,
@@ -125,7 +227,7 @@ struct MarkFunctor
           const vtkIdType b = this->Layout.BlockOf(i, j, k);
           if (b != last)
           {
-            this->Touched[b].store(1, std::memory_order_relaxed);
+            this->Marks.Mark(i >> Shift, j >> Shift, k >> Shift);
             last = b;
           }
           return true;
@@ -137,13 +239,14 @@ struct MarkFunctor
 } // namespace
 
 bool MarkBlocks(const VoxelGrid& grid, const VoxelLayout& shape, const RaySamples& samples,
-  double length, const std::vector<char>* alongNormal, std::vector<vtkTypeUInt32>& touched,
-  const StageProgress& progress)
+  double length, const std::vector<char>* alongNormal, vtkIdType maximumBlocks,
+  std::vector<vtkIdType>& blocks, const StageProgress& progress)
 {
-  return ForInBatches(samples.GetNumberOfSamples(),
-    MarkFunctor{ grid, shape, samples, length, alongNormal,
-      reinterpret_cast<std::atomic<vtkTypeUInt32>*>(touched.data()) },
-    progress);
+  const BlockMarks marks(shape, static_cast<size_t>(VoxelLayout::CountPages(grid)), maximumBlocks);
+  const bool done = ForInBatches(samples.GetNumberOfSamples(),
+    MarkFunctor{ grid, shape, samples, length, alongNormal, marks }, progress);
+  blocks = marks.List();
+  return done;
 }
 
 bool AccumulateRays(const VoxelGrid& grid, const VoxelLayout& layout, const RaySamples& samples,

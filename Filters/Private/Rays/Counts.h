@@ -22,13 +22,16 @@ namespace centerlinevote
 {
 
 /**
- * Mark in `touched` (one entry per block of `shape`, set to 1) the blocks the rays
- * of length `length` cross, along their normal where `alongNormal` says 1, against
- * it where 0, both ways when it is null.
+ * The blocks of `shape` that the rays of length `length` cross (along their normal
+ * where `alongNormal` says 1, against it where 0, both ways when it is null), in
+ * increasing order, into `blocks`. Marks are kept per page of blocks, a page made
+ * when a ray first reaches it, so that the cost follows the blocks crossed, not
+ * the grid. Once more than `maximumBlocks` are marked, the rays left are not
+ * walked: `blocks` then has more than `maximumBlocks` blocks, not all.
  */
 bool MarkBlocks(const VoxelGrid& grid, const VoxelLayout& shape, const RaySamples& samples,
-  double length, const std::vector<char>* alongNormal, std::vector<vtkTypeUInt32>& touched,
-  const StageProgress& progress = StageProgress());
+  double length, const std::vector<char>* alongNormal, vtkIdType maximumBlocks,
+  std::vector<vtkIdType>& blocks, const StageProgress& progress = StageProgress());
 
 /** Add to `counts` (held as `layout` says) every ray once in each voxel it crosses. */
 bool AccumulateRays(const VoxelGrid& grid, const VoxelLayout& layout, const RaySamples& samples,

@@ -15,9 +15,10 @@ namespace centerlinevote
 namespace
 {
 
-// Each ray finds the voxel of largest accumulation on it and writes its vote as a key (voxel << 32
-// | ray): no shared writes, and sorting the keys groups the votes of a voxel in an order that does
-// not depend on the number of threads.
+// Each ray finds the voxel of largest accumulation on it and writes its vote as a key (where the
+// maps hold that voxel << 32 | ray: the maps hold fewer than 2^32 values, whatever the grid): no
+// shared writes, and sorting the keys groups the votes of a voxel in an order that does not depend
+// on the number of threads.
 struct FindVotesFunctor
 {
   const RayCasting& Casting;
@@ -29,17 +30,17 @@ struct FindVotesFunctor
     for (vtkIdType s = begin; s < end; ++s)
     {
       const vtkIdType winner = this->Casting.Vote(s, visited);
-      this->Keys[s] = winner >= 0
-        ? (static_cast<vtkTypeUInt64>(winner) << 32) | static_cast<vtkTypeUInt64>(s)
-        : NoVote;
+      const vtkIdType at = winner >= 0 ? this->Casting.Layout.Index(winner) : -1;
+      this->Keys[s] =
+        at >= 0 ? (static_cast<vtkTypeUInt64>(at) << 32) | static_cast<vtkTypeUInt64>(s) : NoVote;
     }
   }
 };
 
 // Turns each run of keys of one voxel (sorted keys: runs start where the voxel
-// changes) into its tally; sums run over the voters in ray order.
-std::vector<Tally> TallyKeys(
-  const VoxelGrid& grid, const RaySamples& samples, const std::vector<vtkTypeUInt64>& keys)
+// changes) into its tally; sums run over the voters in ray order. In voxel order.
+std::vector<Tally> TallyKeys(const VoxelGrid& grid, const VoxelLayout& layout,
+  const RaySamples& samples, const std::vector<vtkTypeUInt64>& keys)
 {
   const vtkIdType n =
     static_cast<vtkIdType>(std::lower_bound(keys.begin(), keys.end(), NoVote) - keys.begin());
@@ -58,7 +59,7 @@ std::vector<Tally> TallyKeys(
     {
       for (vtkIdType r = begin; r < end; ++r)
       {
-        const vtkIdType v = static_cast<vtkIdType>(keys[starts[r]] >> 32);
+        const vtkIdType v = layout.VoxelAt(static_cast<vtkIdType>(keys[starts[r]] >> 32));
         double c[3];
         grid.Centre(v, c);
         double sum = 0;
@@ -71,6 +72,11 @@ std::vector<Tally> TallyKeys(
         tallies[r] = { v, starts[r + 1] - starts[r], sum };
       }
     });
+  if (layout.InBlocks) // in block order: voxel order is what the callers expect
+  {
+    std::sort(tallies.begin(), tallies.end(),
+      [](const Tally& a, const Tally& b) { return a.Voxel < b.Voxel; });
+  }
   return tallies;
 }
 
@@ -127,7 +133,7 @@ std::vector<Tally> TallyVotes(
   const RayCasting& casting, std::vector<vtkTypeUInt64>& keys, const Ranks& ranks)
 {
   vtkSMPTools::Sort(keys.begin(), keys.end());
-  return MergeTallies(TallyKeys(casting.Grid, casting.Samples, keys), ranks);
+  return MergeTallies(TallyKeys(casting.Grid, casting.Layout, casting.Samples, keys), ranks);
 }
 
 void VoteMaps(

@@ -34,7 +34,8 @@ struct Tally
 constexpr vtkTypeUInt64 NoVote = std::numeric_limits<vtkTypeUInt64>::max();
 
 /**
- * Each ray's vote as a key (voxel << 32 | ray), NoVote for none: no shared
+ * Each ray's vote as a key (where the maps hold the voxel << 32 | ray), NoVote
+ * for none: no shared
  * writes, and sorting the keys groups the votes of a voxel in an order that does
  * not depend on the number of threads. Reports `progress`; stopped by the user, some
  * keys are left unset (the caller checks and gives up).

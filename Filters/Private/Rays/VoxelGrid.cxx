@@ -43,17 +43,14 @@ double VoxelLayout::CountBlocks(const VoxelGrid& grid)
   return blocks;
 }
 
-void VoxelLayout::Blocks(const VoxelGrid& grid, const std::vector<vtkTypeUInt32>& touched)
+double VoxelLayout::CountPages(const VoxelGrid& grid)
 {
-  std::vector<vtkIdType> list;
-  for (size_t b = 0; b < touched.size(); ++b)
+  double pages = 1;
+  for (int a = 0; a < 3; ++a)
   {
-    if (touched[b])
-    {
-      list.push_back(static_cast<vtkIdType>(b));
-    }
+    pages *= std::ceil(grid.Dimensions[a] / static_cast<double>(1 << (Shift + PageShift)));
   }
-  this->Blocks(grid, list.data(), static_cast<vtkIdType>(list.size()));
+  return pages;
 }
 
 void VoxelLayout::Shape(const VoxelGrid& grid)
@@ -64,6 +61,7 @@ void VoxelLayout::Shape(const VoxelGrid& grid)
   for (int a = 0; a < 3; ++a)
   {
     this->BlockDimensions[a] = (grid.Dimensions[a] + (1 << Shift) - 1) >> Shift;
+    this->PageDimensions[a] = (this->BlockDimensions[a] + (1 << PageShift) - 1) >> PageShift;
   }
 }
 
@@ -71,8 +69,9 @@ bool VoxelLayout::Blocks(const VoxelGrid& grid, const vtkIdType* blockOfSlot, vt
 {
   this->Shape(grid);
   const vtkIdType blocks = static_cast<vtkIdType>(CountBlocks(grid));
-  this->Slot.assign(blocks, -1);
+  this->PageOf.assign(static_cast<size_t>(CountPages(grid)), -1);
   this->BlockOfSlot.assign(blockOfSlot, blockOfSlot + slots);
+  const vtkIdType nx = this->BlockDimensions[0], ny = this->BlockDimensions[1];
   for (vtkIdType s = 0; s < slots; ++s)
   {
     const vtkIdType b = blockOfSlot[s];
@@ -81,7 +80,16 @@ bool VoxelLayout::Blocks(const VoxelGrid& grid, const vtkIdType* blockOfSlot, vt
     {
       return false;
     }
-    this->Slot[b] = static_cast<vtkTypeInt32>(s);
+    int place;
+    const vtkIdType page = this->PageOfBlock(static_cast<int>(b % nx),
+      static_cast<int>((b / nx) % ny), static_cast<int>(b / (nx * ny)), place);
+    if (this->PageOf[page] < 0)
+    {
+      this->PageOf[page] = static_cast<vtkTypeInt32>(this->Slot.size() / PageBlocks);
+      this->Slot.resize(this->Slot.size() + PageBlocks, -1);
+    }
+    this->Slot[static_cast<vtkIdType>(this->PageOf[page]) * PageBlocks + place] =
+      static_cast<vtkTypeInt32>(s);
   }
   this->NumberOfValues = slots * BlockVoxels;
   return true;

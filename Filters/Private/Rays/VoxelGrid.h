@@ -63,29 +63,39 @@ struct VoxelGrid
  * Where the maps of a grid (counts, confidence, radius) keep the value of voxel v:
  * at v, for a grid held whole; or, for a grid too large for that, in blocks of
  * 16^3 voxels, only those some ray crosses (a tube network touches a small share
- * of its bounding box), at slot * 4096 + the voxel's place in its block.
+ * of its bounding box), at slot * 4096 + the voxel's place in its block. The
+ * blocks' slots are found in two steps, so that a grid of many blocks (a neuron's
+ * thin neurites over a wide box) costs what its held blocks need: a table with an
+ * entry per page of 8^3 blocks, and the slots of the pages that hold a block.
  */
 struct VoxelLayout
 {
   static constexpr int Shift = 4; // blocks of 2^4 = 16 voxels a side
   static constexpr vtkIdType BlockVoxels = vtkIdType(1) << (3 * Shift);
+  static constexpr int PageShift = 3; // pages of 2^3 = 8 blocks a side
+  static constexpr vtkIdType PageBlocks = vtkIdType(1) << (3 * PageShift);
 
   bool InBlocks = false;
   int Dimensions[3] = { 0, 0, 0 };      // the grid's
   int BlockDimensions[3] = { 0, 0, 0 }; // blocks a side
-  std::vector<vtkTypeInt32> Slot;       // per block: its slot, -1 when no ray crosses it
+  int PageDimensions[3] = { 0, 0, 0 };  // pages a side
+  std::vector<vtkTypeInt32> PageOf;     // per page: its place among the held pages, or -1
+  std::vector<vtkTypeInt32> Slot;       // per held page, PageBlocks slots: -1 where not held
   std::vector<vtkIdType> BlockOfSlot;   // per slot: its block, in increasing order
   vtkIdType NumberOfValues = 0;         // held: voxels (whole) or slots x 4096
 
   /** The whole grid. */
   void Whole(const VoxelGrid& grid);
-  /** Blocks of `grid`, none held yet: enough for BlockOf. */
+  /** Blocks of `grid`, none held yet: enough for BlockOf and PageOfBlock. */
   void Shape(const VoxelGrid& grid);
   /** The number of blocks that cover `grid` (as a double: it may be huge). */
   static double CountBlocks(const VoxelGrid& grid);
-  /** Blocks of `grid`: the blocks whose `touched` entry is not 0 get slots, in order. */
-  void Blocks(const VoxelGrid& grid, const std::vector<vtkTypeUInt32>& touched);
-  /** Blocks listed by `blockOfSlot` (as stored in an image's field data). */
+  /** The number of pages of blocks that cover `grid` (the size of the first table). */
+  static double CountPages(const VoxelGrid& grid);
+  /**
+   * Blocks listed by `blockOfSlot` (increasing block ids, as MarkBlocks finds them
+   * or an image's field data stores them); false when the list is not that.
+   */
   bool Blocks(const VoxelGrid& grid, const vtkIdType* blockOfSlot, vtkIdType slots);
 
   vtkIdType BlockOf(int i, int j, int k) const
@@ -94,6 +104,15 @@ struct VoxelLayout
       this->BlockDimensions[0] *
       ((j >> Shift) + static_cast<vtkIdType>(this->BlockDimensions[1]) * (k >> Shift));
   }
+  /** The page of the block (bi, bj, bk), and the block's place in it. */
+  vtkIdType PageOfBlock(int bi, int bj, int bk, int& place) const
+  {
+    constexpr int m = (1 << PageShift) - 1;
+    place = (bi & m) + ((bj & m) << PageShift) + ((bk & m) << (2 * PageShift));
+    return (bi >> PageShift) +
+      this->PageDimensions[0] *
+      ((bj >> PageShift) + static_cast<vtkIdType>(this->PageDimensions[1]) * (bk >> PageShift));
+  }
   /** Where voxel v = (i, j, k) is held, or -1 (not held: its value is 0). */
   vtkIdType Index(vtkIdType v, int i, int j, int k) const
   {
@@ -101,7 +120,14 @@ struct VoxelLayout
     {
       return v;
     }
-    const vtkTypeInt32 slot = this->Slot[this->BlockOf(i, j, k)];
+    int place;
+    const vtkTypeInt32 page =
+      this->PageOf[this->PageOfBlock(i >> Shift, j >> Shift, k >> Shift, place)];
+    if (page < 0)
+    {
+      return -1;
+    }
+    const vtkTypeInt32 slot = this->Slot[static_cast<vtkIdType>(page) * PageBlocks + place];
     constexpr int m = (1 << Shift) - 1;
     return slot < 0 ? -1
                     : (static_cast<vtkIdType>(slot) << (3 * Shift)) + (i & m) + ((j & m) << Shift) +
