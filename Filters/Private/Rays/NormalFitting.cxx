@@ -7,12 +7,12 @@
 
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
+#include "vtkKdTreePointLocator.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
-#include "vtkStaticPointLocator.h"
 #include "vtk_eigen.h"
 #include VTK_EIGEN(Eigenvalues)
 
@@ -156,7 +156,11 @@ bool SmoothNormals(
   }
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(points);
-  vtkNew<vtkStaticPointLocator> locator;
+  // A k-d tree, not vtkStaticPointLocator: its uniform bins are sized from the
+  // bounding box, so thin tubes over a wide box (a neuron) put thousands of samples
+  // in each bin a query scans (the neuron-like tree of bench/accuracy/multiscale.py:
+  // 104 s in all with bins, 22 s with the tree; dense shapes: the same, 1.03x).
+  vtkNew<vtkKdTreePointLocator> locator;
   locator->SetDataSet(cloud);
   locator->BuildLocator(); // once, on this thread: the queries below are then thread safe
   std::vector<float> smoothed(samples.Normals.size());
