@@ -306,22 +306,25 @@ int vtkNormalAccumulation::RequestData(
   // fitting) is marked first, so that a grid far over it is refused before the
   // samples are made (a point cloud's points are its samples: no probe).
   const vtkIdType maximumBlocks = this->MaximumNumberOfVoxels / VoxelLayout::BlockVoxels;
-  const auto tooManyBlocks = [&](const std::vector<vtkIdType>& blocks)
+  // `share`: of the rays, those walked before the marking stopped.
+  const auto tooManyBlocks = [&](const std::vector<vtkIdType>& blocks, double share)
   {
     if (static_cast<vtkIdType>(blocks.size()) <= maximumBlocks)
     {
       return false;
     }
-    // (The marking stopped at the guard: the blocks held are at least these.)
+    // (The marking stopped at the guard: the blocks held are at least these, and
+    // all the rays would hold about held / share, voxels falling as h^3.)
     const double held = static_cast<double>(blocks.size()) * VoxelLayout::BlockVoxels;
+    const double all = held / std::max(share, 1e-9);
     vtkErrorMacro("The accumulation grid ("
       << grid.Dimensions[0] << " x " << grid.Dimensions[1] << " x " << grid.Dimensions[2]
       << " voxels at VoxelSize " << h << ") is held in blocks where rays go, but they would "
       << "hold more than " << static_cast<vtkIdType>(held)
       << " voxels, more than MaximumNumberOfVoxels (" << this->MaximumNumberOfVoxels
-      << "): raise VoxelSize to at least "
-      << h * std::cbrt(held / static_cast<double>(this->MaximumNumberOfVoxels)) << " (it is " << h
-      << this->VoxelSizeOrigin()
+      << "): raise VoxelSize to about "
+      << h * 1.05 * std::cbrt(all / static_cast<double>(this->MaximumNumberOfVoxels)) << " (it is "
+      << h << this->VoxelSizeOrigin()
       << "; the voxels held fall as its cube), or MaximumNumberOfVoxels to more than "
       << static_cast<vtkIdType>(held) << ".");
     return true;
@@ -332,15 +335,19 @@ int vtkNormalAccumulation::RequestData(
     VoxelLayout shape;
     shape.Shape(grid);
     std::vector<vtkIdType> blocks;
+    vtkIdType walked = 0;
     constexpr double oneRayPerBlockFace = 1.0 / (1 << (2 * VoxelLayout::Shift));
     if (centerlinevote::BuildRaySamples(
           input, grid, oneRayPerBlockFace, 0, maximumRays, probe, error, ranks))
     {
-      centerlinevote::MarkBlocks(grid, shape, probe, dacc, nullptr, maximumBlocks, blocks);
+      centerlinevote::MarkBlocks(
+        grid, shape, probe, dacc, nullptr, maximumBlocks, blocks, StageProgress(), &walked);
     }
     error.clear(); // the samples will say it again
     ranks.Union(blocks);
-    if (tooManyBlocks(blocks))
+    const double share = static_cast<double>(ranks.Sum(walked)) /
+      static_cast<double>(std::max<vtkIdType>(1, ranks.Sum(probe.GetNumberOfSamples())));
+    if (tooManyBlocks(blocks, share))
     {
       return 0;
     }
@@ -402,15 +409,17 @@ int vtkNormalAccumulation::RequestData(
   {
     layout.Shape(grid);
     std::vector<vtkIdType> blocks;
+    vtkIdType walked = 0;
     centerlinevote::MarkBlocks(grid, layout, samples, dacc,
       this->OrientationMode == AUTOMATIC ? nullptr : &alongNormal, maximumBlocks, blocks,
-      StageProgress(this, 0.3, 0.4, alone));
+      StageProgress(this, 0.3, 0.4, alone), &walked);
     if (ranks.Any(centerlinevote::AbortRequested(this)))
     {
       return 1;
     }
     ranks.Union(blocks); // the blocks any process needs
-    if (tooManyBlocks(blocks))
+    if (tooManyBlocks(
+          blocks, static_cast<double>(ranks.Sum(walked)) / static_cast<double>(ranks.Sum(nRays))))
     {
       return 0;
     }

@@ -226,7 +226,9 @@ def test_bad_parameters_are_usage_errors(tmp_path):
 def test_memory_guard_is_an_error_not_a_crash(tmp_path):
     code, _, err = run(SAMPLE, "-o", str(tmp_path / "g.vtp"), "-R", "8", "--voxel-size", "0.005")
     assert code == 4
-    assert "MaximumNumberOfVoxels" in err and "raise VoxelSize to at least " in err
+    # Refused before the normal fitting (the probe's blocks are over the guard), with a
+    # voxel size extrapolated from the rays walked when the count stopped.
+    assert "MaximumNumberOfVoxels" in err and "raise VoxelSize to about " in err
 
 
 def test_progress_bar_on_a_terminal_only(tmp_path):

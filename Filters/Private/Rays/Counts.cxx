@@ -214,12 +214,14 @@ struct MarkFunctor
   const double Length;
   const std::vector<char>* AlongNormal; // null: both ways
   const BlockMarks& Marks;
+  std::atomic<vtkIdType>& Walked;
 
   void operator()(vtkIdType begin, vtkIdType end) const
   {
     constexpr int Shift = VoxelLayout::Shift;
     for (vtkIdType s = begin; s < end && !this->Marks.Full(); ++s)
     {
+      this->Walked.fetch_add(1, std::memory_order_relaxed);
       vtkIdType last = -1; // consecutive voxels are mostly in one block
       WalkSample(this->Grid, this->Samples, this->Length, this->AlongNormal, s,
         [&](vtkIdType, int i, int j, int k)
@@ -240,12 +242,17 @@ struct MarkFunctor
 
 bool MarkBlocks(const VoxelGrid& grid, const VoxelLayout& shape, const RaySamples& samples,
   double length, const std::vector<char>* alongNormal, vtkIdType maximumBlocks,
-  std::vector<vtkIdType>& blocks, const StageProgress& progress)
+  std::vector<vtkIdType>& blocks, const StageProgress& progress, vtkIdType* walked)
 {
+  std::atomic<vtkIdType> samplesWalked{ 0 };
   const BlockMarks marks(shape, static_cast<size_t>(VoxelLayout::CountPages(grid)), maximumBlocks);
   const bool done = ForInBatches(samples.GetNumberOfSamples(),
-    MarkFunctor{ grid, shape, samples, length, alongNormal, marks }, progress);
+    MarkFunctor{ grid, shape, samples, length, alongNormal, marks, samplesWalked }, progress);
   blocks = marks.List();
+  if (walked)
+  {
+    *walked = samplesWalked.load();
+  }
   return done;
 }
 

@@ -27,11 +27,13 @@ namespace centerlinevote
  * increasing order, into `blocks`. Marks are kept per page of blocks, a page made
  * when a ray first reaches it, so that the cost follows the blocks crossed, not
  * the grid. Once more than `maximumBlocks` are marked, the rays left are not
- * walked: `blocks` then has more than `maximumBlocks` blocks, not all.
+ * walked: `blocks` then has more than `maximumBlocks` blocks, not all, and
+ * `walked` (if given) says how many samples were.
  */
 bool MarkBlocks(const VoxelGrid& grid, const VoxelLayout& shape, const RaySamples& samples,
   double length, const std::vector<char>* alongNormal, vtkIdType maximumBlocks,
-  std::vector<vtkIdType>& blocks, const StageProgress& progress = StageProgress());
+  std::vector<vtkIdType>& blocks, const StageProgress& progress = StageProgress(),
+  vtkIdType* walked = nullptr);
 
 /** Add to `counts` (held as `layout` says) every ray once in each voxel it crosses. */
 bool AccumulateRays(const VoxelGrid& grid, const VoxelLayout& layout, const RaySamples& samples,
