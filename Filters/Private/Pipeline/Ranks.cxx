@@ -140,22 +140,29 @@ void Ranks::Bounds(vtkPolyData* piece, double bounds[6]) const
   }
 }
 
-std::vector<double> Ranks::Gather(const std::vector<double>& mine) const
+namespace
 {
-  if (!this->Parallel())
-  {
-    return mine;
-  }
+// Every process's values, concatenated in rank order, on every process.
+template <typename T>
+std::vector<T> GatherAll(vtkMultiProcessController* controller, const std::vector<T>& mine)
+{
+  const int size = controller->GetNumberOfProcesses();
   vtkIdType length = static_cast<vtkIdType>(mine.size());
-  std::vector<vtkIdType> lengths(this->Size), offsets(this->Size, 0);
-  this->Controller->AllGather(&length, lengths.data(), 1);
-  for (int r = 1; r < this->Size; ++r)
+  std::vector<vtkIdType> lengths(size), offsets(size, 0);
+  controller->AllGather(&length, lengths.data(), 1);
+  for (int r = 1; r < size; ++r)
   {
     offsets[r] = offsets[r - 1] + lengths[r - 1];
   }
-  std::vector<double> all(static_cast<size_t>(offsets.back() + lengths.back()));
-  this->Controller->AllGatherV(mine.data(), all.data(), length, lengths.data(), offsets.data());
+  std::vector<T> all(static_cast<size_t>(offsets.back() + lengths.back()));
+  controller->AllGatherV(mine.data(), all.data(), length, lengths.data(), offsets.data());
   return all;
+}
+}
+
+std::vector<double> Ranks::Gather(const std::vector<double>& mine) const
+{
+  return this->Parallel() ? GatherAll(this->Controller, mine) : mine;
 }
 
 void Ranks::Union(std::vector<vtkIdType>& ids) const
@@ -164,15 +171,7 @@ void Ranks::Union(std::vector<vtkIdType>& ids) const
   {
     return;
   }
-  vtkIdType length = static_cast<vtkIdType>(ids.size());
-  std::vector<vtkIdType> lengths(this->Size), offsets(this->Size, 0);
-  this->Controller->AllGather(&length, lengths.data(), 1);
-  for (int r = 1; r < this->Size; ++r)
-  {
-    offsets[r] = offsets[r - 1] + lengths[r - 1];
-  }
-  std::vector<vtkIdType> all(static_cast<size_t>(offsets.back() + lengths.back()));
-  this->Controller->AllGatherV(ids.data(), all.data(), length, lengths.data(), offsets.data());
+  std::vector<vtkIdType> all = GatherAll(this->Controller, ids);
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
   ids.swap(all);
