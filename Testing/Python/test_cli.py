@@ -335,7 +335,8 @@ def test_an_interrupt_stops_the_run_and_changes_no_file(tmp_path, signal_name):
 
     keep = tmp_path / "g.vtp"
     keep.write_text("an earlier result")
-    # A run of minutes: a thousand rays per voxel face.
+    # A run of a minute (several under the sanitizers): a thousand rays per voxel face
+    # of 0.4.
     process = subprocess.Popen(
         [
             sys.executable,
@@ -348,6 +349,8 @@ def test_an_interrupt_stops_the_run_and_changes_no_file(tmp_path, signal_name):
             "8",
             "--sampling-density",
             "1000",
+            "--voxel-size",
+            "0.4",
             "--threads",
             "1",
         ],

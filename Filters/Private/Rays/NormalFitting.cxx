@@ -18,7 +18,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace centerlinevote
 {
@@ -80,52 +83,204 @@ std::vector<double> GhostSamples(const RaySamples& samples, double radius, const
 }
 }
 
-// The normal at `origin` of the quadric that fits its neighbours best (a jet of
-// order 2 in the frame of their plane: w = a + b u + c v + d u^2 + e u v + f v^2).
-// The plane of the neighbours is tilted where they lie on one side of the origin
-// (at the edge of a partial scan, on a curved surface: the rays from there miss
-// the axis); the quadric is not. The plane's normal where the fit is degenerate.
-Eigen::Vector3d JetNormal(const double* xyz, vtkIdList* ids, const Eigen::Vector3d& origin,
-  const Eigen::Matrix3d& frame, double radius)
+// Samples gathered in cells: each cell's centroid, its count of samples, the sum
+// of their normals (each turned to agree with the cell's first sample) and which
+// samples it holds.
+struct SampleCells
 {
-  const Eigen::Vector3d plane = frame.col(0);
+  std::vector<double> Centroids;  // 3 per cell
+  std::vector<double> Weights;    // the samples in the cell
+  std::vector<double> Normals;    // 3 per cell, summed, not normalised
+  std::vector<vtkIdType> Members; // the samples, cell by cell, each cell's in increasing order
+  std::vector<vtkIdType> Starts;  // where each cell's members start, and the end
+  vtkIdType GetNumberOfCells() const { return static_cast<vtkIdType>(this->Weights.size()); }
+};
+
+// The cells of side `side` (anchored at the world's origin, so that they do not
+// depend on which samples a process holds) that hold any of the `n` samples.
+SampleCells GatherCells(const double* xyz, const float* normals, vtkIdType n, double side)
+{
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double low[3] = { inf, inf, inf }, high[3] = { -inf, -inf, -inf };
+  for (vtkIdType s = 0; s < n; ++s)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      low[a] = std::min(low[a], xyz[3 * s + a]);
+      high[a] = std::max(high[a], xyz[3 * s + a]);
+    }
+  }
+  // A cell's key: its indices in mixed radix over the cells that span the samples,
+  // in 64 bits (wider cells in the unlikely case that 2^63 of them would not do).
+  double first[3], count[3];
+  for (;;)
+  {
+    double cells = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      first[a] = std::floor(low[a] / side);
+      count[a] = std::floor(high[a] / side) - first[a] + 1;
+      cells *= count[a];
+    }
+    if (cells < 0x1p63)
+    {
+      break;
+    }
+    side *= 2;
+  }
+  const uint64_t stride[3] = { static_cast<uint64_t>(count[1]) * static_cast<uint64_t>(count[2]),
+    static_cast<uint64_t>(count[2]), 1 };
+  std::vector<std::pair<uint64_t, vtkIdType>> keys(n);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType s = begin; s < end; ++s)
+      {
+        uint64_t key = 0;
+        for (int a = 0; a < 3; ++a)
+        {
+          const double cell = std::floor(xyz[3 * s + a] / side) - first[a];
+          key += stride[a] * static_cast<uint64_t>(std::min(std::max(cell, 0.0), count[a] - 1));
+        }
+        keys[s] = { key, s };
+      }
+    });
+  vtkSMPTools::Sort(keys.begin(), keys.end()); // by cell, then by sample: the same for any threads
+  SampleCells cells;
+  cells.Members.resize(n);
+  for (vtkIdType k = 0; k < n;)
+  {
+    cells.Starts.push_back(k);
+    vtkIdType end = k + 1;
+    while (end < n && keys[end].first == keys[k].first)
+    {
+      ++end;
+    }
+    double centroid[3] = { 0, 0, 0 }, normal[3] = { 0, 0, 0 };
+    const float* reference = normals + 3 * keys[k].second;
+    for (vtkIdType j = k; j < end; ++j)
+    {
+      const vtkIdType s = keys[j].second;
+      cells.Members[j] = s;
+      const float* own = normals + 3 * s;
+      const double sign =
+        own[0] * reference[0] + own[1] * reference[1] + own[2] * reference[2] < 0 ? -1 : 1;
+      for (int a = 0; a < 3; ++a)
+      {
+        centroid[a] += xyz[3 * s + a];
+        normal[a] += sign * own[a];
+      }
+    }
+    const double weight = static_cast<double>(end - k);
+    for (int a = 0; a < 3; ++a)
+    {
+      cells.Centroids.push_back(centroid[a] / weight);
+      cells.Normals.push_back(normal[a]);
+    }
+    cells.Weights.push_back(weight);
+    k = end;
+  }
+  cells.Starts.push_back(n);
+  return cells;
+}
+
+// The quadric that fits the cells around a centre best, each weighted by its
+// samples: a jet of order 2 in the frame of their plane (PCA; columns: the normal,
+// then the directions of middle and largest spread), w = a + b u + c v + d u^2 +
+// e u v + f v^2, lengths in units of the fit's radius. The plane of the neighbours
+// is tilted where they lie on one side of the centre (at the edge of a partial
+// scan, on a curved surface: the rays from there miss the axis); the quadric is not.
+struct Jet
+{
+  Eigen::Vector3d Centre;
+  Eigen::Matrix3d Frame;
+  double Radius = 1;
+  bool Valid = false; // false where the fit is degenerate: the plane's normal then
+  Eigen::Matrix<double, 6, 1> Coefficients;
+  Eigen::Matrix<double, 6, 6> Inverse; // of the normal equations
+  double Residual = 0;                 // variance per sample
+
+  // The quadric's normal at `x` (a point near the centre), its slopes shrunk
+  // towards the plane's by their signal to noise s^2 / (s^2 + var(s)), var(s) from
+  // the residuals: noise makes a quadric's slopes uncertain, most where the
+  // neighbours are one-sided.
+  Eigen::Vector3d NormalAt(const Eigen::Vector3d& x) const
+  {
+    const Eigen::Vector3d plane = this->Frame.col(0);
+    if (!this->Valid)
+    {
+      return plane;
+    }
+    const Eigen::Vector3d d = (x - this->Centre) / this->Radius;
+    const double u = d.dot(this->Frame.col(2)), v = d.dot(this->Frame.col(1));
+    Eigen::Matrix<double, 6, 1> du, dv; // the slopes' rows: d/du and d/dv of the jet's terms
+    du << 0, 1, 0, 2 * u, v, 0;
+    dv << 0, 0, 1, 0, u, 2 * v;
+    double slope[2];
+    const Eigen::Matrix<double, 6, 1>* rows[2] = { &du, &dv };
+    for (int k = 0; k < 2; ++k)
+    {
+      const double s = rows[k]->dot(this->Coefficients);
+      const double var = this->Residual * rows[k]->dot(this->Inverse * *rows[k]);
+      slope[k] = s * s + var > 0 ? s * s * s / (s * s + var) : 0.0;
+    }
+    const Eigen::Vector3d n = plane - slope[0] * this->Frame.col(2) - slope[1] * this->Frame.col(1);
+    return n.allFinite() && n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : plane;
+  }
+};
+
+// The jet of the cells `ids` (at least 8 samples in all) around `centre`.
+Jet FitJet(const SampleCells& cells, vtkIdList* ids, const Eigen::Vector3d& centre, double radius)
+{
   const vtkIdType m = ids->GetNumberOfIds();
+  Jet jet;
+  jet.Centre = centre;
+  jet.Radius = radius;
+  double weight = 0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (vtkIdType k = 0; k < m; ++k)
+  {
+    const vtkIdType c = ids->GetId(k);
+    mean += cells.Weights[c] * Eigen::Map<const Eigen::Vector3d>(&cells.Centroids[3 * c]);
+    weight += cells.Weights[c];
+  }
+  mean /= weight;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (vtkIdType k = 0; k < m; ++k)
+  {
+    const vtkIdType c = ids->GetId(k);
+    const Eigen::Vector3d d = Eigen::Map<const Eigen::Vector3d>(&cells.Centroids[3 * c]) - mean;
+    cov += cells.Weights[c] * d * d.transpose();
+  }
+  jet.Frame = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors();
   Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
   double btb = 0;
   for (vtkIdType k = 0; k < m; ++k)
   {
+    const vtkIdType c = ids->GetId(k);
+    const double w = cells.Weights[c];
     const Eigen::Vector3d d =
-      (Eigen::Map<const Eigen::Vector3d>(xyz + 3 * ids->GetId(k)) - origin) / radius;
-    const double u = d.dot(frame.col(2)), v = d.dot(frame.col(1)), w = d.dot(frame.col(0));
+      (Eigen::Map<const Eigen::Vector3d>(&cells.Centroids[3 * c]) - centre) / radius;
+    const double x = d.dot(jet.Frame.col(2)), y = d.dot(jet.Frame.col(1)),
+                 z = d.dot(jet.Frame.col(0));
     Eigen::Matrix<double, 6, 1> row;
-    row << 1, u, v, u * u, u * v, v * v;
-    ata += row * row.transpose();
-    atb += w * row;
-    btb += w * w;
+    row << 1, x, y, x * x, x * y, y * y;
+    ata += w * row * row.transpose();
+    atb += w * z * row;
+    btb += w * z * z;
   }
   const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(ata);
   if (solver.info() != Eigen::Success || !(solver.rcond() > 1e-6))
   {
-    return plane;
+    return jet;
   }
-  const Eigen::Matrix<double, 6, 1> jet = solver.solve(atb);
-  // Noise makes the slopes of a quadric uncertain, most where the neighbours are
-  // one-sided: shrink each towards the plane's by its signal to noise,
-  // s^2 / (s^2 + var(s)), var(s) from the residuals.
-  const double residual =
-    m > 6 ? std::max(0.0, btb - jet.dot(atb)) / static_cast<double>(m - 6) : 0.0;
-  Eigen::Matrix<double, 6, 2> unit = Eigen::Matrix<double, 6, 2>::Zero();
-  unit(1, 0) = unit(2, 1) = 1;
-  const Eigen::Matrix<double, 6, 2> inverse = solver.solve(unit); // columns 1, 2 of the inverse
-  double slope[2];
-  for (int k = 0; k < 2; ++k)
-  {
-    const double s = jet[1 + k], var = residual * inverse(1 + k, k);
-    slope[k] = s * s + var > 0 ? s * s * s / (s * s + var) : 0.0;
-  }
-  Eigen::Vector3d n = frame.col(0) - slope[0] * frame.col(2) - slope[1] * frame.col(1);
-  return n.allFinite() ? Eigen::Vector3d(n.normalized()) : plane;
+  jet.Valid = true;
+  jet.Coefficients = solver.solve(atb);
+  jet.Inverse = solver.solve(Eigen::Matrix<double, 6, 6>::Identity());
+  // (The cells' spread within is not seen: their centroids stand in for their samples.)
+  jet.Residual = weight > 6 ? std::max(0.0, btb - jet.Coefficients.dot(atb)) / (weight - 6) : 0.0;
+  return jet;
 }
 
 bool SmoothNormals(
@@ -135,25 +290,42 @@ bool SmoothNormals(
   {
     return true;
   }
-  const std::vector<double> ghosts =
-    ranks.Parallel() ? GhostSamples(samples, radius, ranks) : std::vector<double>();
+  // The samples are fitted cell by cell, cells of an eighth of the radius: one jet
+  // per cell, fitted to the cells (their centroids, weighted) within the radius of
+  // its centroid, gives the normal of each of its samples at the sample. The cost is
+  // then bounded per cell (about 200 cells a fit), however dense the samples (a fit
+  // per sample over every sample within the radius cost in proportion to the
+  // density: a 400 000-point cloud took 92 s, 12 times a 100 000-point one). A mesh's
+  // samples are sparser than the cells: a cell of one sample is fitted at the sample,
+  // as before (cells of a quarter of the radius merged a few and moved end vertices
+  // of bench/accuracy by up to 0.5 radius). The ghosts reach two cells further, so
+  // that every cell within the radius of a cell here is whole.
+  const double side = radius / 8;
+  const std::vector<double> ghosts = ranks.Parallel()
+    ? GhostSamples(samples, radius + 2 * std::sqrt(3.0) * side, ranks)
+    : std::vector<double>();
   const vtkIdType n = samples.GetNumberOfSamples();
   const vtkIdType nGhosts = static_cast<vtkIdType>(ghosts.size() / 6);
   if (n == 0 || n + nGhosts < 2)
   {
     return true;
   }
+  SampleCells cells;
+  {
+    std::vector<double> xyz(samples.Origins);
+    std::vector<float> normals(samples.Normals);
+    for (vtkIdType g = 0; g < nGhosts; ++g)
+    {
+      xyz.insert(xyz.end(), &ghosts[6 * g], &ghosts[6 * g] + 3);
+      normals.insert(normals.end(), &ghosts[6 * g + 3], &ghosts[6 * g + 3] + 3);
+    }
+    cells = GatherCells(xyz.data(), normals.data(), n + nGhosts, side);
+  }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n + nGhosts);
-  auto* xyz = static_cast<double*>(points->GetVoidPointer(0));
-  std::copy(samples.Origins.begin(), samples.Origins.end(), xyz);
-  std::vector<float> normals(samples.Normals);
-  for (vtkIdType g = 0; g < nGhosts; ++g)
-  {
-    std::copy(&ghosts[6 * g], &ghosts[6 * g] + 3, xyz + 3 * (n + g));
-    normals.insert(normals.end(), &ghosts[6 * g + 3], &ghosts[6 * g + 3] + 3);
-  }
+  points->SetNumberOfPoints(cells.GetNumberOfCells());
+  std::copy(cells.Centroids.begin(), cells.Centroids.end(),
+    static_cast<double*>(points->GetVoidPointer(0)));
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(points);
   // A k-d tree, not vtkStaticPointLocator: its uniform bins are sized from the
@@ -166,60 +338,66 @@ bool SmoothNormals(
   std::vector<float> smoothed(samples.Normals.size());
   vtkSMPThreadLocalObject<vtkIdList> neighbours;
   const bool done = ForInBatches(
-    n,
+    cells.GetNumberOfCells(),
     [&](vtkIdType begin, vtkIdType end)
     {
       vtkIdList* ids = neighbours.Local();
-      for (vtkIdType s = begin; s < end; ++s)
+      for (vtkIdType c = begin; c < end; ++c)
       {
-        const float* own = &normals[3 * s];
-        locator->FindPointsWithinRadius(radius, &samples.Origins[3 * s], ids);
-        double sum[3] = { 0, 0, 0 };
-        const vtkIdType m = ids->GetNumberOfIds();
-        if (m >= 8) // the plane of the neighbours: the direction of least spread
+        const vtkIdType* first = &cells.Members[cells.Starts[c]];
+        const vtkIdType* last = &cells.Members[0] + cells.Starts[c + 1];
+        if (*first >= n) // a cell of ghosts only
         {
-          Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-          for (vtkIdType k = 0; k < m; ++k)
-          {
-            mean += Eigen::Map<const Eigen::Vector3d>(xyz + 3 * ids->GetId(k));
-          }
-          mean /= static_cast<double>(m);
-          Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-          for (vtkIdType k = 0; k < m; ++k)
-          {
-            const Eigen::Vector3d d =
-              Eigen::Map<const Eigen::Vector3d>(xyz + 3 * ids->GetId(k)) - mean;
-            cov += d * d.transpose();
-          }
-          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-          const Eigen::Vector3d nrm = JetNormal(
-            xyz, ids, Eigen::Map<const Eigen::Vector3d>(xyz + 3 * s), eig.eigenvectors(), radius);
-          const double sign = own[0] * nrm[0] + own[1] * nrm[1] + own[2] * nrm[2] < 0 ? -1 : 1;
-          for (int a = 0; a < 3; ++a)
-          {
-            sum[a] = sign * nrm[a];
-          }
+          continue;
         }
-        else // too few for a plane: the average of their normals
+        const Eigen::Map<const Eigen::Vector3d> centroid(&cells.Centroids[3 * c]);
+        locator->FindPointsWithinRadius(radius, centroid.data(), ids);
+        const vtkIdType m = ids->GetNumberOfIds();
+        double weight = 0;
+        for (vtkIdType k = 0; k < m; ++k)
         {
-          for (vtkIdType k = 0; k < m; ++k)
+          weight += cells.Weights[ids->GetId(k)];
+        }
+        Jet jet;
+        if (weight >= 8) // else too few for a plane: the average of their normals
+        {
+          jet = FitJet(cells, ids, centroid, radius);
+        }
+        for (const vtkIdType* s = first; s != last && *s < n; ++s)
+        {
+          const float* own = &samples.Normals[3 * *s];
+          double sum[3] = { 0, 0, 0 };
+          if (weight >= 8)
           {
-            const float* other = &normals[3 * ids->GetId(k)];
-            const double sign =
-              own[0] * other[0] + own[1] * other[1] + own[2] * other[2] < 0 ? -1 : 1;
+            const Eigen::Vector3d nrm =
+              jet.NormalAt(Eigen::Map<const Eigen::Vector3d>(&samples.Origins[3 * *s]));
+            const double sign = own[0] * nrm[0] + own[1] * nrm[1] + own[2] * nrm[2] < 0 ? -1 : 1;
             for (int a = 0; a < 3; ++a)
             {
-              sum[a] += sign * other[a];
+              sum[a] = sign * nrm[a];
             }
           }
-        }
-        if (!Normalize(sum))
-        {
-          std::copy(own, own + 3, sum);
-        }
-        for (int a = 0; a < 3; ++a)
-        {
-          smoothed[3 * s + a] = static_cast<float>(sum[a]);
+          else
+          {
+            for (vtkIdType k = 0; k < m; ++k)
+            {
+              const double* other = &cells.Normals[3 * ids->GetId(k)];
+              const double sign =
+                own[0] * other[0] + own[1] * other[1] + own[2] * other[2] < 0 ? -1 : 1;
+              for (int a = 0; a < 3; ++a)
+              {
+                sum[a] += sign * other[a];
+              }
+            }
+          }
+          if (!Normalize(sum))
+          {
+            std::copy(own, own + 3, sum);
+          }
+          for (int a = 0; a < 3; ++a)
+          {
+            smoothed[3 * *s + a] = static_cast<float>(sum[a]);
+          }
         }
       }
     },
