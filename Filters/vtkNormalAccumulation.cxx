@@ -238,6 +238,18 @@ int vtkNormalAccumulation::RequestData(
     return 0;
   }
 
+  // A bare point cloud's normals are estimated from its points, with no side.
+  if (this->OrientationMode != AUTOMATIC &&
+    ranks.Any(input && input->GetNumberOfPoints() > 0 && !centerlinevote::HasOwnNormals(input)))
+  {
+    vtkErrorMacro("Cannot cast rays: the input is a point cloud without normals, whose normals "
+                  "are estimated from the points with no side to them: OrientationMode "
+      << this->GetOrientationModeAsString()
+      << " needs normals in the input (point data 'Normals'); use the automatic "
+         "orientation.");
+    return 0;
+  }
+
   std::string why;
   double dacc = this->ResolveAccumulationDistance(input, why);
   why = ranks.FirstError(why);

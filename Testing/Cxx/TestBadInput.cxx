@@ -139,9 +139,9 @@ TEST(BadInput, OnlyDegenerateFaces)
   EXPECT_ERROR(Extract(mesh, 1), "faces have no area");
 }
 
-TEST(BadInput, PointCloudWithoutNormals)
+TEST(BadInput, PointCloudTooSmallForNormals)
 {
-  EXPECT_ERROR(Extract(Cloud({ { 0, 0, 0 }, { 1, 0, 0 } }, {}), 1), "no point normals");
+  EXPECT_ERROR(Extract(Cloud({ { 0, 0, 0 }, { 1, 0, 0 } }, {}), 1), "too few points to estimate");
 }
 
 TEST(BadInput, PointCloudWithZeroLengthNormals)

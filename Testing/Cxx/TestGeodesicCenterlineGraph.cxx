@@ -231,6 +231,41 @@ TEST(GeodesicCenterlineGraph, OrientedPointCloudGivesTheAxis)
   EXPECT_LT(MaxDistanceToAxis(graph, axis), 0.5 * Voxel);
 }
 
+// The points of `mesh`'s cloud alone, their normals thrown away.
+vtkSmartPointer<vtkPolyData> Bare(vtkPolyData* mesh)
+{
+  auto cloud = PointCloud(mesh);
+  cloud->GetPointData()->SetNormals(nullptr);
+  return cloud;
+}
+
+TEST(GeodesicCenterlineGraph, BarePointCloudsGiveTheirAxes)
+{
+  // Normals estimated from the points (the plane of the nearest), their side left to
+  // the automatic orientation: the same graph as the oriented cloud, within a voxel.
+  const auto y = YAxis(R, 30);
+  const auto torus = TorusAxis(20, R);
+  struct Case
+  {
+    const char* Name;
+    vtkSmartPointer<vtkPolyData> Mesh;
+    const std::vector<Segment>* Axis;
+    int Ends, Junctions, Loops;
+  };
+  for (const Case& c : { Case{ "Y", TubeSurface(y, 0.5), &y, 3, 1, 0 },
+         Case{ "one-sided Y", OneSided(TubeSurface(y, 0.5), { 0, 0, 1 }), &y, 3, 1, 0 },
+         Case{ "torus", TubeSurface(torus, 0.5), &torus, 0, 0, 1 } })
+  {
+    auto graph = Centerline(Bare(c.Mesh), Dacc);
+    const GraphStats s = Analyze(graph);
+    EXPECT_EQ(s.Components, 1) << c.Name;
+    EXPECT_EQ(s.Ends, c.Ends) << c.Name;
+    EXPECT_EQ(s.Junctions, c.Junctions) << c.Name;
+    EXPECT_EQ(s.Loops, c.Loops) << c.Name;
+    EXPECT_LT(MaxDistanceToAxis(graph, *c.Axis, 0, 2), Voxel) << c.Name;
+  }
+}
+
 TEST(GeodesicCenterlineGraph, FlippedNormalsAreRepairedByAutomaticMode)
 {
   const auto axis = YAxis(R, 30);

@@ -329,14 +329,40 @@ TEST(NormalAccumulation, GridOverTheMemoryGuardIsRefused)
   EXPECT_NE(ErrorsFor(surface, 8, 0, 1000).find("MaximumNumberOfVoxels"), std::string::npos);
 }
 
-TEST(NormalAccumulation, PointCloudWithoutNormalsIsRefused)
+TEST(NormalAccumulation, PointCloudTooSmallToEstimateNormalsIsRefused)
 {
   vtkNew<vtkPolyData> cloud;
   vtkNew<vtkPoints> points;
   points->InsertNextPoint(0, 0, 0);
   points->InsertNextPoint(1, 0, 0);
   cloud->SetPoints(points);
-  EXPECT_NE(ErrorsFor(cloud, 2).find("no point normals"), std::string::npos);
+  const std::string errors = ErrorsFor(cloud, 2);
+  EXPECT_NE(errors.find("too few points to estimate them from (2"), std::string::npos) << errors;
+}
+
+TEST(NormalAccumulation, BarePointCloudNeedsTheAutomaticOrientation)
+{
+  // Normals estimated from the points have no side: inward or outward would be a guess.
+  auto cloud = PointCloud(TubeSurface(StraightAxis(5, 10), 1));
+  cloud->GetPointData()->SetNormals(nullptr);
+  for (int mode : { vtkNormalAccumulation::INWARD, vtkNormalAccumulation::OUTWARD })
+  {
+    vtkNew<vtkNormalAccumulation> accumulate;
+    accumulate->SetInputData(cloud);
+    accumulate->SetAccumulationDistance(8);
+    accumulate->SetOrientationMode(mode);
+    MessageLog log;
+    log.Watch(accumulate);
+    accumulate->Update();
+    EXPECT_EQ(accumulate->GetOutput()->GetNumberOfPoints(), 0);
+    EXPECT_NE(log.Errors().find("use the automatic orientation"), std::string::npos)
+      << log.Errors();
+  }
+  vtkNew<vtkNormalAccumulation> automatic;
+  automatic->SetInputData(cloud);
+  automatic->SetAccumulationDistance(8);
+  automatic->Update();
+  EXPECT_GT(automatic->GetOutput()->GetNumberOfPoints(), 0);
 }
 
 TEST(NormalAccumulation, NonFiniteCoordinatesAreRefused)

@@ -186,7 +186,7 @@ def test_measures_with_sections_and_a_table(tmp_path):
         ("solid x\nendsolid x\n", "shape.xyz", 3, "unknown format"),
         ("OFF\n3 1 0\n0 0 0\n1 0 0\n", "short.off", 3, "truncated"),
         ("", "empty.off", 3, "empty"),
-        ("OFF\n2 0 0\n0 0 0\n1 0 0\n", "cloud.off", 4, "no point normals"),
+        ("OFF\n2 0 0\n0 0 0\n1 0 0\n", "cloud.off", 4, "too few points to estimate"),
         ("NOFF\n3 0 0\n0 0 0 0 0 1\n9 0 0 1 0 0\n0 9 0 0 1 0\n", "sparse.off", 5, "no centerline"),
         ("ply\nformat ascii 1.0\nend_header\n", "other-format.off", 3, "not an OFF file"),
         ("OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "nan.off", 3, "non-finite"),

@@ -83,22 +83,8 @@ std::vector<double> GhostSamples(const RaySamples& samples, double radius, const
 }
 }
 
-// Samples gathered in cells: each cell's centroid, its count of samples, the sum
-// of their normals (each turned to agree with the cell's first sample) and which
-// samples it holds.
-struct SampleCells
-{
-  std::vector<double> Centroids;  // 3 per cell
-  std::vector<double> Weights;    // the samples in the cell
-  std::vector<double> Normals;    // 3 per cell, summed, not normalised
-  std::vector<vtkIdType> Members; // the samples, cell by cell, each cell's in increasing order
-  std::vector<vtkIdType> Starts;  // where each cell's members start, and the end
-  vtkIdType GetNumberOfCells() const { return static_cast<vtkIdType>(this->Weights.size()); }
-};
-
-// The cells of side `side` (anchored at the world's origin, so that they do not
-// depend on which samples a process holds) that hold any of the `n` samples.
-SampleCells GatherCells(const double* xyz, const float* normals, vtkIdType n, double side)
+std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
+  const double* xyz, vtkIdType n, double& side)
 {
   constexpr double inf = std::numeric_limits<double>::infinity();
   double low[3] = { inf, inf, inf }, high[3] = { -inf, -inf, -inf };
@@ -146,6 +132,27 @@ SampleCells GatherCells(const double* xyz, const float* normals, vtkIdType n, do
       }
     });
   vtkSMPTools::Sort(keys.begin(), keys.end()); // by cell, then by sample: the same for any threads
+  return keys;
+}
+
+// Samples gathered in cells: each cell's centroid, its count of samples, the sum
+// of their normals (each turned to agree with the cell's first sample) and which
+// samples it holds.
+struct SampleCells
+{
+  std::vector<double> Centroids;  // 3 per cell
+  std::vector<double> Weights;    // the samples in the cell
+  std::vector<double> Normals;    // 3 per cell, summed, not normalised
+  std::vector<vtkIdType> Members; // the samples, cell by cell, each cell's in increasing order
+  std::vector<vtkIdType> Starts;  // where each cell's members start, and the end
+  vtkIdType GetNumberOfCells() const { return static_cast<vtkIdType>(this->Weights.size()); }
+};
+
+// The cells of side `side` (anchored at the world's origin, so that they do not
+// depend on which samples a process holds) that hold any of the `n` samples.
+SampleCells GatherCells(const double* xyz, const float* normals, vtkIdType n, double side)
+{
+  const std::vector<std::pair<uint64_t, vtkIdType>> keys = SortIntoCells(xyz, n, side);
   SampleCells cells;
   cells.Members.resize(n);
   for (vtkIdType k = 0; k < n;)
@@ -283,8 +290,8 @@ Jet FitJet(const SampleCells& cells, vtkIdList* ids, const Eigen::Vector3d& cent
   return jet;
 }
 
-bool SmoothNormals(
-  RaySamples& samples, double radius, const Ranks& ranks, const StageProgress& progress)
+bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
+  const StageProgress& progress, const std::vector<char>* keep)
 {
   if (!(radius > 0))
   {
@@ -346,7 +353,12 @@ bool SmoothNormals(
       {
         const vtkIdType* first = &cells.Members[cells.Starts[c]];
         const vtkIdType* last = &cells.Members[0] + cells.Starts[c + 1];
-        if (*first >= n) // a cell of ghosts only
+        bool any = false; // a sample here to fit (not a ghost, kept)
+        for (const vtkIdType* s = first; s != last && *s < n && !any; ++s)
+        {
+          any = !keep || (*keep)[*s];
+        }
+        if (!any)
         {
           continue;
         }
@@ -365,6 +377,10 @@ bool SmoothNormals(
         }
         for (const vtkIdType* s = first; s != last && *s < n; ++s)
         {
+          if (keep && !(*keep)[*s])
+          {
+            continue;
+          }
           const float* own = &samples.Normals[3 * *s];
           double sum[3] = { 0, 0, 0 };
           if (weight >= 8)

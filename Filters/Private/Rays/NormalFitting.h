@@ -10,6 +10,10 @@
 
 #include "Private/Rays/RaySamples.h"
 
+#include <cstdint>
+#include <utility>
+#include <vector>
+
 namespace centerlinevote
 {
 
@@ -26,10 +30,22 @@ namespace centerlinevote
  * the plane down far better than their normals. With several processes, the
  * samples of the other pieces within `radius` of this one's are fetched first
  * (ghosts), so that the result is the same however the surface is split.
+ * With `keep`, only the samples it marks get their normal fitted (all of them
+ * inform the fits); the others keep theirs.
  * Reports `progress`; false (the normals as they were) when the user stopped it.
  */
 bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
-  const StageProgress& progress = StageProgress());
+  const StageProgress& progress = StageProgress(), const std::vector<char>* keep = nullptr);
+
+/**
+ * The `n` points `xyz` (3 per point) sorted by the cell of side `side` that holds
+ * them, cells anchored at the world's origin (the same whichever points a process
+ * holds): (the cell's key, the point), by key then by point, the same for any
+ * number of threads. `side` grows (doubles) in the unlikely case that 2^63 cells
+ * would not span the points.
+ */
+std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
+  const double* xyz, vtkIdType n, double& side);
 
 } // namespace centerlinevote
 

@@ -14,7 +14,9 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkKdTreePointLocator.h"
 #include "vtkNew.h"
+#include "vtkPCANormalEstimation.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -27,9 +29,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <string>
 
 namespace centerlinevote
 {
@@ -44,6 +48,23 @@ vtkDataArray* FindNormals(vtkDataSetAttributes* attributes)
     normals = attributes->GetArray("Normals");
   }
   return (normals && normals->GetNumberOfComponents() == 3) ? normals : nullptr;
+}
+
+// A number in [0, 1) from a point's coordinates (their bits, mixed as SplitMix64
+// does): a draw that depends on the point only.
+double CoordinateDraw(const double* x)
+{
+  uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (int a = 0; a < 3; ++a)
+  {
+    uint64_t bits;
+    std::memcpy(&bits, &x[a], sizeof bits);
+    h ^= bits + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+    h ^= h >> 31;
+  }
+  return static_cast<double>(h >> 11) * 0x1p-53;
 }
 
 vtkIdType CountNonFinitePoints(vtkPoints* points)
@@ -65,16 +86,55 @@ vtkIdType CountNonFinitePoints(vtkPoints* points)
   return bad.load();
 }
 
+// The points' normals from the points alone: the plane of each point's
+// PointsPerNormal nearest (PCA, vtkPCANormalEstimation), their sign as computed
+// (arbitrary: the automatic orientation decides each ray's way). Null when the
+// cloud has too few points for a plane.
+constexpr int PointsPerNormal = 16;
+vtkSmartPointer<vtkDataArray> EstimatePointNormals(vtkPoints* points)
+{
+  if (points->GetNumberOfPoints() < PointsPerNormal)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  vtkNew<vtkPCANormalEstimation> estimate;
+  estimate->SetInputData(cloud);
+  estimate->SetSampleSize(PointsPerNormal);
+  estimate->SetNormalOrientationToAsComputed();
+  // A k-d tree: uniform bins over the bounding box hold thousands of points each
+  // where thin tubes cross a wide box.
+  vtkNew<vtkKdTreePointLocator> locator;
+  estimate->SetLocator(locator);
+  estimate->Update();
+  return estimate->GetOutput()->GetPointData()->GetNormals();
+}
+
 bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string& error)
 {
-  vtkDataArray* normals = FindNormals(input->GetPointData());
+  vtkSmartPointer<vtkDataArray> normals = FindNormals(input->GetPointData());
+  const vtkIdType n = input->GetNumberOfPoints();
   if (!normals)
   {
-    error = "the input has no faces and no point normals: a point cloud needs a "
-            "3-component point-data normals array to cast rays from";
-    return false;
+    double bounds[6];
+    input->GetBounds(bounds);
+    if (!(Diagonal(bounds) > 0))
+    {
+      error = "the input has no faces and no point normals, and its points are all at one "
+              "place: no normal can be estimated from them";
+      return false;
+    }
+    normals = EstimatePointNormals(input->GetPoints());
+    if (!normals)
+    {
+      error = "the input has no faces and no point normals, and too few points to estimate "
+              "them from (" +
+        std::to_string(n) + ": a point's normal is the plane of its " +
+        std::to_string(PointsPerNormal) + " nearest)";
+      return false;
+    }
   }
-  const vtkIdType n = input->GetNumberOfPoints();
   std::vector<char> valid(n);
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
@@ -119,6 +179,41 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
       }
     });
   return true;
+}
+
+// The points of a dense cloud that cast rays: about `density` a voxel face area of
+// surface, as a mesh's samples (a cloud of a thousand points a voxel face cast a
+// thousand times the rays the maps need, and the rays' cost grew with them). In
+// voxel cells (a surface crosses about 1.5 of them per voxel face area) each point
+// of a cell of c points is kept with probability min(1, density / 1.5 / c), drawn
+// from a hash of its coordinates: the same for any order, threads or pieces. Empty
+// (keep all) when no cell holds more. Every point still informs the normal fitting.
+std::vector<char> ThinDenseCloud(const RaySamples& samples, double voxel, double density)
+{
+  const vtkIdType n = samples.GetNumberOfSamples();
+  const double wanted = density / 1.5;
+  double side = voxel;
+  const std::vector<std::pair<uint64_t, vtkIdType>> keys =
+    SortIntoCells(samples.Origins.data(), n, side);
+  std::vector<char> keep(n, 1);
+  bool thinned = false;
+  for (vtkIdType k = 0; k < n;)
+  {
+    vtkIdType end = k + 1;
+    while (end < n && keys[end].first == keys[k].first)
+    {
+      ++end;
+    }
+    const double share = wanted / static_cast<double>(end - k);
+    for (vtkIdType j = k; share < 1 && j < end; ++j)
+    {
+      const vtkIdType s = keys[j].second;
+      keep[s] = CoordinateDraw(&samples.Origins[3 * s]) < share;
+      thinned = true;
+    }
+    k = end;
+  }
+  return thinned ? keep : std::vector<char>();
 }
 
 // A point of the triangle from a point of the unit square, folded so that the
@@ -290,7 +385,37 @@ bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   {
     return false;
   }
-  return SmoothNormals(samples, smoothingRadius, ranks, progress.Part(0.3, 1));
+  const std::vector<char> keep =
+    samples.FromPointCloud ? ThinDenseCloud(samples, grid.Spacing, density) : std::vector<char>();
+  if (!SmoothNormals(
+        samples, smoothingRadius, ranks, progress.Part(0.3, 1), keep.empty() ? nullptr : &keep))
+  {
+    return false;
+  }
+  if (!keep.empty())
+  {
+    vtkIdType kept = 0;
+    for (vtkIdType s = 0; s < samples.GetNumberOfSamples(); ++s)
+    {
+      if (keep[s])
+      {
+        std::copy_n(&samples.Origins[3 * s], 3, &samples.Origins[3 * kept]);
+        std::copy_n(&samples.Normals[3 * s], 3, &samples.Normals[3 * kept]);
+        ++kept;
+      }
+    }
+    samples.Thinned = samples.GetNumberOfSamples() - kept;
+    samples.Origins.resize(3 * kept);
+    samples.Normals.resize(3 * kept);
+  }
+  return true;
+}
+
+bool HasOwnNormals(vtkPolyData* input)
+{
+  return input &&
+    (input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0 ||
+      FindNormals(input->GetPointData()));
 }
 
 bool CheckPoints(vtkPolyData* input, std::string& error)

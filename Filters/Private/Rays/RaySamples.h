@@ -32,6 +32,8 @@ struct RaySamples
   bool FromPointCloud = false;
   /** Input elements (faces or points) skipped for a zero or non-finite normal. */
   vtkIdType Skipped = 0;
+  /** Points of a dense cloud that cast no ray (see BuildRaySamples). */
+  vtkIdType Thinned = 0;
 
   vtkIdType GetNumberOfSamples() const { return static_cast<vtkIdType>(this->Normals.size() / 3); }
 };
@@ -44,7 +46,11 @@ struct RaySamples
  * from `grid.Origin`) so that the samples do not depend on the order of the faces or
  * on how the surface is split among processes; the normal is the cell-normals array when
  * the input has one, else the face winding (v1 - v0) x (v2 - v0). Without faces,
- * every point with a valid point normal is one sample. The points must be finite
+ * every point with a valid point normal is one sample; without normals, every point,
+ * its normal the plane of its nearest points (see HasOwnNormals). A cloud denser
+ * than `density` points a voxel face area is thinned to about that many rays (each
+ * point kept or not by a draw from its coordinates); all its points inform the
+ * normal fitting. The points must be finite
  * (callers check them once with CheckPoints). Returns false and sets `error` to a
  * sentence for the user when the input cannot give rays. Collective over `ranks`
  * (each with its piece of the surface): false on every process when one fails,
@@ -54,6 +60,13 @@ struct RaySamples
 bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   double smoothingRadius, vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error,
   const Ranks& ranks, const StageProgress& progress = StageProgress());
+
+/**
+ * True when the normals of `input`'s samples come from the input (its faces, or its
+ * point normals); false for a bare point cloud, whose normals BuildRaySamples
+ * estimates from the points (the plane of each point's nearest): they have no side.
+ */
+bool HasOwnNormals(vtkPolyData* input);
 
 /**
  * False, with `error` set, when some points of `input` have non-finite coordinates
