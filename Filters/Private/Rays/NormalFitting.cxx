@@ -297,17 +297,18 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
   {
     return true;
   }
-  // The samples are fitted cell by cell, cells of an eighth of the radius: one jet
-  // per cell, fitted to the cells (their centroids, weighted) within the radius of
-  // its centroid, gives the normal of each of its samples at the sample. The cost is
-  // then bounded per cell (about 200 cells a fit), however dense the samples (a fit
-  // per sample over every sample within the radius cost in proportion to the
-  // density: a 400 000-point cloud took 92 s, 12 times a 100 000-point one). A mesh's
-  // samples are sparser than the cells: a cell of one sample is fitted at the sample,
-  // as before (cells of a quarter of the radius merged a few and moved end vertices
-  // of bench/accuracy by up to 0.5 radius). The ghosts reach two cells further, so
-  // that every cell within the radius of a cell here is whole.
-  const double side = radius / 8;
+  // The samples are fitted cell by cell, cells of a sixteenth of the radius: one
+  // jet per cell, fitted to the cells (their centroids, weighted) within the radius
+  // of its centroid, gives the normal of each of its samples at the sample; only
+  // the cells where a ray starts (`keep`) are fitted. A fit per sample over every
+  // sample within the radius cost in proportion to the density (a 400 000-point
+  // cloud took 92 s, 12 times a 100 000-point one); here a fit sees at most the
+  // cells within the radius, however dense the samples. A mesh's samples are
+  // sparser than the cells: a cell of one sample is fitted at the sample, as before
+  // (cells of radius/8 merged a few samples of noisy meshes: a Y with 10% noise went
+  // from p95 0.146 to 0.215 radius). The ghosts reach two cells further, so that
+  // every cell within the radius of a cell here is whole.
+  const double side = radius / 16;
   const std::vector<double> ghosts = ranks.Parallel()
     ? GhostSamples(samples, radius + 2 * std::sqrt(3.0) * side, ranks)
     : std::vector<double>();
