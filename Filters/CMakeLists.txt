@@ -3,13 +3,16 @@ set(classes
   vtkCenterlineExtraction
   vtkCenterlineGeometry
   vtkGeodesicCenterlineGraph
+  vtkImageSurface
   vtkNormalAccumulation
-  vtkOFFReader)
+  vtkOFFReader
+  vtkPointListReader)
 
 # Shared by the filters, not part of the public API (not installed). One folder a
 # topic (see DEVELOPERS.md):
 #   Rays/      the rays: grid and blocks, samples, normal fitting, walk, casting again, votes
 #   Graph/     the graph type and the graph's stages, one a file
+#   IO/        the text readers' lines and numbers
 #   Measures/  vtkCenterlineGeometry's: a branch's derivatives and frames, sections, junction angles
 #   Pipeline/  what flows between filters (the image protocol) and processes (Ranks),
 #              pipeline requests, inner filters' messages
@@ -43,6 +46,7 @@ set(private
 set(private_headers
   Private/Geometry.h
   Private/Graph/Scales.h
+  Private/IO/TextLines.h
   Private/Pipeline/InnerErrors.h
   Private/Rays/Faces.h
   Private/Rays/RayWalk.h)

@@ -97,6 +97,9 @@ struct StageProgress
   {                                                                                                \
     return this->Stage->Get##Name();                                                               \
   }
+FORWARD(ImageSurface, ImageMode, int)
+FORWARD(ImageSurface, ImageLabel, int)
+FORWARD(ImageSurface, ImageIsoValue, double)
 FORWARD(Accumulation, AccumulationDistance, double)
 FORWARD(Accumulation, VoxelSize, double)
 FORWARD(Accumulation, SamplingDensity, double)
@@ -151,8 +154,9 @@ void vtkCenterlineExtraction::SetController(vtkMultiProcessController* controlle
 //------------------------------------------------------------------------------
 vtkMTimeType vtkCenterlineExtraction::GetMTime()
 {
-  return std::max({ this->Superclass::GetMTime(), this->Accumulation->GetMTime(),
-    this->Confidence->GetMTime(), this->Graph->GetMTime(), this->Geometry->GetMTime() });
+  return std::max(
+    { this->Superclass::GetMTime(), this->ImageSurface->GetMTime(), this->Accumulation->GetMTime(),
+      this->Confidence->GetMTime(), this->Graph->GetMTime(), this->Geometry->GetMTime() });
 }
 
 //------------------------------------------------------------------------------
@@ -171,6 +175,7 @@ vtkImageData* vtkCenterlineExtraction::GetConfidenceImage()
 int vtkCenterlineExtraction::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
   return 1;
 }
 
@@ -182,8 +187,12 @@ int vtkCenterlineExtraction::FillOutputPortInformation(int port, vtkInformation*
 }
 
 //------------------------------------------------------------------------------
-void vtkCenterlineExtraction::UpdateSurface(vtkPolyData* input)
+bool vtkCenterlineExtraction::UpdateSurface(vtkDataObject* input, std::string& error)
 {
+  auto* image = vtkImageData::SafeDownCast(input);
+  const bool changed = input != this->SurfaceOf || !input ||
+    input->GetMTime() > this->SurfaceTime ||
+    (image && this->ImageSurface->GetMTime() > this->SurfaceTime);
   if (!input)
   {
     if (this->SurfaceOf || this->Surface->GetNumberOfPoints() > 0)
@@ -191,14 +200,37 @@ void vtkCenterlineExtraction::UpdateSurface(vtkPolyData* input)
       this->Surface->Initialize();
       this->SurfaceOf = nullptr;
     }
-    return;
+    return true;
   }
-  if (input != this->SurfaceOf || input->GetMTime() > this->SurfaceTime)
+  if (!changed)
   {
-    this->Surface->ShallowCopy(input);
-    this->SurfaceOf = input;
-    this->SurfaceTime.Modified();
+    return true;
   }
+  if (image)
+  {
+    vtkNew<vtkImageData> copy; // never reach upstream
+    copy->ShallowCopy(image);
+    this->ImageSurface->SetInputData(copy);
+    centerlinevote::InnerErrors errors;
+    errors.Watch(this->ImageSurface);
+    this->ImageSurface->Update();
+    this->ImageSurface->SetInputData(nullptr);
+    if (!errors.Messages.empty())
+    {
+      error = errors.Messages;
+      this->Surface->Initialize();
+      this->SurfaceOf = nullptr; // made again, and the error said again, next time
+      return false;
+    }
+    this->Surface->ShallowCopy(this->ImageSurface->GetOutput());
+  }
+  else
+  {
+    this->Surface->ShallowCopy(vtkPolyData::SafeDownCast(input));
+  }
+  this->SurfaceOf = input;
+  this->SurfaceTime.Modified();
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -212,9 +244,12 @@ int vtkCenterlineExtraction::RequestInformation(
   {
     return 1;
   }
-  auto* input =
-    vtkPolyData::SafeDownCast(centerlinevote::Ranks(this->Controller).UpdateInput(this, 0));
-  this->UpdateSurface(input);
+  vtkDataObject* input = centerlinevote::Ranks(this->Controller).UpdateInput(this, 0);
+  std::string error; // RequestData reports it
+  if (!this->UpdateSurface(input, error))
+  {
+    return 1;
+  }
   centerlinevote::InnerErrors errors; // RequestData reports them
   errors.Watch(this->Accumulation);
   this->Accumulation->UpdateInformation();
@@ -241,14 +276,19 @@ int vtkCenterlineExtraction::RequestUpdateExtent(
 int vtkCenterlineExtraction::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkPolyData* graph = vtkPolyData::GetData(outputVector, 0);
   vtkImageData* image = vtkImageData::GetData(outputVector, 1);
   graph->Initialize();
   image->Initialize();
   // (No early return on an empty piece: with several processes the inner filters
   // decide together; on one, they give an empty output for an empty input.)
-  this->UpdateSurface(input);
+  std::string surfaceError;
+  if (!this->UpdateSurface(input, surfaceError))
+  {
+    vtkErrorMacro(<< surfaceError);
+    return 0;
+  }
   if (this->InnerFailed)
   {
     this->Accumulation->Modified(); // run again, and say again why it failed or stopped
@@ -317,6 +357,8 @@ void vtkCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "ImageSurface:\n";
+  this->ImageSurface->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Accumulation:\n";
   this->Accumulation->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Confidence:\n";

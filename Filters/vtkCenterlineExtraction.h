@@ -10,10 +10,11 @@
  * ComputeSections vtkCenterlineGeometry on the graph. Use the filters one by one
  * when you want to look at or reuse the intermediate images.
  *
- * Input: a surface or an oriented point cloud (vtkPolyData), as for
- * vtkNormalAccumulation. Output port 0: the centerline graph, as
- * vtkGeodesicCenterlineGraph makes it, or with ComputeGeometry (or ComputeSections)
- * measured by vtkCenterlineGeometry (each branch with points of its own, and the
+ * Input: a surface or a point cloud (vtkPolyData), as for vtkNormalAccumulation,
+ * or a segmentation image (vtkImageData: a mask, label map or level set), whose
+ * boundary vtkImageSurface makes first (ImageMode, ImageLabel, ImageIsoValue). Output port 0: the
+ * centerline graph, as vtkGeodesicCenterlineGraph makes it, or with ComputeGeometry (or
+ * ComputeSections) measured by vtkCenterlineGeometry (each branch with points of its own, and the
  * measures' arrays; the graph itself stays at GetGraphFilter()->GetOutput()).
  * Output port 1: the confidence image
  * (`Accumulation`, `Confidence`, `Radius`) the graph was extracted from.
@@ -30,10 +31,13 @@
 #include "vtkAccumulationConfidence.h"   // for members
 #include "vtkCenterlineGeometry.h"       // for members
 #include "vtkGeodesicCenterlineGraph.h"  // for members
+#include "vtkImageSurface.h"             // for members
 #include "vtkNew.h"                      // for members
 #include "vtkNormalAccumulation.h"       // for members
 #include "vtkPolyData.h"                 // for members
 #include "vtkPolyDataAlgorithm.h"
+
+#include <string> // for std::string
 
 class vtkImageData;
 
@@ -46,8 +50,25 @@ public:
   vtkTypeMacro(vtkCenterlineExtraction, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  // The parameters are those of the three filters, forwarded: each keeps its
+  // The parameters are those of the inner filters, forwarded: each keeps its
   // range and default in one place, the filter it belongs to.
+  ///@{
+  /** An image input: how its surface is found. See vtkImageSurface::SetImageMode (range,
+   * default). */
+  void SetImageMode(int value);
+  int GetImageMode();
+  ///@}
+  ///@{
+  /** An image input: the label inside; 0, every non-zero voxel. See
+   * vtkImageSurface::SetImageLabel. */
+  void SetImageLabel(int value);
+  int GetImageLabel();
+  ///@}
+  ///@{
+  /** An image input: the level set's value. See vtkImageSurface::SetImageIsoValue. */
+  void SetImageIsoValue(double value);
+  double GetImageIsoValue();
+  ///@}
   ///@{
   /** Ray length, world units; 0: estimated from the data. See
    * vtkNormalAccumulation::SetAccumulationDistance (range, default). */
@@ -191,6 +212,7 @@ public:
    * the last run, for one). Parameters set on them directly are this filter's
    * parameters too (GetMTime follows them).
    */
+  vtkImageSurface* GetImageSurfaceFilter() { return this->ImageSurface; }
   vtkNormalAccumulation* GetAccumulationFilter() { return this->Accumulation; }
   vtkAccumulationConfidence* GetConfidenceFilter() { return this->Confidence; }
   vtkGeodesicCenterlineGraph* GetGraphFilter() { return this->Graph; }
@@ -224,11 +246,16 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  /** The inner filters' input: a shallow copy of `input`, made again only when it changed. */
-  void UpdateSurface(vtkPolyData* input);
+  /**
+   * The inner filters' input: a shallow copy of `input` (a surface), or the surface of
+   * `input` (an image), made again only when it changed. False, with `error` set,
+   * when an image gives no surface.
+   */
+  bool UpdateSurface(vtkDataObject* input, std::string& error);
 
   // The three steps, kept between runs: an unchanged step does not run again (a
   // change of a graph parameter does not sample the surface again).
+  vtkNew<vtkImageSurface> ImageSurface; // for an image input
   vtkNew<vtkNormalAccumulation> Accumulation;
   vtkNew<vtkAccumulationConfidence> Confidence;
   vtkNew<vtkGeodesicCenterlineGraph> Graph;
@@ -236,7 +263,7 @@ protected:
   bool ComputeGeometry = false;
   bool ComputeSections = false;
   vtkNew<vtkPolyData> Surface;
-  vtkPolyData* SurfaceOf = nullptr; // the input Surface was copied from, when
+  vtkDataObject* SurfaceOf = nullptr; // the input Surface was made from, when
   vtkTimeStamp SurfaceTime;
   bool InnerFailed = false;
   vtkMultiProcessController* Controller = nullptr;

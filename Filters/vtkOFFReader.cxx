@@ -2,6 +2,8 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkOFFReader.h"
 
+#include "Private/IO/TextLines.h"
+
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -24,125 +26,8 @@ vtkStandardNewMacro(vtkOFFReader);
 
 namespace
 {
-// Lines of a buffer, comments and surrounding blanks removed, blank lines skipped.
-class Lines
-{
-public:
-  Lines(const char* begin, const char* end)
-    : Cursor(begin)
-    , End(end)
-  {
-  }
-
-  bool Next(std::string_view& line)
-  {
-    while (this->Cursor < this->End)
-    {
-      const char* start = this->Cursor;
-      const long number = this->LineNumber;
-      const char* stop = start;
-      while (stop < this->End && *stop != '\n' && *stop != '\r')
-      {
-        ++stop;
-      }
-      this->Cursor = stop;
-      while (this->Cursor < this->End && (*this->Cursor == '\n' || *this->Cursor == '\r'))
-      {
-        this->LineNumber += (*this->Cursor == '\n');
-        ++this->Cursor;
-      }
-      const char* hash = start;
-      while (hash < stop && *hash != '#')
-      {
-        ++hash;
-      }
-      std::string_view text(start, hash - start);
-      const size_t first = text.find_first_not_of(" \t\f\v");
-      if (first == std::string_view::npos)
-      {
-        continue; // blank or comment only
-      }
-      text = text.substr(first, text.find_last_not_of(" \t\f\v") + 1 - first);
-      this->Current = number;
-      line = text;
-      return true;
-    }
-    return false;
-  }
-
-  /** 1-based number of the line returned last. */
-  long GetLineNumber() const { return this->Current; }
-
-private:
-  const char* Cursor;
-  const char* End;
-  long LineNumber = 1;
-  long Current = 0;
-};
-
-// Numbers of a line, one at a time.
-class Tokens
-{
-public:
-  explicit Tokens(std::string_view text)
-    : Text(text)
-  {
-  }
-
-  template <typename T>
-  bool Read(T& value)
-  {
-    this->SkipBlanks();
-    if (this->Position >= this->Text.size())
-    {
-      return false;
-    }
-    const char* begin = this->Text.data() + this->Position;
-    const char* end = this->Text.data() + this->Text.size();
-    if (*begin == '+')
-    {
-      ++begin;
-    }
-    const auto result = std::from_chars(begin, end, value);
-    if (result.ec != std::errc() ||
-      (result.ptr < end && !std::isspace(static_cast<unsigned char>(*result.ptr))))
-    {
-      return false;
-    }
-    this->Position = result.ptr - this->Text.data();
-    return true;
-  }
-
-  std::string_view Word()
-  {
-    this->SkipBlanks();
-    const size_t start = this->Position;
-    while (this->Position < this->Text.size() &&
-      !std::isspace(static_cast<unsigned char>(this->Text[this->Position])))
-    {
-      ++this->Position;
-    }
-    return this->Text.substr(start, this->Position - start);
-  }
-
-  bool AtEnd()
-  {
-    this->SkipBlanks();
-    return this->Position >= this->Text.size();
-  }
-
-private:
-  void SkipBlanks()
-  {
-    while (this->Position < this->Text.size() &&
-      std::isspace(static_cast<unsigned char>(this->Text[this->Position])))
-    {
-      ++this->Position;
-    }
-  }
-  std::string_view Text;
-  size_t Position = 0;
-};
+using centerlinevote::Lines;
+using centerlinevote::Tokens;
 
 struct Header
 {

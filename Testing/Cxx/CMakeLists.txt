@@ -10,6 +10,8 @@ add_executable(CenterlineVoteTests
   TestCenterlineExtraction.cxx
   TestCenterlineGeometry.cxx
   TestOFFReader.cxx
+  TestPointListReader.cxx
+  TestImageSurface.cxx
   TestBadInput.cxx
   TestThreads.cxx)
 target_link_libraries(CenterlineVoteTests PRIVATE

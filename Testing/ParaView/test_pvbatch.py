@@ -127,6 +127,58 @@ check(
     "the composite measures with Compute Sections",
 )
 
+# A point list without normals, read by the plugin's reader (ParaView's own readers
+# also claim .xyz, .txt and .csv: File > Open then offers the choice), and the
+# composite estimates the normals.
+import os
+import tempfile
+
+folder = tempfile.mkdtemp()
+points_path = os.path.join(folder, "sample.xyz")
+with open(points_path, "w") as f:
+    f.write("x y z\n")
+    for i in range(surface.GetNumberOfPoints()):
+        f.write("%.9g %.9g %.9g\n" % surface.GetPoint(i))
+points = PointListReader(FileName=points_path)
+check(
+    servermanager.Fetch(points).GetNumberOfPoints() == surface.GetNumberOfPoints(),
+    "the point list reader reads every point",
+)
+from_points = servermanager.Fetch(CenterlineExtraction(Input=points, AccumulationDistance=8.0))
+check(
+    topology(from_points) == (3, 1),
+    "a bare point list gives 3 ends and 1 junction (got %d, %d)" % topology(from_points),
+)
+
+# An image (a torus as a level set, in a trivial producer): the composite takes it directly.
+from vtkmodules.vtkCommonCore import vtkFloatArray
+from vtkmodules.vtkCommonDataModel import vtkImageData
+
+torus = vtkImageData()
+torus.SetDimensions(56, 56, 16)
+torus.SetOrigin(-27.5, -27.5, -7.5)
+values = vtkFloatArray()
+values.SetName("LevelSet")
+values.SetNumberOfTuples(torus.GetNumberOfPoints())
+for i in range(torus.GetNumberOfPoints()):
+    x, y, z = torus.GetPoint(i)
+    values.SetValue(i, math.hypot(math.hypot(x, y) - 20, z) - 5)
+torus.GetPointData().SetScalars(values)
+producer = TrivialProducer()
+producer.GetClientSideObject().SetOutput(torus)
+ring = servermanager.Fetch(CenterlineExtraction(Input=producer))
+degree = ring.GetPointData().GetArray("Degree")
+check(
+    ring.GetNumberOfPoints() > 10
+    and all(int(degree.GetValue(i)) == 2 for i in range(ring.GetNumberOfPoints())),
+    "a level-set image of a torus gives one loop (%d vertices)" % ring.GetNumberOfPoints(),
+)
+surface_proxy = ImageSurface(Input=producer)
+check(
+    servermanager.Fetch(surface_proxy).GetNumberOfPolys() > 1000,
+    "Image Surface gives the torus's triangles",
+)
+
 # Same graph as the C++ library built against Debian's VTK.
 expected_reader = vtkXMLPolyDataReader()
 expected_reader.SetFileName(baseline)

@@ -183,7 +183,11 @@ def test_measures_with_sections_and_a_table(tmp_path):
     "content,name,code,message",
     [
         (None, "missing.off", 3, "no such file"),
-        ("solid x\nendsolid x\n", "shape.xyz", 3, "unknown format"),
+        ("solid x\nendsolid x\n", "shape.abc", 3, "unknown format"),
+        ("", "empty.xyz", 3, "no point in it"),
+        ("1 2 3\n4 nan 6\n", "nan.xyz", 3, "line 2: value 2 is not finite"),
+        ("x,y,z\n1,2,3\n4,5\n", "short.csv", 3, "line 3: expected 3 values"),
+        ("1 1 1\n" * 40, "one-place.xyz", 4, "all at one place"),
         ("OFF\n3 1 0\n0 0 0\n1 0 0\n", "short.off", 3, "truncated"),
         ("", "empty.off", 3, "empty"),
         ("OFF\n2 0 0\n0 0 0\n1 0 0\n", "cloud.off", 4, "too few points to estimate"),
@@ -206,6 +210,104 @@ def test_bad_input_gives_one_line_and_an_exit_code(tmp_path, content, name, code
     assert message in lines[0]
     assert "Traceback" not in err
     assert not output.exists()
+
+
+def test_a_lidar_file_without_laspy_says_what_to_install(tmp_path):
+    try:
+        import laspy  # noqa: F401
+
+        pytest.skip("laspy is installed here: the message is for machines without it")
+    except ImportError:
+        pass
+    path = tmp_path / "scan.las"
+    path.write_bytes(b"LASF" + bytes(400))
+    got, _, err = run(str(path), "-o", str(tmp_path / "g.vtp"))
+    assert got == 3, err
+    assert "needs the Python package laspy" in err and "pip install" in err, err
+    assert len(err.strip().splitlines()) == 1 and not (tmp_path / "g.vtp").exists()
+
+
+def point_list(surface, path, delimiter=" ", header=None):
+    """The face centres of `surface` as a point list, without normals."""
+    from vtkmodules.vtkFiltersCore import vtkCellCenters
+
+    centres = vtkCellCenters()
+    centres.SetInputData(surface)
+    centres.Update()
+    xyz = numpy_support.vtk_to_numpy(centres.GetOutput().GetPoints().GetData())
+    with open(path, "w") as f:
+        if header:
+            f.write(header + "\n")
+        for p in xyz:
+            f.write(delimiter.join("%.9g" % v for v in p) + "\n")
+
+
+@pytest.mark.parametrize("name,delimiter,header", [("y.xyz", " ", None), ("y.csv", ",", "X,Y,Z")])
+def test_a_point_list_without_normals_gives_the_sample_graph(tmp_path, name, delimiter, header):
+    from centerlinevote import read_surface
+
+    path = str(tmp_path / name)
+    point_list(read_surface(SAMPLE), path, delimiter, header)
+    out = str(tmp_path / "g.vtp")
+    code, summary, err = run(path, "-o", out, "-R", "8")
+    assert code == 0, err
+    assert "3 branches, 3 ends, 1 junctions" in summary, summary
+    code, _, err = run(path, "-o", out, "-R", "8", "--orientation", "inward")
+    assert code == 4 and "use the automatic orientation" in err, err
+
+
+def y_mask(path, label=1, flat=False):
+    """A Y of three tubes of radius 5, arms 30, voxelised at 1 (a mask), written by VTK."""
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkIOImage import vtkMetaImageWriter, vtkNIFTIImageWriter
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+
+    image = vtkImageData()
+    image.SetDimensions(80, 74, 1 if flat else 16)
+    image.SetOrigin(-40, -20, -7.5)
+    z = np.array([0.0]) if flat else np.arange(16) - 7.5
+    x, y, z = np.meshgrid(np.arange(80) - 40.0, np.arange(74) - 20.0, z, indexing="ij")
+    p = np.stack([x, y, z], -1).reshape(-1, 3, order="F")
+    inside = np.zeros(len(p), bool)
+    for k in range(3):
+        a = np.pi / 2 + 2 * np.pi * k / 3
+        d = np.array([np.cos(a), np.sin(a), 0.0])
+        t = np.clip(p @ d, 0, 30)
+        inside |= np.linalg.norm(p - t[:, None] * d, axis=1) < 5
+    values = numpy_support.numpy_to_vtk((inside * label).astype(np.uint8), deep=True)
+    values.SetName("Mask")
+    image.GetPointData().SetScalars(values)
+    writer = {
+        ".mha": vtkMetaImageWriter,
+        ".nii": vtkNIFTIImageWriter,
+        ".vti": vtkXMLImageDataWriter,
+    }[os.path.splitext(path)[1]]()
+    writer.SetInputData(image)
+    writer.SetFileName(path)
+    writer.Write()
+
+
+@pytest.mark.parametrize("name", ["y.mha", "y.vti", "y.nii"])
+def test_a_segmentation_image_gives_its_graph(tmp_path, name):
+    path = str(tmp_path / name)
+    y_mask(path, label=3)
+    out = str(tmp_path / "g.vtp")
+    code, summary, err = run(path, "-o", out, "--png", str(tmp_path / "p.png"))
+    assert code == 0, err
+    assert "3 branches, 3 ends, 1 junctions" in summary, summary
+    code, summary, err = run(path, "-o", out, "--label", "3")
+    assert code == 0 and "3 branches, 3 ends, 1 junctions" in summary, err + summary
+    code, _, err = run(path, "-o", out, "--label", "2")
+    assert code == 4 and "no voxel of label 2 (the values run from 0 to 3)" in err, err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_a_2d_image_is_refused(tmp_path):
+    path = str(tmp_path / "flat.vti")
+    y_mask(path, flat=True)
+    code, _, err = run(path, "-o", str(tmp_path / "g.vtp"))
+    assert code == 4 and "is 2D (80 x 74 x 1 voxels)" in err, err
+    assert len(err.strip().splitlines()) == 1 and not (tmp_path / "g.vtp").exists()
 
 
 def test_bad_parameters_are_usage_errors(tmp_path):

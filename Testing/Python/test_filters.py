@@ -149,10 +149,15 @@ def test_errors_raise_with_the_filter_message(sample):
 def test_read_surface_refuses_bad_files(tmp_path):
     with pytest.raises(cv.InputError, match="no such file"):
         cv.read_surface(str(tmp_path / "missing.off"))
-    other = tmp_path / "notes.txt"
+    other = tmp_path / "notes.doc"
     other.write_text("hello")
     with pytest.raises(cv.InputError, match="unknown format"):
         cv.read_surface(str(other))
+    # A .txt is a point list: words in it are named with their line.
+    notes = tmp_path / "notes.txt"
+    notes.write_text("hello\n1 2 3\n4 five 6\n")
+    with pytest.raises(cv.InputError, match="line 3: 'five' is not a number"):
+        cv.read_surface(str(notes))
     broken = tmp_path / "broken.off"
     broken.write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n")
     with pytest.raises(cv.InputError, match=r"outside \[0, 3\)"):

@@ -46,10 +46,15 @@ def test_property_ranges_are_the_clamps(p):
     if p.boolean:
         return
     if p.minimum is None and not p.choices:
-        # ParaView has no range domain for IdType properties: the documentation says it.
-        assert p.kind == "int" and "at least 1" in p.documentation
-        setter(0)
-        assert getter() == 1
+        if "at least 1" in p.documentation:
+            # ParaView has no range domain for IdType properties: the documentation says it.
+            assert p.kind == "int"
+            setter(0)
+            assert getter() == 1
+        else:  # no range: any value is kept
+            for value in (-12345, 12345):
+                setter(value)
+                assert getter() == value
         return
     low = p.minimum if p.minimum is not None else min(p.choices.values())
     high = p.maximum if p.maximum is not None else (max(p.choices.values()) if p.choices else None)

@@ -44,7 +44,7 @@ foreach (_file IN LISTS _python_files)
 endforeach ()
 # The parameters' names, documentation and ranges (centerlinevote.parameters): the
 # plugin's property files, one source for ParaView, Python and the command line.
-set(_property_files Accumulation.xml Confidence.xml Graph.xml Geometry.xml Extraction.xml)
+set(_property_files ImageSurface.xml Accumulation.xml Confidence.xml Graph.xml Geometry.xml Extraction.xml)
 set(_properties)
 foreach (_file IN LISTS _property_files)
   set(_source "${PROJECT_SOURCE_DIR}/ParaViewPlugin/Properties/${_file}")

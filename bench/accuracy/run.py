@@ -277,7 +277,15 @@ def variants(surface, truth, view):
     f.Update()
     yield "metres", f.GetOutput(), 0.001
     yield "decimated 5%", decimated(surface), 1.0
-    yield "noisy one-sided cloud", noisy_cloud(surface, truth, view), 1.0
+    cloud = noisy_cloud(surface, truth, view)
+    yield "noisy one-sided cloud", cloud, 1.0
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+    bare = vtkPolyData()
+    bare.ShallowCopy(cloud)
+    bare.GetPointData().SetNormals(None)  # the points alone: normals estimated from them
+    bare.GetPointData().RemoveArray("Normals")
+    yield "bare noisy one-sided cloud", bare, 1.0
 
 
 # ---------------------------------------------------------------- scoring

@@ -6,7 +6,8 @@
         [--vmtk VMTK_PYTHON] [DATA] [name=value ...]
 
 DATA is the folder of VMTK's test data (default ../shared/data/vmtk, see its
-SOURCE.md; never copied into the project). Scores, in units of the local radius of
+SOURCE.md; never copied into the project): its closed surface, its open one, and the
+level-set image they came from (given to the composite as an image). Scores, in units of the local radius of
 VMTK's centerline (its MaximumInscribedSphereRadius at the nearest point):
   p95 / max   distance from our vertices to VMTK's centerline;
   cover       share of VMTK's centerline points within one radius of our graph;
@@ -35,6 +36,15 @@ import run as accuracy  # noqa: E402  (graph_topology)
 
 
 def read(path):
+    if path.endswith(".mha"):
+        # An image: the composite finds its surface. VMTK made its surface and
+        # centerline in the image's voxel frame from the origin -Offset in x and y
+        # (the file's TransformMatrix is diag(-1, -1, 1), which VTK 9.1's reader does
+        # not read): put the image there, as VMTK's tools did.
+        image = cv.read_surface(path)
+        o = image.GetOrigin()
+        image.SetOrigin(-o[0], -o[1], o[2])
+        return image
     reader = vtkSTLReader() if path.endswith(".stl") else vtkXMLPolyDataReader()
     reader.SetFileName(path)
     reader.Update()
@@ -134,7 +144,7 @@ def main():
         "| surface | tool | p95 | max | cover | ends | junctions | vertices | seconds |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
-    for name in ("aorta-surface.vtp", "aorta-surface-open-ends.stl"):
+    for name in ("aorta-surface.vtp", "aorta-surface-open-ends.stl", "aorta-final-levelset.mha"):
         path = os.path.join(data, name)
         surface = read(path)
         start = time.perf_counter()
@@ -147,7 +157,7 @@ def main():
         )
         rows.append(row(name, tool, s, seconds))
         print(rows[-1], flush=True)
-        if vmtk:
+        if vmtk and not name.endswith(".mha"):
             lines, seconds = vmtk_network(vmtk, path)
             s = score(lines, reference)
             rows.append(row(name, "VMTK vmtkCenterlinesNetwork", s, seconds))

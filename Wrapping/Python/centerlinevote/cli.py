@@ -52,6 +52,8 @@ FLAGS = {
     "MaximumNumberOfVoxels": ("--max-voxels", "--maximum-number-of-voxels"),
     "ComputeGeometry": ("--geometry", "--compute-geometry"),
     "ComputeSections": ("--sections", "--compute-sections"),
+    "ImageLabel": ("--label", "--image-label"),
+    "ImageIsoValue": ("--iso-value", "--image-iso-value"),
 }
 
 
@@ -123,7 +125,7 @@ def parser():
     p = argparse.ArgumentParser(
         prog="centerlinevote",
         description="Extract the centerline graph of a tubular shape (pipe, hose, branch, "
-        "vessel) from a surface mesh or an oriented point cloud, including partial, noisy, "
+        "vessel) from a surface mesh or a point cloud (with or without normals), including partial, noisy, "
         "open scans, by confidence vote in a normal accumulation map.",
         epilog=EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -131,7 +133,8 @@ def parser():
     p.add_argument(
         "input",
         metavar="INPUT",
-        help="mesh or oriented point cloud: OFF, PLY, STL, OBJ, VTP or VTK",
+        help="mesh or point cloud: OFF, PLY, STL, OBJ, VTP or VTK; point lists XYZ, TXT, CSV, PTS; "
+        "LAS, LAZ (with the Python package laspy)",
     )
     p.add_argument(
         "-o",
@@ -141,6 +144,7 @@ def parser():
         help="the centerline graph (VTK XML PolyData)",
     )
     titles = {
+        "ImageSurface": "an image input (.vti, .mha, .mhd, .nii, .nii.gz, .nrrd): its surface",
         "Accumulation": "step 1, accumulation",
         "Confidence": "step 2, vote",
         "Graph": "step 3, graph",
@@ -474,6 +478,8 @@ def main(argv=None):
                 % (args.input, extract.GetEffectiveAccumulationDistance()),
             )
         try:
+            if surface.IsA("vtkImageData"):  # the surface found in it
+                surface = extract.GetImageSurfaceFilter().GetOutput()
             write_outputs(args, outputs, surface, extract)
             if interrupt.received is not None:
                 return fail(EXIT_INTERRUPTED, "interrupted: no file was written")

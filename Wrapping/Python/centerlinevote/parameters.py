@@ -10,9 +10,10 @@ import functools
 import os
 import xml.etree.ElementTree as ElementTree
 
-#: The filters the composite runs: their property file and their class (the three steps,
-#: then the measures).
+#: The filters the composite runs: their property file and their class (an image's
+#: surface, the three steps, then the measures).
 STAGES = (
+    ("ImageSurface", "vtkImageSurface"),
     ("Accumulation", "vtkNormalAccumulation"),
     ("Confidence", "vtkAccumulationConfidence"),
     ("Graph", "vtkGeodesicCenterlineGraph"),
