@@ -227,6 +227,32 @@ def test_a_lidar_file_without_laspy_says_what_to_install(tmp_path):
     assert len(err.strip().splitlines()) == 1 and not (tmp_path / "g.vtp").exists()
 
 
+@pytest.mark.parametrize("extension", ["las", "laz"])
+def test_a_lidar_file_gives_the_sample_graph(tmp_path, extension):
+    """With laspy (the [lidar] extra; CI runs this in the pip-installed venv)."""
+    laspy = pytest.importorskip("laspy")
+    if extension == "laz":
+        pytest.importorskip("lazrs")
+    from vtkmodules.vtkFiltersCore import vtkCellCenters
+
+    from centerlinevote import read_surface
+
+    centres = vtkCellCenters()
+    centres.SetInputData(read_surface(SAMPLE))
+    centres.Update()
+    xyz = numpy_support.vtk_to_numpy(centres.GetOutput().GetPoints().GetData())
+    header = laspy.LasHeader(point_format=3, version="1.4")
+    header.scales = np.array([0.001, 0.001, 0.001])
+    header.offsets = xyz.min(0)
+    las = laspy.LasData(header)
+    las.x, las.y, las.z = xyz[:, 0], xyz[:, 1], xyz[:, 2]
+    path = str(tmp_path / ("scan." + extension))
+    las.write(path)
+    code, summary, err = run(path, "-o", str(tmp_path / "g.vtp"), "-R", "8")
+    assert code == 0, err
+    assert "3 branches, 3 ends, 1 junctions" in summary, summary
+
+
 def point_list(surface, path, delimiter=" ", header=None):
     """The face centres of `surface` as a point list, without normals."""
     from vtkmodules.vtkFiltersCore import vtkCellCenters
