@@ -319,6 +319,11 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
     return true;
   }
   SampleCells cells;
+  if (nGhosts == 0) // (no copy of the samples: a dense cloud's are most of the memory)
+  {
+    cells = GatherCells(samples.Origins.data(), samples.Normals.data(), n, side);
+  }
+  else
   {
     std::vector<double> xyz(samples.Origins);
     std::vector<float> normals(samples.Normals);
