@@ -164,7 +164,12 @@ SampleCells GatherCells(const double* xyz, const float* normals, vtkIdType n, do
       ++end;
     }
     double centroid[3] = { 0, 0, 0 }, normal[3] = { 0, 0, 0 };
-    const float* reference = normals + 3 * keys[k].second;
+    const float* reference = normals + 3 * keys[k].second; // the first non-zero normal
+    for (vtkIdType j = k; j < end && reference[0] == 0 && reference[1] == 0 && reference[2] == 0;
+         ++j)
+    {
+      reference = normals + 3 * keys[j].second;
+    }
     for (vtkIdType j = k; j < end; ++j)
     {
       const vtkIdType s = keys[j].second;

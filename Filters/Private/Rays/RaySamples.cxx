@@ -16,13 +16,14 @@
 #include "vtkIdList.h"
 #include "vtkKdTreePointLocator.h"
 #include "vtkNew.h"
-#include "vtkPCANormalEstimation.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
+#include "vtk_eigen.h"
+#include VTK_EIGEN(Eigenvalues)
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
 
@@ -86,34 +87,69 @@ vtkIdType CountNonFinitePoints(vtkPoints* points)
   return bad.load();
 }
 
-// The points' normals from the points alone: the plane of each point's
-// PointsPerNormal nearest (PCA, vtkPCANormalEstimation), their sign as computed
-// (arbitrary: the automatic orientation decides each ray's way). Null when the
-// cloud has too few points for a plane.
+// A bare cloud's normals, where rays start (`keep`, or every sample when empty): the
+// plane of each sample's PointsPerNormal nearest samples (PCA), its sign as
+// computed (arbitrary: the automatic orientation decides each ray's way). Only the
+// samples that cast rays need one (vtkPCANormalEstimation fits every point: a
+// million-point cloud took 14 s a pass, three passes a run, for a few thousand rays).
 constexpr int PointsPerNormal = 16;
-vtkSmartPointer<vtkDataArray> EstimatePointNormals(vtkPoints* points)
+bool EstimateNormals(
+  RaySamples& samples, const std::vector<char>& keep, const StageProgress& progress)
 {
-  if (points->GetNumberOfPoints() < PointsPerNormal)
-  {
-    return nullptr;
-  }
+  const vtkIdType n = samples.GetNumberOfSamples();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  std::copy(samples.Origins.begin(), samples.Origins.end(),
+    static_cast<double*>(points->GetVoidPointer(0)));
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(points);
-  vtkNew<vtkPCANormalEstimation> estimate;
-  estimate->SetInputData(cloud);
-  estimate->SetSampleSize(PointsPerNormal);
-  estimate->SetNormalOrientationToAsComputed();
   // A k-d tree: uniform bins over the bounding box hold thousands of points each
   // where thin tubes cross a wide box.
   vtkNew<vtkKdTreePointLocator> locator;
-  estimate->SetLocator(locator);
-  estimate->Update();
-  return estimate->GetOutput()->GetPointData()->GetNormals();
+  locator->SetDataSet(cloud);
+  locator->BuildLocator(); // once, on this thread: the queries below are then thread safe
+  vtkSMPThreadLocalObject<vtkIdList> nearest;
+  return ForInBatches(
+    n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkIdList* ids = nearest.Local();
+      for (vtkIdType s = begin; s < end; ++s)
+      {
+        if (!keep.empty() && !keep[s])
+        {
+          continue;
+        }
+        locator->FindClosestNPoints(PointsPerNormal, &samples.Origins[3 * s], ids);
+        const vtkIdType m = ids->GetNumberOfIds();
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (vtkIdType k = 0; k < m; ++k)
+        {
+          mean += Eigen::Map<const Eigen::Vector3d>(&samples.Origins[3 * ids->GetId(k)]);
+        }
+        mean /= static_cast<double>(std::max<vtkIdType>(m, 1));
+        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+        for (vtkIdType k = 0; k < m; ++k)
+        {
+          const Eigen::Vector3d d =
+            Eigen::Map<const Eigen::Vector3d>(&samples.Origins[3 * ids->GetId(k)]) - mean;
+          cov += d * d.transpose();
+        }
+        const Eigen::Vector3d normal =
+          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
+        for (int a = 0; a < 3; ++a)
+        {
+          samples.Normals[3 * s + a] = static_cast<float>(normal[a]);
+        }
+      }
+    },
+    progress);
 }
 
 bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string& error)
 {
-  vtkSmartPointer<vtkDataArray> normals = FindNormals(input->GetPointData());
+  vtkDataArray* normals = FindNormals(input->GetPointData());
   const vtkIdType n = input->GetNumberOfPoints();
   if (!normals)
   {
@@ -125,8 +161,7 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
               "place: no normal can be estimated from them";
       return false;
     }
-    normals = EstimatePointNormals(input->GetPoints());
-    if (!normals)
+    if (n < PointsPerNormal)
     {
       error = "the input has no faces and no point normals, and too few points to estimate "
               "them from (" +
@@ -134,6 +169,21 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
         std::to_string(PointsPerNormal) + " nearest)";
       return false;
     }
+    // Every point a sample; its normal estimated once the rays are chosen.
+    samples.FromPointCloud = true;
+    samples.NormalsEstimated = true;
+    samples.Origins.resize(3 * n);
+    samples.Normals.assign(3 * n, 0.0f);
+    vtkPoints* points = input->GetPoints();
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          points->GetPoint(i, &samples.Origins[3 * i]);
+        }
+      });
+    return true;
   }
   std::vector<char> valid(n);
   vtkSMPTools::For(0, n,
@@ -387,8 +437,12 @@ bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   }
   const std::vector<char> keep =
     samples.FromPointCloud ? ThinDenseCloud(samples, grid.Spacing, density) : std::vector<char>();
-  if (!SmoothNormals(
-        samples, smoothingRadius, ranks, progress.Part(0.3, 1), keep.empty() ? nullptr : &keep))
+  if (samples.NormalsEstimated && !EstimateNormals(samples, keep, progress.Part(0.3, 0.5)))
+  {
+    return false;
+  }
+  if (!SmoothNormals(samples, smoothingRadius, ranks,
+        progress.Part(samples.NormalsEstimated ? 0.5 : 0.3, 1), keep.empty() ? nullptr : &keep))
   {
     return false;
   }

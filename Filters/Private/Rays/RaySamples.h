@@ -28,8 +28,10 @@ struct RaySamples
   std::vector<float> Normals;  // 3 per sample, unit length
   /** The area of the surface sampled (0 for a point cloud). */
   double SurfaceArea = 0;
-  /** True when the samples are the points of an oriented point cloud. */
+  /** True when the samples are the points of a point cloud. */
   bool FromPointCloud = false;
+  /** True when the cloud had no normals: they are estimated from the points. */
+  bool NormalsEstimated = false;
   /** Input elements (faces or points) skipped for a zero or non-finite normal. */
   vtkIdType Skipped = 0;
   /** Points of a dense cloud that cast no ray (see BuildRaySamples). */
