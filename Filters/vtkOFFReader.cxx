@@ -109,19 +109,10 @@ int vtkOFFReader::RequestData(
     vtkErrorMacro("No FileName: set the OFF file to read.");
     return 0;
   }
-  std::ifstream file(this->FileName, std::ios::binary | std::ios::ate);
-  if (!file)
+  std::string buffer, error;
+  if (!centerlinevote::ReadWholeFile(this->FileName, buffer, error))
   {
-    vtkErrorMacro("Cannot open '" << this->FileName << "'.");
-    return 0;
-  }
-  const std::streamoff size = file.tellg();
-  std::string buffer(static_cast<size_t>(std::max<std::streamoff>(size, 0)), '\0');
-  file.seekg(0);
-  file.read(&buffer[0], size);
-  if (!file)
-  {
-    vtkErrorMacro("Cannot read '" << this->FileName << "'.");
+    vtkErrorMacro(<< error);
     return 0;
   }
   return this->Parse(buffer, "'" + this->FileName + "'", output);

@@ -11,6 +11,8 @@
 
 #include <cctype>
 #include <charconv>
+#include <fstream>
+#include <string>
 #include <string_view>
 #include <system_error>
 
@@ -150,6 +152,30 @@ private:
   char Delimiter = 0;
   size_t Position = 0;
 };
+
+/**
+ * The whole of file `name` in `buffer` (a text reader parses it at once); false,
+ * with `error` a sentence, when it cannot be opened or read.
+ */
+inline bool ReadWholeFile(const std::string& name, std::string& buffer, std::string& error)
+{
+  std::ifstream file(name, std::ios::binary | std::ios::ate);
+  if (!file)
+  {
+    error = "Cannot open '" + name + "'.";
+    return false;
+  }
+  const std::streamoff size = file.tellg();
+  buffer.assign(static_cast<size_t>(size > 0 ? size : 0), '\0');
+  file.seekg(0);
+  file.read(&buffer[0], size);
+  if (!file)
+  {
+    error = "Cannot read '" + name + "'.";
+    return false;
+  }
+  return true;
+}
 
 } // namespace centerlinevote
 
