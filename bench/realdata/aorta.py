@@ -3,7 +3,7 @@
 """VMTK's test aorta against VMTK's own centerline, at CenterlineVote's defaults.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/realdata/aorta.py \
-        [--vmtk VMTK_PYTHON] [DATA] [name=value ...]
+        [--vmtk VMTK_PYTHON] [--kimimaro KIMIMARO_PYTHON] [DATA] [name=value ...]
 
 DATA is the folder of VMTK's test data (default ../shared/data/vmtk, see its
 SOURCE.md; never copied into the project): its closed surface, its open one, and the
@@ -15,7 +15,8 @@ VMTK's centerline (its MaximumInscribedSphereRadius at the nearest point):
 Extra arguments after DATA are passed to extract_centerline as name=value. With
 --vmtk (the Python of a venv with `pip install vmtk`, see ../shared/TOOLCHAIN.md),
 VMTK's seedless network centerlines (bench/realdata/vmtk_centerlines.py) are scored
-the same way, live. Appends its table to bench/results/aorta.md.
+the same way, live; with --kimimaro (a venv with `pip install kimimaro`), kimimaro's
+TEASAR skeleton of the level set's inside (bench/realdata/kimimaro_skeleton.py). Appends its table to bench/results/aorta.md.
 """
 import os
 import subprocess
@@ -125,11 +126,48 @@ def vmtk_network(python, surface_path):
         return read(out), float(run.stdout.strip().splitlines()[-1])
 
 
+def kimimaro_skeleton(python, image):
+    """kimimaro's TEASAR skeleton of the level set's inside (bench/realdata/kimimaro_skeleton.py,
+    run with `python`, a venv with kimimaro), as polylines in world units, and its seconds."""
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+    dims = image.GetDimensions()
+    values = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(dims[::-1])  # z, y, x
+    mask = np.transpose(values < 0, (2, 1, 0))
+    with tempfile.TemporaryDirectory() as tmp:
+        mask_path, out = os.path.join(tmp, "mask.npz"), os.path.join(tmp, "skeleton.npz")
+        np.savez(mask_path, mask=mask, spacing=np.array(image.GetSpacing()))
+        run = subprocess.run(
+            [python, os.path.join(HERE, "kimimaro_skeleton.py"), mask_path, out],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        skeleton = np.load(out)
+        vertices = skeleton["vertices"] + np.array(image.GetOrigin())
+        edges = skeleton["edges"]
+    points = vtkPoints()
+    for p in vertices:
+        points.InsertNextPoint(*p)
+    lines = vtkCellArray()
+    for a, b in edges:
+        lines.InsertNextCell(2, [int(a), int(b)])
+    poly = vtkPolyData()
+    poly.SetPoints(points)
+    poly.SetLines(lines)
+    return poly, float(run.stdout.strip().splitlines()[-1])
+
+
 def main():
     args = sys.argv[1:]
-    vmtk = None
-    if args[:1] == ["--vmtk"]:
-        vmtk, args = args[1], args[2:]
+    vmtk = kimimaro = None
+    while args[:1] in (["--vmtk"], ["--kimimaro"]):
+        if args[0] == "--vmtk":
+            vmtk = args[1]
+        else:
+            kimimaro = args[1]
+        args = args[2:]
     data = (
         args[0]
         if args and "=" not in args[0]
@@ -157,6 +195,11 @@ def main():
         )
         rows.append(row(name, tool, s, seconds))
         print(rows[-1], flush=True)
+        if kimimaro and name.endswith(".mha"):
+            lines, seconds = kimimaro_skeleton(kimimaro, surface)
+            s = score(lines, reference)
+            rows.append(row(name, "kimimaro (TEASAR, of the mask < 0)", s, seconds))
+            print(rows[-1], flush=True)
         if vmtk and not name.endswith(".mha"):
             lines, seconds = vmtk_network(vmtk, path)
             s = score(lines, reference)
