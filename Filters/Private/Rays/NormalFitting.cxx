@@ -84,7 +84,7 @@ std::vector<double> GhostSamples(const RaySamples& samples, double radius, const
 }
 
 std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
-  const double* xyz, vtkIdType n, double& side)
+  const double* xyz, vtkIdType n, double& side, const StageProgress& progress)
 {
   constexpr double inf = std::numeric_limits<double>::infinity();
   double low[3] = { inf, inf, inf }, high[3] = { -inf, -inf, -inf };
@@ -131,7 +131,31 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
         keys[s] = { key, s };
       }
     });
-  vtkSMPTools::Sort(keys.begin(), keys.end()); // by cell, then by sample: the same for any threads
+  // By cell, then by sample: the same for any threads. In chunks of 2^20, then merged
+  // in rounds, so that the user can stop it between two (a single sort of 9 million
+  // keys took 1 s, 5 s under the sanitizers, that nothing could interrupt).
+  const vtkIdType chunk = vtkIdType(1) << 20;
+  const vtkIdType chunks = (n + chunk - 1) / chunk;
+  for (vtkIdType c = 0; c < chunks; ++c)
+  {
+    vtkSMPTools::Sort(keys.begin() + c * chunk, keys.begin() + std::min(n, (c + 1) * chunk));
+    if (!progress.Report(0.5 * static_cast<double>(c + 1) / static_cast<double>(chunks)))
+    {
+      return {};
+    }
+  }
+  for (vtkIdType width = chunk; width < n; width *= 2)
+  {
+    for (vtkIdType begin = 0; begin + width < n; begin += 2 * width)
+    {
+      std::inplace_merge(keys.begin() + begin, keys.begin() + begin + width,
+        keys.begin() + std::min(n, begin + 2 * width));
+      if (!progress.Report(0.5 + 0.5 * static_cast<double>(width) / static_cast<double>(n)))
+      {
+        return {};
+      }
+    }
+  }
   return keys;
 }
 
@@ -150,13 +174,26 @@ struct SampleCells
 
 // The cells of side `side` (anchored at the world's origin, so that they do not
 // depend on which samples a process holds) that hold any of the `n` samples.
-SampleCells GatherCells(const double* xyz, const float* normals, vtkIdType n, double side)
+bool GatherCells(const double* xyz, const float* normals, vtkIdType n, double side,
+  SampleCells& cells, const StageProgress& progress)
 {
-  const std::vector<std::pair<uint64_t, vtkIdType>> keys = SortIntoCells(xyz, n, side);
-  SampleCells cells;
-  cells.Members.resize(n);
-  for (vtkIdType k = 0; k < n;)
+  const std::vector<std::pair<uint64_t, vtkIdType>> keys =
+    SortIntoCells(xyz, n, side, progress.Part(0, 0.7));
+  if (static_cast<vtkIdType>(keys.size()) != n)
   {
+    return false; // stopped
+  }
+  cells.Members.resize(n);
+  for (vtkIdType k = 0, next = vtkIdType(1) << 20; k < n;)
+  {
+    if (k >= next)
+    {
+      next += vtkIdType(1) << 20;
+      if (!progress.Part(0.7, 1).Report(static_cast<double>(k) / static_cast<double>(n)))
+      {
+        return false;
+      }
+    }
     cells.Starts.push_back(k);
     vtkIdType end = k + 1;
     while (end < n && keys[end].first == keys[k].first)
@@ -193,7 +230,7 @@ SampleCells GatherCells(const double* xyz, const float* normals, vtkIdType n, do
     k = end;
   }
   cells.Starts.push_back(n);
-  return cells;
+  return true;
 }
 
 // The quadric that fits the cells around a centre best, each weighted by its
@@ -324,9 +361,13 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
     return true;
   }
   SampleCells cells;
+  const StageProgress gathering = progress.Part(0, 0.2);
   if (nGhosts == 0) // (no copy of the samples: a dense cloud's are most of the memory)
   {
-    cells = GatherCells(samples.Origins.data(), samples.Normals.data(), n, side);
+    if (!GatherCells(samples.Origins.data(), samples.Normals.data(), n, side, cells, gathering))
+    {
+      return false;
+    }
   }
   else
   {
@@ -337,7 +378,10 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
       xyz.insert(xyz.end(), &ghosts[6 * g], &ghosts[6 * g] + 3);
       normals.insert(normals.end(), &ghosts[6 * g + 3], &ghosts[6 * g + 3] + 3);
     }
-    cells = GatherCells(xyz.data(), normals.data(), n + nGhosts, side);
+    if (!GatherCells(xyz.data(), normals.data(), n + nGhosts, side, cells, gathering))
+    {
+      return false;
+    }
   }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -428,7 +472,7 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
         }
       }
     },
-    progress);
+    progress.Part(0.2, 1));
   if (done)
   {
     samples.Normals.swap(smoothed);

@@ -42,10 +42,10 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
  * them, cells anchored at the world's origin (the same whichever points a process
  * holds): (the cell's key, the point), by key then by point, the same for any
  * number of threads. `side` grows (doubles) in the unlikely case that 2^63 cells
- * would not span the points.
+ * would not span the points. Reports `progress`; empty when the user stopped it.
  */
 std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
-  const double* xyz, vtkIdType n, double& side);
+  const double* xyz, vtkIdType n, double& side, const StageProgress& progress = StageProgress());
 
 } // namespace centerlinevote
 

@@ -238,13 +238,18 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
 // of a cell of c points is kept with probability min(1, density / 1.5 / c), drawn
 // from a hash of its coordinates: the same for any order, threads or pieces. Empty
 // (keep all) when no cell holds more. Every point still informs the normal fitting.
-std::vector<char> ThinDenseCloud(const RaySamples& samples, double voxel, double density)
+std::vector<char> ThinDenseCloud(
+  const RaySamples& samples, double voxel, double density, const StageProgress& progress)
 {
   const vtkIdType n = samples.GetNumberOfSamples();
   const double wanted = density / 1.5;
   double side = voxel;
   const std::vector<std::pair<uint64_t, vtkIdType>> keys =
-    SortIntoCells(samples.Origins.data(), n, side);
+    SortIntoCells(samples.Origins.data(), n, side, progress);
+  if (static_cast<vtkIdType>(keys.size()) != n)
+  {
+    return {}; // stopped: the next stage sees it too
+  }
   std::vector<char> keep(n, 1);
   bool thinned = false;
   for (vtkIdType k = 0; k < n;)
@@ -435,8 +440,9 @@ bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   {
     return false;
   }
-  const std::vector<char> keep =
-    samples.FromPointCloud ? ThinDenseCloud(samples, grid.Spacing, density) : std::vector<char>();
+  const std::vector<char> keep = samples.FromPointCloud
+    ? ThinDenseCloud(samples, grid.Spacing, density, progress.Part(0.3, 0.35))
+    : std::vector<char>();
   if (samples.NormalsEstimated && !EstimateNormals(samples, keep, progress.Part(0.3, 0.5)))
   {
     return false;
