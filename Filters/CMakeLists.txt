@@ -42,7 +42,8 @@ set(private
   Rays/RayCasting
   Rays/RaySamples
   Rays/Votes
-  Rays/VoxelGrid)
+  Rays/VoxelGrid
+  Rays/Walls)
 set(private_headers
   Private/Geometry.h
   Private/Graph/Scales.h

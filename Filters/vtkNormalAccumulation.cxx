@@ -12,6 +12,7 @@
 #include "Private/Rays/RayCasting.h"
 #include "Private/Rays/RaySamples.h"
 #include "Private/Rays/VoxelGrid.h"
+#include "Private/Rays/Walls.h"
 #include "vtkDataArray.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -49,6 +50,9 @@ namespace
 // side of a tube. Chosen on the accuracy benchmark with the plane fit: 0.12, 0.15,
 // 0.18, 0.21 passed 22/35 (subset), 56, 60, 58 of 70; not re-tuned for the quadric.
 constexpr double DefaultSmoothingShare = 0.18;
+// How far, in estimated ray lengths, a ray looks for the wall it stops at (a
+// neuron's soma is 6 of its neurites' lengths across).
+constexpr double WallReach = 8;
 
 using centerlinevote::RaySamples;
 using centerlinevote::VoxelGrid;
@@ -205,7 +209,8 @@ double vtkNormalAccumulation::ResolveAccumulationDistance(vtkPolyData* input, st
     error = this->EstimateError;
     return this->Estimated;
   }
-  this->Estimated = Estimate(input, this->EstimateError, this->Controller);
+  this->Estimated =
+    Estimate(input, this->EstimateError, this->Controller, &this->EstimatedFromWalls);
   this->EstimatedFor = input;
   this->EstimateTime.Modified();
   error = this->EstimateError;
@@ -410,6 +415,22 @@ int vtkNormalAccumulation::RequestData(
   }
   this->UpdateProgress(0.3);
 
+  // On a closed surface, with the ray length estimated from its walls, a ray that
+  // meets no wall within that length goes on across a cavity as wide as it is
+  // long (a neuron's soma), within WallReach lengths (Walls.h).
+  const bool ownLengths = this->AccumulationDistance == 0 && this->EstimatedFromWalls;
+  if (ownLengths)
+  {
+    centerlinevote::WallMap walls;
+    centerlinevote::BuildWallMap(grid, samples, ranks, walls);
+    centerlinevote::CrossCavities(
+      grid, walls, dacc, WallReach * dacc, samples, StageProgress(this, 0.3, 0.35, alone));
+    if (ranks.Any(centerlinevote::AbortRequested(this)))
+    {
+      return 1;
+    }
+  }
+
   const vtkIdType nRays = samples.GetNumberOfSamples();
   std::vector<char> alongNormal(nRays, this->OrientationMode == INWARD ? 1 : 0);
   VoxelLayout layout;
@@ -424,7 +445,7 @@ int vtkNormalAccumulation::RequestData(
     vtkIdType walked = 0;
     centerlinevote::MarkBlocks(grid, layout, samples, dacc,
       this->OrientationMode == AUTOMATIC ? nullptr : &alongNormal, maximumBlocks, blocks,
-      StageProgress(this, 0.3, 0.4, alone), &walked);
+      StageProgress(this, ownLengths ? 0.35 : 0.3, 0.4, alone), &walked);
     if (ranks.Any(centerlinevote::AbortRequested(this)))
     {
       return 1;
@@ -487,9 +508,9 @@ double vtkNormalAccumulation::EstimateAccumulationDistance(vtkPolyData* surface)
 
 //------------------------------------------------------------------------------
 double vtkNormalAccumulation::Estimate(
-  vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller)
+  vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller, bool* fromWalls)
 {
-  return centerlinevote::EstimateAccumulationDistance(surface, error, controller);
+  return centerlinevote::EstimateAccumulationDistance(surface, error, controller, fromWalls);
 }
 
 //------------------------------------------------------------------------------

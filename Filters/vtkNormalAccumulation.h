@@ -73,7 +73,10 @@ public:
   /**
    * Length of every ray, in world units: set it larger than the radius of the
    * widest tube. 0 (the default) estimates it with EstimateAccumulationDistance,
-   * which is right for plain tubes; set it for real work.
+   * which is right for plain tubes; set it for real work. When it is estimated
+   * from the walls of a closed surface, a ray that meets no wall within it goes on
+   * across a cavity wider than it is long (a neuron's soma), up to 8 times it, to
+   * the wall across; the output's field data RayLengths then holds each ray's.
    */
   vtkSetClampMacro(AccumulationDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(AccumulationDistance, double);
@@ -190,13 +193,17 @@ protected:
   std::string VoxelSizeOrigin() const;
   /** AccumulationDistance, or its estimate for `input` (kept while nothing changes). */
   double ResolveAccumulationDistance(vtkPolyData* input, std::string& error);
-  /** EstimateAccumulationDistance, with the error of the input when it cannot give rays. */
-  static double Estimate(
-    vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller);
+  /**
+   * EstimateAccumulationDistance, with the error of the input when it cannot give
+   * rays, and whether it came from the walls of a closed surface (`fromWalls`).
+   */
+  static double Estimate(vtkPolyData* surface, std::string& error,
+    vtkMultiProcessController* controller, bool* fromWalls = nullptr);
 
   double AccumulationDistance = 0.0;
   double EffectiveAccumulationDistance = 0.0;
   double Estimated = 0.0;
+  bool EstimatedFromWalls = false;
   std::string EstimateError;
   vtkPolyData* EstimatedFor = nullptr; // compared, never dereferenced
   vtkTimeStamp EstimateTime;

@@ -7,6 +7,7 @@ add_executable(CenterlineVoteTests
   TestAccumulationConfidence.cxx
   TestGeodesicCenterlineGraph.cxx
   TestGraphStages.cxx
+  TestRayStages.cxx
   TestCenterlineExtraction.cxx
   TestCenterlineGeometry.cxx
   TestOFFReader.cxx

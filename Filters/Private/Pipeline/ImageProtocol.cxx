@@ -150,6 +150,17 @@ void WriteAccumulation(vtkImageData* image, const VoxelLayout& layout, vtkDataAr
   normals->SetNumberOfTuples(nRays);
   std::copy(samples.Normals.begin(), samples.Normals.end(), normals->GetPointer(0));
   fd->AddArray(normals);
+  if (!samples.Lengths.empty()) // each ray's own length, the way it was cast
+  {
+    vtkNew<vtkFloatArray> lengths;
+    lengths->SetName(names::RayLengths);
+    lengths->SetNumberOfTuples(nRays);
+    for (vtkIdType s = 0; s < nRays; ++s)
+    {
+      lengths->SetValue(s, static_cast<float>(samples.Length(s, alongNormal[s], length)));
+    }
+    fd->AddArray(lengths);
+  }
   vtkNew<vtkIdTypeArray> size;
   size->SetName(names::AccumulatedSurface);
   size->SetNumberOfTuples(2);
@@ -181,6 +192,11 @@ bool ReadRays(vtkImageData* image, RayRecord& rays)
   auto* normals = vtkFloatArray::SafeDownCast(fd->GetAbstractArray(names::RayNormals));
   auto* size = vtkIdTypeArray::SafeDownCast(fd->GetAbstractArray(names::AccumulatedSurface));
   const vtkIdType nBits = rays.AlongNormal->GetNumberOfTuples();
+  auto* lengths = vtkFloatArray::SafeDownCast(fd->GetAbstractArray(names::RayLengths));
+  if (lengths && lengths->GetNumberOfComponents() == 1 && lengths->GetNumberOfTuples() == nBits)
+  {
+    rays.Lengths = lengths;
+  }
   if (origins && normals && size && size->GetNumberOfTuples() == 2 &&
     origins->GetNumberOfComponents() == 3 && normals->GetNumberOfComponents() == 3 &&
     origins->GetNumberOfTuples() == nBits && normals->GetNumberOfTuples() == nBits)

@@ -61,6 +61,7 @@ constexpr const char* RayAlongNormal = "RayAlongNormal"; // per ray, 1: cast alo
 constexpr const char* MinimumAccumulation = "MinimumAccumulation";
 constexpr const char* RayOrigins = "RayOrigins";
 constexpr const char* RayNormals = "RayNormals";
+constexpr const char* RayLengths = "RayLengths";                 // per ray, when rays stop at walls
 constexpr const char* AccumulatedSurface = "AccumulatedSurface"; // its points and cells
 constexpr const char* Blocks = "AccumulationBlocks"; // per slot its block, when held in blocks
 }
@@ -78,6 +79,7 @@ struct RayRecord
   vtkBitArray* AlongNormal = nullptr; // names::RayAlongNormal
   vtkDoubleArray* Origins = nullptr;  // names::RayOrigins: null (with Normals) when not carried
   vtkFloatArray* Normals = nullptr;   // names::RayNormals
+  vtkFloatArray* Lengths = nullptr;   // names::RayLengths: null when all rays have Length
   vtkIdType SurfacePoints = -1;       // names::AccumulatedSurface: the accumulated surface's size
   vtkIdType SurfaceCells = -1;
 };

@@ -36,17 +36,27 @@ Ranks::Ranks(vtkMultiProcessController* controller)
 
 void Ranks::Sum(vtkTypeUInt32* values, vtkIdType n) const
 {
+  this->Reduce(values, n, vtkCommunicator::SUM_OP);
+}
+
+void Ranks::Or(vtkTypeUInt32* values, vtkIdType n) const
+{
+  this->Reduce(values, n, vtkCommunicator::BITWISE_OR_OP);
+}
+
+void Ranks::Reduce(vtkTypeUInt32* values, vtkIdType n, int operation) const
+{
   if (!this->Parallel())
   {
     return;
   }
-  std::vector<unsigned int> sum(static_cast<size_t>(std::min(n, Slice)));
+  std::vector<unsigned int> all(static_cast<size_t>(std::min(n, Slice)));
   for (vtkIdType begin = 0; begin < n; begin += Slice)
   {
     const vtkIdType length = std::min(Slice, n - begin);
     this->Controller->AllReduce(
-      reinterpret_cast<unsigned int*>(values + begin), sum.data(), length, vtkCommunicator::SUM_OP);
-    std::copy(sum.begin(), sum.begin() + length, values + begin);
+      reinterpret_cast<unsigned int*>(values + begin), all.data(), length, operation);
+    std::copy(all.begin(), all.begin() + length, values + begin);
   }
 }
 

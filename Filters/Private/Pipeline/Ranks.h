@@ -43,6 +43,8 @@ public:
   void Sum(double* values, vtkIdType n) const;
   vtkIdType Sum(vtkIdType value) const;
   double Sum(double value) const;
+  /** Element-wise bitwise or over the processes, in place. */
+  void Or(vtkTypeUInt32* values, vtkIdType n) const;
   /** True on every process when `value` is true on some process. */
   bool Any(bool value) const;
   /** The first non-empty message of the processes (in rank order), on every process. */
@@ -66,6 +68,9 @@ public:
   vtkDataObject* UpdateInput(vtkAlgorithm* consumer, int port) const;
 
 private:
+  /** Element-wise `operation` (a vtkCommunicator::StandardOperations) over the processes. */
+  void Reduce(vtkTypeUInt32* values, vtkIdType n, int operation) const;
+
   vtkMultiProcessController* Controller = nullptr;
   int Id = 0;
   int Size = 1;

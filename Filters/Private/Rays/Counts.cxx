@@ -19,7 +19,8 @@ static_assert(sizeof(std::atomic<vtkTypeUInt32>) == sizeof(vtkTypeUInt32) &&
   "the accumulation is counted with lock-free atomics in place");
 
 // Walks sample s's ray along its normal, against it, or both ways when
-// `alongNormal` is null (1 per sample: along, 0: against).
+// `alongNormal` is null (1 per sample: along, 0: against); `length` unless the
+// samples have their own lengths.
 template <typename Visitor>
 void WalkSample(const VoxelGrid& grid, const RaySamples& samples, double length,
   const std::vector<char>* alongNormal, vtkIdType s, Visitor&& visit)
@@ -28,12 +29,12 @@ void WalkSample(const VoxelGrid& grid, const RaySamples& samples, double length,
   const double* o = &samples.Origins[3 * s];
   if (!alongNormal || (*alongNormal)[s])
   {
-    WalkRay(grid, o, n, length, visit);
+    WalkRay(grid, o, n, samples.Length(s, true, length), visit);
   }
   if (!alongNormal || !(*alongNormal)[s])
   {
     const float against[3] = { -n[0], -n[1], -n[2] };
-    WalkRay(grid, o, against, length, visit);
+    WalkRay(grid, o, against, samples.Length(s, false, length), visit);
   }
 }
 
@@ -78,10 +79,10 @@ struct ChooseFunctor
   const std::atomic<vtkTypeUInt32>* Counts;
   std::vector<char>& AlongNormal;
 
-  vtkTypeUInt32 MaximumOnRay(const double* o, const float* d) const
+  vtkTypeUInt32 MaximumOnRay(const double* o, const float* d, double length) const
   {
     vtkTypeUInt32 best = 0;
-    WalkRay(this->Grid, o, d, this->Length,
+    WalkRay(this->Grid, o, d, length,
       [&](vtkIdType v, int i, int j, int k)
       {
         const vtkIdType at = this->Layout.Index(v, i, j, k);
@@ -99,7 +100,8 @@ struct ChooseFunctor
       const float against[3] = { -n[0], -n[1], -n[2] };
       const double* o = &this->Samples.Origins[3 * s];
       // A tie keeps the usual convention of meshes: normals point outward.
-      this->AlongNormal[s] = this->MaximumOnRay(o, n) > this->MaximumOnRay(o, against);
+      this->AlongNormal[s] = this->MaximumOnRay(o, n, this->Samples.Length(s, true, this->Length)) >
+        this->MaximumOnRay(o, against, this->Samples.Length(s, false, this->Length));
     }
   }
 };

@@ -251,8 +251,12 @@ double FromTheWalls(
 } // namespace
 
 double EstimateAccumulationDistance(
-  vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller)
+  vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller, bool* fromWalls)
 {
+  if (fromWalls)
+  {
+    *fromWalls = false;
+  }
   const Ranks ranks(controller);
   if (ranks.Sum(surface ? surface->GetNumberOfPoints() : vtkIdType(0)) == 0)
   {
@@ -267,10 +271,14 @@ double EstimateAccumulationDistance(
     return 0;
   }
   // A closed (or nearly closed) surface: its walls give each tube's radius.
-  const double fromWalls = FromTheWalls(surface, bounds, diagonal, ranks);
-  if (fromWalls > 0)
+  const double walls = FromTheWalls(surface, bounds, diagonal, ranks);
+  if (walls > 0)
   {
-    return fromWalls;
+    if (fromWalls)
+    {
+      *fromWalls = true;
+    }
+    return walls;
   }
   // Otherwise a coarse accumulation and vote over the whole shape.
   vtkNew<vtkPolyData> copy;

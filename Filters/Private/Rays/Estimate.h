@@ -22,10 +22,11 @@ namespace centerlinevote
 /**
  * The estimated ray length of `surface` (its piece, on each of the processes of
  * `controller`: collective), 0 when none can be found; `error` then says why when
- * the input cannot give rays at all.
+ * the input cannot give rays at all. `fromWalls` (if given): whether it came from
+ * the distances to the opposite walls (a closed surface), not the coarse pass.
  */
-double EstimateAccumulationDistance(
-  vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller);
+double EstimateAccumulationDistance(vtkPolyData* surface, std::string& error,
+  vtkMultiProcessController* controller, bool* fromWalls = nullptr);
 
 } // namespace centerlinevote
 

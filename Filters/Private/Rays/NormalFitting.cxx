@@ -81,7 +81,7 @@ std::vector<double> GhostSamples(const RaySamples& samples, double radius, const
   }
   return ghosts;
 }
-}
+} // namespace
 
 std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
   const double* xyz, vtkIdType n, double& side, const StageProgress& progress)
@@ -159,6 +159,8 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
   return keys;
 }
 
+namespace
+{
 // Samples gathered in cells: each cell's centroid, its count of samples, the sum
 // of their normals (each turned to agree with the cell's first sample) and which
 // samples it holds.
@@ -331,6 +333,8 @@ Jet FitJet(const SampleCells& cells, vtkIdList* ids, const Eigen::Vector3d& cent
   jet.Residual = weight > 6 ? std::max(0.0, btb - jet.Coefficients.dot(atb)) / (weight - 6) : 0.0;
   return jet;
 }
+
+} // namespace
 
 bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
   const StageProgress& progress, const std::vector<char>* keep)

@@ -48,6 +48,7 @@ bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& ca
     return false;
   }
   casting.Length = rays.Length;
+  casting.Lengths = rays.Lengths ? rays.Lengths->GetPointer(0) : nullptr;
   casting.MinimumCount = static_cast<vtkTypeUInt32>(rays.MinimumCount);
   casting.AlongNormal = rays.AlongNormal;
   const vtkIdType nValues = casting.Layout.NumberOfValues;

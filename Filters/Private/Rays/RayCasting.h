@@ -36,6 +36,7 @@ struct RayCasting
   RaySamples Samples;
   vtkBitArray* AlongNormal = nullptr;
   double Length = 0;
+  const float* Lengths = nullptr; // each ray's own length, when rays stopped at walls
   vtkTypeUInt32 MinimumCount = 1;
   const vtkTypeUInt32* Counts = nullptr;
   std::vector<vtkTypeUInt32> CountsCopy; // when the image's counts are not 32-bit integers
@@ -48,7 +49,7 @@ struct RayCasting
     float d[3];
     this->Direction(s, d);
     return FindVote(this->Grid, this->Layout, this->Counts, this->MinimumCount,
-      &this->Samples.Origins[3 * s], d, this->Length, visited);
+      &this->Samples.Origins[3 * s], d, this->Lengths ? this->Lengths[s] : this->Length, visited);
   }
 };
 

@@ -36,6 +36,17 @@ struct RaySamples
   vtkIdType Skipped = 0;
   /** Points of a dense cloud that cast no ray (see BuildRaySamples). */
   vtkIdType Thinned = 0;
+  /**
+   * The length of each sample's rays, 2 per sample (along the normal, against it),
+   * when they stop at walls (see Walls.h); empty: all rays have the one length.
+   */
+  std::vector<float> Lengths;
+
+  /** The length of sample s's ray along its normal or against it (`uniform`: the one length). */
+  double Length(vtkIdType s, bool alongNormal, double uniform) const
+  {
+    return this->Lengths.empty() ? uniform : this->Lengths[2 * s + (alongNormal ? 0 : 1)];
+  }
 
   vtkIdType GetNumberOfSamples() const { return static_cast<vtkIdType>(this->Normals.size() / 3); }
 };

@@ -20,11 +20,13 @@ namespace centerlinevote
 
 /**
  * Walk the ray origin + t dir, 0 <= t <= length (world units, `dir` unit), over
- * `grid`, calling visit(voxelId, i, j, k) once for every voxel it crosses, in order
- * from the origin. Stops early when visit returns false or the ray leaves the grid.
+ * `grid`, calling visit(voxelId, i, j, k, tIn, tOut) once for every voxel it
+ * crosses, in order from the origin, with the ray's times (in voxels: t / Spacing)
+ * where it enters and leaves the voxel. Stops early when visit returns false or the
+ * ray leaves the grid.
  */
 template <typename Visitor>
-inline void WalkRay(
+inline void WalkRayTimes(
   const VoxelGrid& grid, const double origin[3], const float dir[3], double length, Visitor&& visit)
 {
   const double inv = 1.0 / grid.Spacing;
@@ -62,6 +64,7 @@ inline void WalkRay(
   }
   const vtkIdType nx = grid.Dimensions[0];
   const vtkIdType nxy = nx * grid.Dimensions[1];
+  double tIn = 0;
   for (;;)
   {
     if (idx[0] < 0 || idx[1] < 0 || idx[2] < 0 || idx[0] >= grid.Dimensions[0] ||
@@ -69,19 +72,29 @@ inline void WalkRay(
     {
       return; // the grid is convex: a ray that left it does not come back
     }
-    if (!visit(idx[0] + nx * idx[1] + nxy * idx[2], idx[0], idx[1], idx[2]))
+    const int a =
+      (tMax[0] <= tMax[1]) ? (tMax[0] <= tMax[2] ? 0 : 2) : (tMax[1] <= tMax[2] ? 1 : 2);
+    if (!visit(idx[0] + nx * idx[1] + nxy * idx[2], idx[0], idx[1], idx[2], tIn, tMax[a]))
     {
       return;
     }
-    const int a =
-      (tMax[0] <= tMax[1]) ? (tMax[0] <= tMax[2] ? 0 : 2) : (tMax[1] <= tMax[2] ? 1 : 2);
     if (tMax[a] > len)
     {
       return;
     }
+    tIn = tMax[a];
     idx[a] += step[a];
     tMax[a] += tDelta[a];
   }
+}
+
+/** WalkRayTimes without the times: visit(voxelId, i, j, k). */
+template <typename Visitor>
+inline void WalkRay(
+  const VoxelGrid& grid, const double origin[3], const float dir[3], double length, Visitor&& visit)
+{
+  WalkRayTimes(grid, origin, dir, length,
+    [&visit](vtkIdType v, int i, int j, int k, double, double) { return visit(v, i, j, k); });
 }
 
 /**
