@@ -17,7 +17,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -77,14 +76,7 @@ vtkOFFReader::vtkOFFReader()
 //------------------------------------------------------------------------------
 int vtkOFFReader::CanReadFile(const char* fileName)
 {
-  std::ifstream file(fileName ? fileName : "", std::ios::binary);
-  if (!file)
-  {
-    return 0;
-  }
-  std::string head(1024, '\0');
-  file.read(&head[0], static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(file.gcount()));
+  const std::string head = centerlinevote::ReadHead(fileName, 1024);
   Lines lines(head.data(), head.data() + head.size());
   std::string_view line;
   if (!lines.Next(line))
@@ -100,22 +92,15 @@ int vtkOFFReader::RequestData(
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
-  if (this->ReadFromInputString)
-  {
-    return this->Parse(this->InputString, "input string", output);
-  }
-  if (this->FileName.empty())
-  {
-    vtkErrorMacro("No FileName: set the OFF file to read.");
-    return 0;
-  }
-  std::string buffer, error;
-  if (!centerlinevote::ReadWholeFile(this->FileName, buffer, error))
+  std::string storage, name, error;
+  const std::string* text = centerlinevote::ReaderText(
+    this->ReadFromInputString, this->InputString, this->FileName, "OFF file", storage, name, error);
+  if (!text)
   {
     vtkErrorMacro(<< error);
     return 0;
   }
-  return this->Parse(buffer, "'" + this->FileName + "'", output);
+  return this->Parse(*text, name, output);
 }
 
 //------------------------------------------------------------------------------

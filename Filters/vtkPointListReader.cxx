@@ -18,7 +18,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <string_view>
 #include <vector>
 
@@ -102,14 +101,7 @@ vtkPointListReader::vtkPointListReader()
 //------------------------------------------------------------------------------
 int vtkPointListReader::CanReadFile(const char* fileName)
 {
-  std::ifstream file(fileName ? fileName : "", std::ios::binary);
-  if (!file)
-  {
-    return 0;
-  }
-  std::string head(4096, '\0');
-  file.read(&head[0], static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(file.gcount()));
+  const std::string head = centerlinevote::ReadHead(fileName, 4096);
   Lines lines(head.data(), head.data() + head.size());
   std::string_view line;
   for (int k = 0; k < 8 && lines.Next(line); ++k)
@@ -128,22 +120,15 @@ int vtkPointListReader::RequestData(
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
-  if (this->ReadFromInputString)
-  {
-    return this->Parse(this->InputString, "input string", output);
-  }
-  if (this->FileName.empty())
-  {
-    vtkErrorMacro("No FileName: set the point list to read.");
-    return 0;
-  }
-  std::string buffer, error;
-  if (!centerlinevote::ReadWholeFile(this->FileName, buffer, error))
+  std::string storage, name, error;
+  const std::string* text = centerlinevote::ReaderText(this->ReadFromInputString, this->InputString,
+    this->FileName, "point list", storage, name, error);
+  if (!text)
   {
     vtkErrorMacro(<< error);
     return 0;
   }
-  return this->Parse(buffer, "'" + this->FileName + "'", output);
+  return this->Parse(*text, name, output);
 }
 
 //------------------------------------------------------------------------------

@@ -177,6 +177,47 @@ inline bool ReadWholeFile(const std::string& name, std::string& buffer, std::str
   return true;
 }
 
+/**
+ * The text a reader parses: its input string (`name` "input string") when it
+ * reads from one, else the whole of its file, read into `storage` (`name` the
+ * file's, quoted). Null, with `error` a sentence (`what` names the kind of file),
+ * when there is no file name or the file cannot be read.
+ */
+inline const std::string* ReaderText(bool fromString, const std::string& inputString,
+  const std::string& fileName, const char* what, std::string& storage, std::string& name,
+  std::string& error)
+{
+  if (fromString)
+  {
+    name = "input string";
+    return &inputString;
+  }
+  if (fileName.empty())
+  {
+    error = std::string("No FileName: set the ") + what + " to read.";
+    return nullptr;
+  }
+  if (!ReadWholeFile(fileName, storage, error))
+  {
+    return nullptr;
+  }
+  name = "'" + fileName + "'";
+  return &storage;
+}
+
+/** Up to `bytes` from the start of file `name` (for CanReadFile); empty if it cannot be read. */
+inline std::string ReadHead(const char* name, size_t bytes)
+{
+  std::ifstream file(name ? name : "", std::ios::binary);
+  std::string head(file ? bytes : 0, '\0');
+  if (file)
+  {
+    file.read(&head[0], static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<size_t>(file.gcount()));
+  }
+  return head;
+}
+
 } // namespace centerlinevote
 
 #endif
