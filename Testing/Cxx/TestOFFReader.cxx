@@ -20,26 +20,11 @@ using namespace testshapes;
 
 namespace
 {
-struct Read
-{
-  vtkSmartPointer<vtkPolyData> Output;
-  std::string Errors;
-};
+using Read = ReadResult;
 
 Read ReadText(const std::string& text, const std::string& name)
 {
-  const std::string path = testing::TempDir() + name;
-  {
-    std::ofstream file(path, std::ios::binary);
-    file << text;
-  }
-  vtkNew<vtkOFFReader> reader;
-  reader->SetFileName(path.c_str());
-  MessageLog log;
-  log.Watch(reader);
-  reader->Update();
-  std::remove(path.c_str());
-  return { reader->GetOutput(), log.Errors() };
+  return ReadAsFile<vtkOFFReader>(text, name);
 }
 
 const char* Tetrahedron = "OFF\n"

@@ -17,26 +17,11 @@ using namespace testshapes;
 
 namespace
 {
-struct Read
-{
-  vtkSmartPointer<vtkPolyData> Output;
-  std::string Errors;
-};
+using Read = ReadResult;
 
 Read ReadText(const std::string& text, const std::string& name = "points.xyz")
 {
-  const std::string path = testing::TempDir() + name;
-  {
-    std::ofstream file(path, std::ios::binary);
-    file << text;
-  }
-  vtkNew<vtkPointListReader> reader;
-  reader->SetFileName(path.c_str());
-  MessageLog log;
-  log.Watch(reader);
-  reader->Update();
-  std::remove(path.c_str());
-  return { reader->GetOutput(), log.Errors() };
+  return ReadAsFile<vtkPointListReader>(text, name);
 }
 
 void ExpectPoint(vtkPolyData* cloud, vtkIdType i, double x, double y, double z)
@@ -132,7 +117,7 @@ TEST(PointListReader, MalformedListsNameTheLine)
 
 TEST(PointListReader, CanReadFileLooksForAPoint)
 {
-  const std::string yes = testing::TempDir() + "yes.xyz", no = testing::TempDir() + "no.xyz";
+  const std::string yes = TempPath("yes.xyz"), no = TempPath("no.xyz");
   std::ofstream(yes) << "x,y,z\n1,2,3\n";
   std::ofstream(no) << "solid ascii\nfacet normal 0 0 1\n";
   EXPECT_EQ(vtkPointListReader::CanReadFile(yes.c_str()), 1);

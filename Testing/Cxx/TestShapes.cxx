@@ -18,6 +18,9 @@
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -462,6 +465,13 @@ vtkPolyData* Pipeline::Update()
 {
   this->Graph->Update();
   return this->Graph->GetOutput();
+}
+
+std::string TempPath(const std::string& name)
+{
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  return ::testing::TempDir() + (test ? std::string(test->name()) + "-" : std::string()) +
+    std::to_string(static_cast<long>(getpid())) + "-" + name;
 }
 
 MessageLog::MessageLog()

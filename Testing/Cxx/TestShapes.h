@@ -16,6 +16,8 @@
 #include "vtkSmartPointer.h"
 
 #include <array>
+#include <cstdio>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
@@ -113,6 +115,35 @@ private:
   std::string WarningText;
   vtkSmartPointer<vtkCommand> Command;
 };
+
+/**
+ * A path in the temporary folder for a file called `name`, unique to the running
+ * test and process: tests run side by side (ctest -j, two clones on one machine).
+ */
+std::string TempPath(const std::string& name);
+
+/** What a reader (vtkOFFReader, vtkPointListReader) made of `text` as the file `name`. */
+struct ReadResult
+{
+  vtkSmartPointer<vtkPolyData> Output;
+  std::string Errors;
+};
+template <typename Reader>
+ReadResult ReadAsFile(const std::string& text, const std::string& name)
+{
+  const std::string path = TempPath(name);
+  {
+    std::ofstream file(path, std::ios::binary);
+    file << text;
+  }
+  vtkNew<Reader> reader;
+  reader->SetFileName(path.c_str());
+  MessageLog log;
+  log.Watch(reader);
+  reader->Update();
+  std::remove(path.c_str());
+  return { reader->GetOutput(), log.Errors() };
+}
 }
 
 #endif
