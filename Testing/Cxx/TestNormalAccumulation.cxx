@@ -301,6 +301,19 @@ TEST(NormalAccumulation, UnsetAccumulationDistanceIsEstimated)
   EXPECT_GT(accumulate->GetOutput()->GetNumberOfPoints(), 0);
 }
 
+TEST(NormalAccumulation, AThinTubeScannedFromOneSideIsEstimatedAtItsOwnScale)
+{
+  // Radius 1 over a length of 1000, half its faces: no opposite walls, so the
+  // coarse pass; at voxels of a 128th of the extent (8) it found no axis. At
+  // voxels of four faces it finds the tube: a ray longer than its radius, of the
+  // order of 1.5 times it.
+  vtkSmartPointer<vtkPolyData> half =
+    OneSided(TubeSurface(StraightAxis(1, 1000), 0.4), { 1, 0, 0 });
+  const double estimate = vtkNormalAccumulation::EstimateAccumulationDistance(half);
+  EXPECT_GT(estimate, 1.2);
+  EXPECT_LT(estimate, 4);
+}
+
 TEST(NormalAccumulation, NoAxisToEstimateFromIsRefused)
 {
   // Three rays that never meet: no tube, no estimate.

@@ -114,9 +114,10 @@ double WeightedQuantile(std::vector<std::pair<double, double>>& pairs, double to
  * of the sampled area lies. 0 when fewer than half of the faces see an opposite
  * wall (a scan of one side, open sheets): the coarse pass decides then. Collective.
  */
-double FromTheWalls(
-  vtkPolyData* surface, const double bounds[6], double diagonal, const Ranks& ranks)
+double FromTheWalls(vtkPolyData* surface, const double bounds[6], double diagonal,
+  const Ranks& ranks, double& faceSize)
 {
+  faceSize = 0;
   // The faces as the sampling reads them (Faces.h): strips triangulated, polygons fanned.
   vtkSmartPointer<vtkPolyData> mesh = surface;
   const bool faces = surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
@@ -210,6 +211,18 @@ double FromTheWalls(
   }
   {
     const std::vector<double> rays = ranks.Gather(probe);
+    // The faces' size (the probe's median: an edge of a face of that area), for
+    // the coarse pass.
+    std::vector<double> areas;
+    for (size_t r = 0; r < rays.size() / 7; ++r)
+    {
+      areas.push_back(rays[7 * r + 6]);
+    }
+    if (!areas.empty())
+    {
+      std::nth_element(areas.begin(), areas.begin() + areas.size() / 2, areas.end());
+      faceSize = std::sqrt(2 * areas[areas.size() / 2]);
+    }
     const std::vector<double> nearest = NearestWalls(walls, rays, diagonal, ranks);
     size_t seen = 0;
     for (size_t r = 0; r < nearest.size() / 2; ++r)
@@ -248,39 +261,17 @@ double FromTheWalls(
   }
   return 1.5 * WeightedQuantile(radii, area, 0.9);
 }
-} // namespace
 
-double EstimateAccumulationDistance(
-  vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller, bool* fromWalls)
+/**
+ * The ray length from a coarse accumulation and vote of `surface` at voxels of
+ * `voxel` and rays of `length`: 1.5 times the radius within which 90% of the
+ * confident voxels' votes lie; 0 when none (with `error` when the input cannot
+ * give rays). Collective.
+ */
+double CoarsePass(vtkPolyData* surface, double voxel, double length, double diagonal,
+  vtkMultiProcessController* controller, std::string& error)
 {
-  if (fromWalls)
-  {
-    *fromWalls = false;
-  }
   const Ranks ranks(controller);
-  if (ranks.Sum(surface ? surface->GetNumberOfPoints() : vtkIdType(0)) == 0)
-  {
-    return 0;
-  }
-  double bounds[6];
-  ranks.Bounds(surface, bounds);
-  const double diagonal = Diagonal(bounds);
-  if (!(diagonal > 0) || !std::isfinite(diagonal))
-  {
-    error = "Cannot cast rays: the input's faces have no area (all points at one place).";
-    return 0;
-  }
-  // A closed (or nearly closed) surface: its walls give each tube's radius.
-  const double walls = FromTheWalls(surface, bounds, diagonal, ranks);
-  if (walls > 0)
-  {
-    if (fromWalls)
-    {
-      *fromWalls = true;
-    }
-    return walls;
-  }
-  // Otherwise a coarse accumulation and vote over the whole shape.
   vtkNew<vtkPolyData> copy;
   if (surface)
   {
@@ -289,11 +280,12 @@ double EstimateAccumulationDistance(
   vtkNew<vtkNormalAccumulation> accumulate;
   accumulate->SetController(controller);
   accumulate->SetInputData(copy);
-  accumulate->SetAccumulationDistance(diagonal / 4);
-  accumulate->SetVoxelSize(diagonal / 128);
+  accumulate->SetAccumulationDistance(length);
+  accumulate->SetVoxelSize(voxel);
   // Its rays are much longer than the tubes are wide: smooth over one voxel only,
   // not a share of the ray length (that would span whole tubes).
-  accumulate->SetNormalSmoothingRadius(diagonal / 128);
+  accumulate->SetNormalSmoothingRadius(voxel);
+  accumulate->SetMaximumNumberOfVoxels(vtkIdType(1) << 26); // a first look: 256 MB at most
   InnerErrors errors;
   errors.Watch(accumulate);
   accumulate->Update();
@@ -346,6 +338,57 @@ double EstimateAccumulationDistance(
     return 0;
   }
   return 1.5 * WeightedQuantile(votes, total, 0.9);
+}
+
+} // namespace
+
+double EstimateAccumulationDistance(
+  vtkPolyData* surface, std::string& error, vtkMultiProcessController* controller, bool* fromWalls)
+{
+  if (fromWalls)
+  {
+    *fromWalls = false;
+  }
+  const Ranks ranks(controller);
+  if (ranks.Sum(surface ? surface->GetNumberOfPoints() : vtkIdType(0)) == 0)
+  {
+    return 0;
+  }
+  double bounds[6];
+  ranks.Bounds(surface, bounds);
+  const double diagonal = Diagonal(bounds);
+  if (!(diagonal > 0) || !std::isfinite(diagonal))
+  {
+    error = "Cannot cast rays: the input's faces have no area (all points at one place).";
+    return 0;
+  }
+  // A closed (or nearly closed) surface: its walls give each tube's radius.
+  double faceSize = 0;
+  const double walls = FromTheWalls(surface, bounds, diagonal, ranks, faceSize);
+  if (walls > 0)
+  {
+    if (fromWalls)
+    {
+      *fromWalls = true;
+    }
+    return walls;
+  }
+  // Otherwise a coarse accumulation and vote over the whole shape: at voxels of
+  // four faces (rays of 32 voxels), so that thin tubes over a wide extent (a
+  // neuron scanned from one side) are seen; at a 128th of the extent (rays of a
+  // quarter of it) when that finds no axis, or without faces.
+  const double extentVoxel = diagonal / 128;
+  if (faceSize > 0 && 4 * faceSize < extentVoxel)
+  {
+    std::string ignored;
+    const double fine =
+      CoarsePass(surface, 4 * faceSize, 32 * 4 * faceSize, diagonal, controller, ignored);
+    if (fine > 0)
+    {
+      return fine;
+    }
+  }
+  return CoarsePass(surface, extentVoxel, diagonal / 4, diagonal, controller, error);
 }
 
 } // namespace centerlinevote
