@@ -22,6 +22,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -470,8 +471,12 @@ vtkPolyData* Pipeline::Update()
 std::string TempPath(const std::string& name)
 {
   const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  return ::testing::TempDir() + (test ? std::string(test->name()) + "-" : std::string()) +
-    std::to_string(static_cast<long>(getpid())) + "-" + name;
+  std::string own = test ? std::string(test->name()) + "-" : std::string();
+  // (A parameterised test's name has slashes: one file name, not folders.)
+  std::replace_if(
+    own.begin(), own.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); },
+    '_');
+  return ::testing::TempDir() + own + std::to_string(static_cast<long>(getpid())) + "-" + name;
 }
 
 MessageLog::MessageLog()
