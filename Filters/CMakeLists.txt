@@ -50,6 +50,7 @@ set(private_headers
   Private/IO/TextLines.h
   Private/Pipeline/InnerErrors.h
   Private/Rays/Faces.h
+  Private/Rays/PointTree.h
   Private/Rays/RayWalk.h)
 set(sources)
 foreach (file IN LISTS private)

@@ -4,10 +4,10 @@
 
 #include "Private/Geometry.h"
 #include "Private/Pipeline/Ranks.h"
+#include "Private/Rays/PointTree.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
-#include "vtkKdTreePointLocator.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -387,20 +387,11 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
       return false;
     }
   }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(cells.GetNumberOfCells());
-  std::copy(cells.Centroids.begin(), cells.Centroids.end(),
-    static_cast<double*>(points->GetVoidPointer(0)));
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(points);
-  // A k-d tree, not vtkStaticPointLocator: its uniform bins are sized from the
-  // bounding box, so thin tubes over a wide box (a neuron) put thousands of samples
-  // in each bin a query scans (the neuron-like tree of bench/accuracy/multiscale.py:
-  // 104 s in all with bins, 22 s with the tree; dense shapes: the same, 1.03x).
-  vtkNew<vtkKdTreePointLocator> locator;
-  locator->SetDataSet(cloud);
-  locator->BuildLocator(); // once, on this thread: the queries below are then thread safe
+  // (A k-d tree: with uniform bins the neuron-like tree of
+  // bench/accuracy/multiscale.py took 104 s in all, 22 s with the tree; dense
+  // shapes: the same, 1.03x.)
+  const vtkSmartPointer<vtkKdTreePointLocator> locator =
+    PointTree(cells.Centroids.data(), cells.GetNumberOfCells());
   std::vector<float> smoothed(samples.Normals.size());
   vtkSMPThreadLocalObject<vtkIdList> neighbours;
   const bool done = ForInBatches(

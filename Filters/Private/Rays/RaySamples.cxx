@@ -6,6 +6,7 @@
 #include "Private/Pipeline/Ranks.h"
 #include "Private/Rays/Faces.h"
 #include "Private/Rays/NormalFitting.h"
+#include "Private/Rays/PointTree.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -14,7 +15,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
-#include "vtkKdTreePointLocator.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -97,18 +97,7 @@ bool EstimateNormals(
   RaySamples& samples, const std::vector<char>& keep, const StageProgress& progress)
 {
   const vtkIdType n = samples.GetNumberOfSamples();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  std::copy(samples.Origins.begin(), samples.Origins.end(),
-    static_cast<double*>(points->GetVoidPointer(0)));
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(points);
-  // A k-d tree: uniform bins over the bounding box hold thousands of points each
-  // where thin tubes cross a wide box.
-  vtkNew<vtkKdTreePointLocator> locator;
-  locator->SetDataSet(cloud);
-  locator->BuildLocator(); // once, on this thread: the queries below are then thread safe
+  const vtkSmartPointer<vtkKdTreePointLocator> locator = PointTree(samples.Origins.data(), n);
   vtkSMPThreadLocalObject<vtkIdList> nearest;
   return ForInBatches(
     n,
