@@ -11,7 +11,11 @@
  * of confidence that the graph turns into a star; it goes on only if the space
  * around the middle of its way is a quarter of its length wide across it, a
  * cavity and not a tube seen along its axis (a flat cap's rays, parallel, would
- * paint the tube). Included by vtkNormalAccumulation only.
+ * paint the tube). Open space between two parts passes that test too: a ray from
+ * one neurite goes on to the next and bridges them (bench/realdata/neurons.py:
+ * fewer pieces, more loops; asking for a wall within the length across, the
+ * space enclosed, gave fewer loops but as many pieces as without the pass).
+ * Included by vtkNormalAccumulation only.
  */
 #ifndef CenterlineVoteWalls_h
 #define CenterlineVoteWalls_h
