@@ -50,8 +50,8 @@ namespace
 // side of a tube. Chosen on the accuracy benchmark with the plane fit: 0.12, 0.15,
 // 0.18, 0.21 passed 22/35 (subset), 56, 60, 58 of 70; not re-tuned for the quadric.
 constexpr double DefaultSmoothingShare = 0.18;
-// How far, in estimated ray lengths, a ray looks for the wall it stops at (a
-// neuron's soma is 6 of its neurites' lengths across).
+// How far, in estimated ray lengths, a ray looks for the wall across wide space
+// (meant for a neuron's cell body, several of its neurites' lengths across).
 constexpr double WallReach = 8;
 
 using centerlinevote::RaySamples;
@@ -416,8 +416,8 @@ int vtkNormalAccumulation::RequestData(
   this->UpdateProgress(0.3);
 
   // On a closed surface, with the ray length estimated from its walls, a ray that
-  // meets no wall within that length goes on across a cavity as wide as it is
-  // long (a neuron's soma), within WallReach lengths (Walls.h).
+  // meets no wall within that length goes on across space as wide as it is long
+  // (a cavity, or open space between two parts: Walls.h), within WallReach lengths.
   const bool ownLengths = this->AccumulationDistance == 0 && this->EstimatedFromWalls;
   if (ownLengths)
   {

@@ -75,7 +75,8 @@ public:
    * widest tube. 0 (the default) estimates it with EstimateAccumulationDistance,
    * which is right for plain tubes; set it for real work. When it is estimated
    * from the walls of a closed surface, a ray that meets no wall within it goes on
-   * across a cavity wider than it is long (a neuron's soma), up to 8 times it, to
+   * across space wider than it is long (a cavity, or open space between two parts,
+   * which it then bridges), up to 8 times it, to
    * the wall across; the output's field data RayLengths then holds each ray's.
    */
   vtkSetClampMacro(AccumulationDistance, double, 0.0, VTK_DOUBLE_MAX);

@@ -88,8 +88,9 @@ double FirstWall(const VoxelGrid& grid, const WallMap& walls, const double origi
 
 // Whether the free space around the middle of a ray of `length` from `origin`
 // along `d` is at least a quarter of the length wide in the four directions
-// across it: a cavity as wide as it is long (a soma), not a tube seen along its
-// axis (the rays of a flat cap, which would paint the tube in parallel lines).
+// across it: a cavity as wide as it is long, or open space between two parts (see
+// Walls.h), not a tube seen along its axis (the rays of a flat cap, which would
+// paint the tube in parallel lines).
 bool Wide(const VoxelGrid& grid, const WallMap& walls, const double origin[3], const float d[3],
   double length)
 {
