@@ -21,8 +21,10 @@ set(private
   Graph/ConfidentSet
   Graph/FastMarching
   Graph/Graph
+  Graph/GraphPolyData
   Graph/JoinGaps
   Graph/MergeJunctions
+  Graph/Octaves
   Graph/PlaceJunctions
   Graph/PlaceOnRays
   Graph/PruneSpurs

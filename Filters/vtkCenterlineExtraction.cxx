@@ -2,6 +2,11 @@
 // Copyright (c) CenterlineVote developers
 #include "vtkCenterlineExtraction.h"
 
+#include "Private/Graph/GraphPolyData.h"
+#include "Private/Graph/Octaves.h"
+#include "Private/Graph/PruneSpurs.h"
+#include "Private/Graph/Scales.h"
+#include "Private/Graph/TraceBranches.h"
 #include "Private/Pipeline/InnerErrors.h"
 #include "Private/Pipeline/Ranks.h"
 #include "vtkAccumulationConfidence.h"
@@ -12,15 +17,19 @@
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkGeodesicCenterlineGraph.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNormalAccumulation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -78,6 +87,97 @@ struct StageProgress
   vtkSmartPointer<vtkAlgorithm> Watched;
   unsigned long Tag = 0;
 };
+
+// The cells of `surface` whose points are all kept, with their points (and point
+// data); for a cloud without cells, the kept points.
+vtkSmartPointer<vtkPolyData> Subset(vtkPolyData* surface, const std::vector<char>& keep)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  if (surface->GetNumberOfCells() == 0)
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataType(surface->GetPoints() ? surface->GetPoints()->GetDataType() : VTK_FLOAT);
+    out->GetPointData()->CopyAllocate(surface->GetPointData());
+    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+    {
+      if (keep[i])
+      {
+        out->GetPointData()->CopyData(
+          surface->GetPointData(), i, points->InsertNextPoint(surface->GetPoint(i)));
+      }
+    }
+    out->SetPoints(points);
+    return out;
+  }
+  vtkNew<vtkIdList> cells;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, ids);
+    bool all = ids->GetNumberOfIds() > 0;
+    for (vtkIdType k = 0; all && k < ids->GetNumberOfIds(); ++k)
+    {
+      all = keep[ids->GetId(k)] != 0;
+    }
+    if (all)
+    {
+      cells->InsertNextId(c);
+    }
+  }
+  out->AllocateCopy(surface);
+  out->CopyCells(surface, cells);
+  return out;
+}
+
+// The median distance from a point of `mesh` to its nearest neighbour (over up to
+// about 1000 of its points): the scale of its sampling; 0 without two points.
+double SampleSpacing(vtkPolyData* mesh)
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  if (n < 2)
+  {
+    return 0;
+  }
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(mesh);
+  locator->BuildLocator();
+  vtkNew<vtkIdList> nearest;
+  std::vector<double> distances;
+  for (vtkIdType i = 0; i < n; i += std::max<vtkIdType>(1, n / 1000))
+  {
+    double p[3], q[3];
+    mesh->GetPoint(i, p);
+    locator->FindClosestNPoints(2, p, nearest);
+    for (vtkIdType k = 0; k < nearest->GetNumberOfIds(); ++k)
+    {
+      if (nearest->GetId(k) != i)
+      {
+        mesh->GetPoint(nearest->GetId(k), q);
+        distances.push_back(std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+        break;
+      }
+    }
+  }
+  if (distances.empty())
+  {
+    return 0;
+  }
+  std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());
+  return distances[distances.size() / 2];
+}
+
+// The graph on every process (the graph filter writes it on process 0).
+vtkSmartPointer<vtkPolyData> Shared(
+  vtkPolyData* graph, const centerlinevote::Ranks& ranks, vtkMultiProcessController* controller)
+{
+  auto shared = vtkSmartPointer<vtkPolyData>::New();
+  shared->ShallowCopy(graph);
+  if (ranks.Parallel())
+  {
+    controller->Broadcast(shared, 0);
+  }
+  return shared;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -131,7 +231,11 @@ vtkCenterlineExtraction::vtkCenterlineExtraction()
   this->Confidence->SetSurfaceData(this->Surface);
   this->Graph->SetInputConnection(this->Confidence->GetOutputPort());
   this->Graph->SetSurfaceData(this->Surface);
-  this->Geometry->SetInputConnection(this->Graph->GetOutputPort());
+  this->OctaveAccumulation->SetInputData(this->OctaveSurface);
+  this->OctaveConfidence->SetInputConnection(this->OctaveAccumulation->GetOutputPort());
+  this->OctaveConfidence->SetSurfaceData(this->OctaveSurface);
+  this->OctaveGraph->SetInputConnection(this->OctaveConfidence->GetOutputPort());
+  this->OctaveGraph->SetSurfaceData(this->OctaveSurface);
 }
 
 vtkCenterlineExtraction::~vtkCenterlineExtraction()
@@ -148,6 +252,9 @@ void vtkCenterlineExtraction::SetController(vtkMultiProcessController* controlle
     this->Accumulation->SetController(controller);
     this->Confidence->SetController(controller);
     this->Graph->SetController(controller);
+    this->OctaveAccumulation->SetController(controller);
+    this->OctaveConfidence->SetController(controller);
+    this->OctaveGraph->SetController(controller);
   }
 }
 
@@ -300,7 +407,9 @@ int vtkCenterlineExtraction::RequestData(
   }
 
   centerlinevote::InnerErrors errors;
-  StageProgress p1(this, 0.0, 0.4), p2(this, 0.4, 0.4), p3(this, 0.8, 0.2);
+  const double share = this->UsesOctaves() ? 0.6 : 1.0; // the rest for the octaves
+  StageProgress p1(this, 0.0, 0.4 * share), p2(this, 0.4 * share, 0.4 * share),
+    p3(this, 0.8 * share, 0.2 * share);
   errors.Watch(this->Accumulation);
   errors.Watch(this->Confidence);
   errors.Watch(this->Graph);
@@ -325,9 +434,25 @@ int vtkCenterlineExtraction::RequestData(
     return 1;
   }
   image->ShallowCopy(this->Confidence->GetOutput());
+  vtkSmartPointer<vtkPolyData> centerline = this->Graph->GetOutput();
+  if (this->UsesOctaves())
+  {
+    centerline = vtkSmartPointer<vtkPolyData>::New();
+    std::string warning;
+    if (!this->RunOctaves(centerline, warning))
+    {
+      this->InnerFailed = true;
+      image->Initialize();
+      return 1;
+    }
+    if (!warning.empty())
+    {
+      vtkWarningMacro(<< warning);
+    }
+  }
   if (!this->ComputeGeometry && !this->ComputeSections)
   {
-    graph->ShallowCopy(this->Graph->GetOutput());
+    graph->ShallowCopy(centerline);
     return 1;
   }
   // The measures: on the graph, and for the sections on the whole surface (one process).
@@ -339,6 +464,7 @@ int vtkCenterlineExtraction::RequestData(
                     "sections were cut; measure the graph against the whole surface with "
                     "vtkCenterlineGeometry on one process");
   }
+  this->Geometry->SetInputData(centerline);
   this->Geometry->SetSurfaceData(sections ? this->Surface.Get() : nullptr);
   this->Geometry->SetAbortExecute(0);
   errors.Watch(this->Geometry);
@@ -350,6 +476,131 @@ int vtkCenterlineExtraction::RequestData(
   }
   graph->ShallowCopy(this->Geometry->GetOutput());
   return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkCenterlineExtraction::UsesOctaves()
+{
+  return this->NumberOfOctaves > 1 && this->Accumulation->GetAccumulationDistance() == 0 &&
+    this->Accumulation->GetVoxelSize() == 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkCenterlineExtraction::RunOctaves(vtkPolyData* output, std::string& warning)
+{
+  namespace graph = centerlinevote::graph;
+  const centerlinevote::Ranks ranks(this->Controller);
+  double length = this->Accumulation->GetEffectiveAccumulationDistance();
+  double voxel = this->Confidence->GetOutput()->GetSpacing()[0];
+  vtkPolyData* surface = this->Surface;
+  const vtkIdType n = surface->GetNumberOfPoints();
+  std::vector<double> xyz(3 * static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    surface->GetPoint(i, &xyz[3 * i]);
+  }
+  // An octave runs on what the coarser ones left, unless that is under 1/200 of the
+  // surface's points (a few stray samples make no tube) or sampled too coarsely.
+  const vtkIdType total = ranks.Sum(n);
+  std::vector<char> unexplained(n, 1);
+  graph::Graph joined;
+  std::vector<double> voxelOf; // of each vertex of joined, its octave's voxel
+  auto append = [&](const graph::Graph& piece)
+  {
+    graph::Append(joined, piece);
+    voxelOf.resize(joined.GetNumberOfVertices(), voxel);
+  };
+  graph::Graph g = graph::ReadGraph(Shared(this->Graph->GetOutput(), ranks, this->Controller));
+  for (int octave = 2;; ++octave)
+  {
+    // The tubes this octave resolves, and the surface they leave.
+    graph::Graph resolved = g;
+    graph::KeepResolved(resolved, 2 * voxel);
+    std::vector<char> left = unexplained;
+    graph::MarkExplained(resolved, xyz.data(), n, 1.5, voxel, left);
+    vtkSmartPointer<vtkPolyData> rest =
+      octave <= this->NumberOfOctaves ? Subset(surface, left) : nullptr;
+    const vtkIdType restPoints = ranks.Sum(rest ? rest->GetNumberOfPoints() : vtkIdType(0));
+    // A tube is sampled as one only if its rays cross three of its samples' spacings
+    // (below that, the next octave finds the bumps of the noise).
+    const double spacing = rest && restPoints > 0
+      ? ranks.Sum(SampleSpacing(rest) * rest->GetNumberOfPoints()) / restPoints
+      : 0;
+    if (restPoints == 0 || restPoints < total / 200 || length / 2 < 3 * spacing)
+    {
+      append(g); // the last octave keeps all it found
+      break;
+    }
+    append(resolved);
+    unexplained.swap(left);
+    length /= 2;
+    voxel /= 2;
+
+    // The next octave: the inner filters' parameters at half the ray length.
+    this->OctaveSurface->ShallowCopy(rest);
+    this->OctaveSurface->Modified();
+    vtkNormalAccumulation* a = this->OctaveAccumulation;
+    a->SetAccumulationDistance(length);
+    a->SetVoxelSize(0);
+    a->SetSamplingDensity(this->Accumulation->GetSamplingDensity());
+    a->SetSmoothNormals(this->Accumulation->GetSmoothNormals());
+    a->SetNormalSmoothingRadius(this->Accumulation->GetNormalSmoothingRadius());
+    a->SetOrientationMode(this->Accumulation->GetOrientationMode());
+    a->SetMaximumNumberOfVoxels(this->Accumulation->GetMaximumNumberOfVoxels());
+    this->OctaveConfidence->SetMinimumAccumulation(this->Confidence->GetMinimumAccumulation());
+    vtkGeodesicCenterlineGraph* o = this->OctaveGraph;
+    o->SetConfidenceThreshold(this->Graph->GetConfidenceThreshold());
+    o->SetDilationRadius(this->Graph->GetDilationRadius());
+    o->SetGeodesicStep(this->Graph->GetGeodesicStep());
+    o->SetMinimumComponentSize(this->Graph->GetMinimumComponentSize());
+    o->SetSpurLength(this->Graph->GetSpurLength());
+    o->SetGapLength(this->Graph->GetGapLength());
+    o->SetBranchSmoothing(this->Graph->GetBranchSmoothing());
+    const double begin = 1 - 0.4 / (1 << (octave - 2)), width = 0.2 / (1 << (octave - 2));
+    centerlinevote::InnerErrors errors;
+    StageProgress p1(this, begin, 0.4 * width), p2(this, begin + 0.4 * width, 0.4 * width),
+      p3(this, begin + 0.8 * width, 0.2 * width);
+    for (vtkAlgorithm* inner :
+      { static_cast<vtkAlgorithm*>(a), static_cast<vtkAlgorithm*>(this->OctaveConfidence.Get()),
+        static_cast<vtkAlgorithm*>(o) })
+    {
+      inner->SetAbortExecute(0);
+      errors.Watch(inner);
+    }
+    p1.Watch(a);
+    p2.Watch(this->OctaveConfidence);
+    p3.Watch(o);
+    o->Update();
+    // (Every process got the same errors: the filters decide together.)
+    if (this->GetAbortExecute())
+    {
+      return false;
+    }
+    if (!errors.Messages.empty())
+    {
+      warning = "the octave of ray length " + std::to_string(length) +
+        " gave no graph, so the tubes thinner than " + std::to_string(4 * voxel) +
+        " are left out: " + errors.Messages;
+      break;
+    }
+    g = graph::ReadGraph(Shared(o->GetOutput(), ranks, this->Controller));
+    if (g.GetNumberOfVertices() == 0)
+    {
+      break; // what is left is no tube at this scale, nor at finer ones (noise)
+    }
+  }
+  // One graph: the pieces of the octaves joined where a thinner tube leaves a wider one.
+  graph::JoinOctaves(joined, voxelOf);
+  // A finer octave's piece of noise joined to a wider tube is a spur of it.
+  const graph::Scales scales =
+    graph::Scales::Of(voxel, this->Graph->GetDilationRadius(), this->Graph->GetGeodesicStep());
+  graph::StraightenFormerJunctions(
+    joined, graph::PruneSpurs(joined, this->Graph->GetSpurLength(), scales.SmallestRepair));
+  if (ranks.Rank() == 0)
+  {
+    graph::WriteGraph(joined, graph::TraceBranches(joined), output);
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -365,6 +616,7 @@ void vtkCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
   this->Confidence->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Graph:\n";
   this->Graph->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "NumberOfOctaves: " << this->NumberOfOctaves << "\n";
   os << indent << "ComputeGeometry: " << this->ComputeGeometry << "\n";
   os << indent << "ComputeSections: " << this->ComputeSections << "\n";
   os << indent << "Geometry:\n";

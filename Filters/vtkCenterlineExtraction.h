@@ -184,6 +184,21 @@ public:
 
   ///@{
   /**
+   * Octaves of ray length, for shapes whose tubes span many radii (a vessel tree, a
+   * neuron). When the ray length and the voxel are automatic (AccumulationDistance
+   * and VoxelSize 0), the graph keeps the tubes of at least two voxels' radius; the
+   * surface that they do not explain is run again at half the ray length and voxel,
+   * and so on, until every tube is held or NumberOfOctaves have run; the graphs are
+   * then joined into one (gaps joined as GapLength says). 1: one scale, the paper's
+   * method. Set AccumulationDistance or VoxelSize and there is one scale too. Default
+   * 4. Output port 1 is the first octave's image; GetGraphFilter() holds its graph.
+   */
+  vtkSetClampMacro(NumberOfOctaves, int, 1, 8);
+  vtkGetMacro(NumberOfOctaves, int);
+  ///@}
+
+  ///@{
+  /**
    * Measure the graph with vtkCenterlineGeometry (output port 0 is then the measured
    * centerline). Off by default: off costs nothing.
    */
@@ -252,6 +267,14 @@ protected:
    * when an image gives no surface.
    */
   bool UpdateSurface(vtkDataObject* input, std::string& error);
+  /** True when NumberOfOctaves applies: more than one, the ray length and voxel automatic. */
+  bool UsesOctaves();
+  /**
+   * The octaves after the first (which the inner filters have just run): their graphs
+   * and the first one's, joined, into `output`. False when stopped (abort); `warning`
+   * says why an octave gave nothing (its thinner tubes are then left out).
+   */
+  bool RunOctaves(vtkPolyData* output, std::string& warning);
 
   // The three steps, kept between runs: an unchanged step does not run again (a
   // change of a graph parameter does not sample the surface again).
@@ -260,6 +283,12 @@ protected:
   vtkNew<vtkAccumulationConfidence> Confidence;
   vtkNew<vtkGeodesicCenterlineGraph> Graph;
   vtkNew<vtkCenterlineGeometry> Geometry;
+  // The octaves after the first, on the surface that the coarser ones left.
+  vtkNew<vtkPolyData> OctaveSurface;
+  vtkNew<vtkNormalAccumulation> OctaveAccumulation;
+  vtkNew<vtkAccumulationConfidence> OctaveConfidence;
+  vtkNew<vtkGeodesicCenterlineGraph> OctaveGraph;
+  int NumberOfOctaves = 4;
   bool ComputeGeometry = false;
   bool ComputeSections = false;
   vtkNew<vtkPolyData> Surface;

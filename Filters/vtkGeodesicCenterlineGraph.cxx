@@ -3,9 +3,10 @@
 #include "vtkGeodesicCenterlineGraph.h"
 
 // The stages, one a file, in the order RequestData runs them.
-#include "Private/Graph/Bands.h"        // 5, 6
-#include "Private/Graph/ConfidentSet.h" // 1, 2
-#include "Private/Graph/FastMarching.h" // 4
+#include "Private/Graph/Bands.h"         // 5, 6
+#include "Private/Graph/ConfidentSet.h"  // 1, 2
+#include "Private/Graph/FastMarching.h"  // 4
+#include "Private/Graph/GraphPolyData.h" // the output
 #include "Private/Graph/JoinGaps.h"
 #include "Private/Graph/MergeJunctions.h"
 #include "Private/Graph/PlaceJunctions.h"
@@ -50,75 +51,6 @@ namespace
 namespace graph = centerlinevote::graph;
 namespace names = centerlinevote::names;
 
-// The graph as polydata: its vertices as points, its branches as polylines, a
-// vertex cell for each vertex alone.
-void WriteGraph(const centerlinevote::graph::Graph& g,
-  const std::vector<std::vector<vtkIdType>>& branches, vtkPolyData* output)
-{
-  const vtkIdType nNodes = static_cast<vtkIdType>(g.GetNumberOfVertices());
-  const std::vector<size_t> degrees = g.Degrees();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(nNodes);
-  vtkNew<vtkDoubleArray> nodeRadius;
-  nodeRadius->SetName(names::Radius);
-  nodeRadius->SetNumberOfTuples(nNodes);
-  vtkNew<vtkDoubleArray> nodeConfidence;
-  nodeConfidence->SetName(names::Confidence);
-  nodeConfidence->SetNumberOfTuples(nNodes);
-  vtkNew<vtkIntArray> degree;
-  degree->SetName("Degree");
-  degree->SetNumberOfTuples(nNodes);
-  for (vtkIdType v = 0; v < nNodes; ++v)
-  {
-    const graph::Vertex& s = g.Vertices[v];
-    double x[3];
-    s.Position(x);
-    points->SetPoint(v, x);
-    nodeRadius->SetValue(v, s.Radius());
-    nodeConfidence->SetValue(v, s.Confidence());
-    degree->SetValue(v, static_cast<int>(degrees[v]));
-  }
-  vtkNew<vtkCellArray> verts;
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkIdTypeArray> branchId;
-  branchId->SetName("BranchId");
-  vtkNew<vtkDoubleArray> length;
-  length->SetName("Length");
-  vtkIdType nextBranch = 0;
-  for (vtkIdType v = 0; v < nNodes; ++v)
-  {
-    if (degrees[v] == 0)
-    {
-      verts->InsertNextCell(1, &v);
-      branchId->InsertNextValue(nextBranch++);
-      length->InsertNextValue(0.0);
-    }
-  }
-  for (const auto& chain : branches)
-  {
-    lines->InsertNextCell(static_cast<vtkIdType>(chain.size()), chain.data());
-    double l = 0;
-    for (size_t k = 1; k < chain.size(); ++k)
-    {
-      double a[3], b[3];
-      points->GetPoint(chain[k - 1], a);
-      points->GetPoint(chain[k], b);
-      l += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
-    }
-    branchId->InsertNextValue(nextBranch++);
-    length->InsertNextValue(l);
-  }
-  output->SetPoints(points);
-  output->SetVerts(verts);
-  output->SetLines(lines);
-  output->GetPointData()->AddArray(nodeRadius);
-  output->GetPointData()->AddArray(nodeConfidence);
-  output->GetPointData()->AddArray(degree);
-  output->GetPointData()->SetActiveScalars(names::Radius);
-  output->GetCellData()->AddArray(branchId);
-  output->GetCellData()->AddArray(length);
-}
 } // namespace
 
 vtkStandardNewMacro(vtkGeodesicCenterlineGraph);

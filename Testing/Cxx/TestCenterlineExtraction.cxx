@@ -67,6 +67,72 @@ TEST(CenterlineExtraction, SameGraphAsTheThreeFiltersChained)
   EXPECT_NE(extract->GetConfidenceImage()->GetPointData()->GetArray("Confidence"), nullptr);
 }
 
+// A trunk of radius 5 along z and, from its middle, a twig of radius 0.4 along x:
+// at the trunk's automatic ray length (7.7, voxel 0.96) the twig is under a voxel
+// across.
+std::vector<Segment> TrunkAndTwig()
+{
+  return { { { 0, 0, 0 }, { 0, 0, 60 }, 5, 5 }, { { 0, 0, 30 }, { 24, 0, 30 }, 0.4, 0.4 } };
+}
+
+TEST(CenterlineExtraction, AThinBranchOfAThickTubeIsFoundAtItsOwnOctave)
+{
+  const std::vector<Segment> axis = TrunkAndTwig();
+  auto surface = TubeSurface(axis, 0.25);
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputData(surface);
+  extract->Update();
+  vtkPolyData* graph = extract->GetOutput();
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 3);
+  EXPECT_EQ(s.Junctions, 1);
+  EXPECT_LT(MaxJunctionDistance(graph, { 0, 0, 30 }), 1.0);
+  // The twig's axis, outside the trunk, is held within a quarter of its radius.
+  const std::vector<Segment> twig = { axis[1] };
+  int onTwig = 0;
+  for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+  {
+    const double* p = graph->GetPoint(i);
+    if (p[0] > 7)
+    {
+      ++onTwig;
+      EXPECT_LT(DistanceToAxis(twig, p), 0.1) << "vertex " << i;
+    }
+  }
+  EXPECT_GT(onTwig, 10);
+
+  // One octave (the paper's single scale) does not hold it.
+  extract->SetNumberOfOctaves(1);
+  extract->Update();
+  double worst = 0;
+  for (vtkIdType i = 0; i < extract->GetOutput()->GetNumberOfPoints(); ++i)
+  {
+    const double* p = extract->GetOutput()->GetPoint(i);
+    if (p[0] > 7)
+    {
+      worst = std::max(worst, DistanceToAxis(twig, p));
+    }
+  }
+  EXPECT_TRUE(worst > 0.1 || Analyze(extract->GetOutput()).Ends != 3) << worst;
+}
+
+TEST(CenterlineExtraction, OctavesApplyOnlyWhenTheScaleIsAutomatic)
+{
+  auto surface = TubeSurface(TrunkAndTwig(), 0.25);
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputData(surface);
+  extract->SetAccumulationDistance(6);
+  extract->Update();
+  // Set, the ray length is every ray's: the graph is the graph filter's own.
+  EXPECT_EQ(extract->GetOutput()->GetNumberOfPoints(),
+    extract->GetGraphFilter()->GetOutput()->GetNumberOfPoints());
+  extract->SetAccumulationDistance(0);
+  extract->Update();
+  EXPECT_GT(extract->GetOutput()->GetNumberOfPoints(),
+    extract->GetGraphFilter()->GetOutput()->GetNumberOfPoints());
+}
+
 TEST(CenterlineExtraction, ParametersReachTheInnerFilters)
 {
   auto surface = TubeSurface(StraightAxis(5, 40), 0.5);

@@ -8,6 +8,7 @@
 #include "Private/Graph/Graph.h"
 #include "Private/Graph/JoinGaps.h"
 #include "Private/Graph/MergeJunctions.h"
+#include "Private/Graph/Octaves.h"
 #include "Private/Graph/PlaceJunctions.h"
 #include "Private/Graph/PruneSpurs.h"
 #include "Private/Graph/PruneUnvotedTips.h"
@@ -223,6 +224,64 @@ TEST(GraphStages, MergeJunctionsMergesShortJunctionEdgesAndSmallLoops)
   EXPECT_EQ(loop.GetNumberOfVertices(), 1u);
   MergeJunctions(wide);
   EXPECT_EQ(wide.GetNumberOfVertices(), 4u);
+}
+
+TEST(GraphStages, KeepResolvedDropsThinBranchesButNotAThinVertexOfAWideOne)
+{
+  Graph g;
+  AddPath(g, 11, 0, 1, 0, 3);                    // radius 3
+  g.Vertices[5].Place(g.Vertices[5].Point, 0.5); // one thin vertex (a junction's, say)
+  const int32_t junction = 5;
+  const int32_t first = static_cast<int32_t>(g.Vertices.size());
+  AddPath(g, 6, 5, 0, 0, 0.5); // a branch of radius 0.5 ...
+  for (int k = 0; k < 6; ++k)
+  {
+    g.Vertices[first + k].Point[1] = 1 + k; // ... along y from the junction
+  }
+  g.Edges.emplace_back(junction, first);
+  g.SortEdges();
+  KeepResolved(g, 2.0);
+  EXPECT_EQ(g.GetNumberOfVertices(), 11u);
+  EXPECT_EQ(g.Edges.size(), 10u);
+  EXPECT_EQ(CountDegree(g, 1), 2);
+}
+
+TEST(GraphStages, JoinOctavesJoinsAFinerEndToTheNearestPointOfACoarserBranch)
+{
+  // A coarse branch along x (radius 4, voxel 1); a fine one (radius 0.5, voxel 0.25)
+  // that starts 6.5 above x = 2.5 and goes on up, and another fine one far away.
+  Graph g;
+  AddPath(g, 6, 0, 5, 0, 4);
+  AddPath(g, 5, 2.5, 0, 6.5, 0.5);
+  AddPath(g, 5, 2.5, 0, 40, 0.5);
+  for (int k = 0; k < 5; ++k)
+  {
+    g.Vertices[6 + k].Point[1] += k;
+    g.Vertices[11 + k].Point[1] += k;
+  }
+  g.SortEdges();
+  std::vector<double> voxel(g.GetNumberOfVertices(), 0.25);
+  std::fill(voxel.begin(), voxel.begin() + 6, 1.0);
+  JoinOctaves(g, voxel);
+  ASSERT_EQ(g.GetNumberOfVertices(), 17u); // one new vertex, on the coarse branch
+  double x[3];
+  g.Vertices[16].Position(x);
+  EXPECT_NEAR(x[0], 2.5, 1e-12);
+  EXPECT_NEAR(x[1], 0, 1e-12);
+  EXPECT_NEAR(g.Vertices[16].Radius(), 4, 1e-12);
+  EXPECT_EQ(g.Degrees()[16], 3u);
+  EXPECT_EQ(g.Edges.size(), 5u + 1 + 4 + 4 + 1);
+  EXPECT_EQ(g.Degrees()[11], 1u); // the far branch stays apart
+}
+
+TEST(GraphStages, MarkExplainedKeepsTheSurfaceThatNoBranchHolds)
+{
+  Graph g;
+  AddPath(g, 3, 0, 5, 0, 2); // along x from 0 to 10, radius 2
+  const double points[] = { 5, 2, 0, 5, 3.4, 0, 5, 3.6, 0, 20, 0, 0 };
+  std::vector<char> unexplained(4, 1);
+  MarkExplained(g, points, 4, 1.5, 0.5, unexplained); // reach 1.5 x 2 + 0.5 = 3.5
+  EXPECT_EQ(unexplained, (std::vector<char>{ 0, 0, 1, 1 }));
 }
 
 TEST(GraphStages, SmoothBranchesKeepsEndsAndJunctionsAndFlattensZigzags)

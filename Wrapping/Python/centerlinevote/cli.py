@@ -51,6 +51,7 @@ FLAGS = {
     "SmoothNormals": ("--no-normal-smoothing", "--no-smooth-normals"),
     "MaximumNumberOfVoxels": ("--max-voxels", "--maximum-number-of-voxels"),
     "ComputeGeometry": ("--geometry", "--compute-geometry"),
+    "NumberOfOctaves": ("--octaves", "--number-of-octaves"),
     "ComputeSections": ("--sections", "--compute-sections"),
     "ImageLabel": ("--label", "--image-label"),
     "ImageIsoValue": ("--iso-value", "--image-iso-value"),
