@@ -511,7 +511,8 @@ bool vtkCenterlineExtraction::RunOctaves(vtkPolyData* output, std::string& warni
     voxelOf.resize(joined.GetNumberOfVertices(), voxel);
   };
   graph::Graph g = graph::ReadGraph(Shared(this->Graph->GetOutput(), ranks, this->Controller));
-  for (int octave = 2;; ++octave)
+  int octave = 2;
+  for (;; ++octave)
   {
     // The tubes this octave resolves, and the surface they leave.
     graph::Graph resolved = g;
@@ -588,6 +589,12 @@ bool vtkCenterlineExtraction::RunOctaves(vtkPolyData* output, std::string& warni
     {
       break; // what is left is no tube at this scale, nor at finer ones (noise)
     }
+  }
+  if (octave == 2)
+  {
+    // No finer octave found anything: the first graph, whole, as the graph filter made it.
+    output->ShallowCopy(this->Graph->GetOutput());
+    return true;
   }
   // One graph: the pieces of the octaves joined where a thinner tube leaves a wider one.
   graph::JoinOctaves(joined, voxelOf);

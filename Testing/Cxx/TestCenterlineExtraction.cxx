@@ -131,6 +131,14 @@ TEST(CenterlineExtraction, OctavesApplyOnlyWhenTheScaleIsAutomatic)
   extract->Update();
   EXPECT_GT(extract->GetOutput()->GetNumberOfPoints(),
     extract->GetGraphFilter()->GetOutput()->GetNumberOfPoints());
+  // A tube of one radius needs no finer octave: its graph is the graph filter's.
+  extract->SetInputData(TubeSurface(StraightAxis(3, 40), 0.5));
+  extract->Update();
+  ASSERT_GT(extract->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(extract->GetOutput()->GetNumberOfPoints(),
+    extract->GetGraphFilter()->GetOutput()->GetNumberOfPoints());
+  EXPECT_EQ(extract->GetOutput()->GetPoints()->GetData(),
+    extract->GetGraphFilter()->GetOutput()->GetPoints()->GetData());
 }
 
 TEST(CenterlineExtraction, ParametersReachTheInnerFilters)
