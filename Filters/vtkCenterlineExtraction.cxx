@@ -388,6 +388,7 @@ int vtkCenterlineExtraction::RequestData(
   vtkImageData* image = vtkImageData::GetData(outputVector, 1);
   graph->Initialize();
   image->Initialize();
+  this->CenterlineGraph->Initialize();
   // (No early return on an empty piece: with several processes the inner filters
   // decide together; on one, they give an empty output for an empty input.)
   std::string surfaceError;
@@ -450,6 +451,7 @@ int vtkCenterlineExtraction::RequestData(
       vtkWarningMacro(<< warning);
     }
   }
+  this->CenterlineGraph->ShallowCopy(centerline);
   if (!this->ComputeGeometry && !this->ComputeSections)
   {
     graph->ShallowCopy(centerline);

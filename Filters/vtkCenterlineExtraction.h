@@ -15,7 +15,7 @@
  * boundary vtkImageSurface makes first (ImageMode, ImageLabel, ImageIsoValue). Output port 0: the
  * centerline graph, as vtkGeodesicCenterlineGraph makes it, or with ComputeGeometry (or
  * ComputeSections) measured by vtkCenterlineGeometry (each branch with points of its own, and the
- * measures' arrays; the graph itself stays at GetGraphFilter()->GetOutput()).
+ * measures' arrays; the graph itself stays at GetCenterlineGraph()).
  * Output port 1: the confidence image
  * (`Accumulation`, `Confidence`, `Radius`) the graph was extracted from.
  *
@@ -191,7 +191,8 @@ public:
    * and so on, until every tube is held or NumberOfOctaves have run; the graphs are
    * then joined into one (gaps joined as GapLength says). 1: one scale, the paper's
    * method. Set AccumulationDistance or VoxelSize and there is one scale too. Default
-   * 4. Output port 1 is the first octave's image; GetGraphFilter() holds its graph.
+   * 4. Output port 1 is the first octave's image; GetGraphFilter() holds its graph,
+   * GetCenterlineGraph() the joined one.
    */
   vtkSetClampMacro(NumberOfOctaves, int, 1, 8);
   vtkGetMacro(NumberOfOctaves, int);
@@ -236,6 +237,12 @@ public:
 
   /** The latest modification of this filter or of its inner filters' parameters. */
   vtkMTimeType GetMTime() override;
+
+  /**
+   * The centerline graph of the last run, before any measures: the octaves' graphs
+   * joined (see NumberOfOctaves), or with one octave the graph filter's output.
+   */
+  vtkPolyData* GetCenterlineGraph() { return this->CenterlineGraph; }
 
   /** The confidence image of the last run (output port 1). */
   vtkImageData* GetConfidenceImage();
@@ -289,6 +296,7 @@ protected:
   vtkNew<vtkAccumulationConfidence> OctaveConfidence;
   vtkNew<vtkGeodesicCenterlineGraph> OctaveGraph;
   int NumberOfOctaves = 4;
+  vtkNew<vtkPolyData> CenterlineGraph; // the graph of the last run, before the measures
   bool ComputeGeometry = false;
   bool ComputeSections = false;
   vtkNew<vtkPolyData> Surface;

@@ -101,6 +101,8 @@ TEST(CenterlineExtraction, AThinBranchOfAThickTubeIsFoundAtItsOwnOctave)
     }
   }
   EXPECT_GT(onTwig, 10);
+  // The joined graph is the one the composite hands out as its graph.
+  EXPECT_EQ(extract->GetCenterlineGraph()->GetNumberOfPoints(), graph->GetNumberOfPoints());
 
   // One octave (the paper's single scale) does not hold it.
   extract->SetNumberOfOctaves(1);

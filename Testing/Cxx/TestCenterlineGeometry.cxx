@@ -431,4 +431,5 @@ TEST(CenterlineGeometry, CompositeMeasuresItsGraphOnlyWhenAsked)
   EXPECT_NEAR(rs[rs.size() / 2], 2, 0.04);
   // The graph itself is still there.
   EXPECT_EQ(extract->GetGraphFilter()->GetOutput()->GetNumberOfPoints(), graphPoints);
+  EXPECT_EQ(extract->GetCenterlineGraph()->GetNumberOfPoints(), graphPoints);
 }

@@ -114,6 +114,34 @@ def test_estimates_the_accumulation_distance_when_not_given(tmp_path):
     assert again.split("(")[1] == out.split("(")[1]
 
 
+def test_the_octaves_graph_is_the_one_written_everywhere(tmp_path):
+    # A trunk of radius 5 and a twig of radius 0.4: the twig is found at a finer
+    # octave; the JSON and the summary describe the graph that -o writes.
+    import shapes
+
+    axis = [((0, 0, 0), (0, 0, 60), 5, 5), ((0, 0, 30), (24, 0, 30), 0.4, 0.4)]
+    surface = str(tmp_path / "twig.off")
+    shapes.write_off(shapes.tube_surface(axis, 0.25), surface)
+    graph, doc = str(tmp_path / "g.vtp"), str(tmp_path / "g.json")
+    code, out, err = run(surface, "-o", graph, "--json", doc)
+    assert code == 0, err
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(graph)
+    reader.Update()
+    with open(doc) as f:
+        document = json.load(f)
+    points = reader.GetOutput().GetNumberOfPoints()
+    assert len(document["nodes"]) == points
+    assert "%d vertices" % points in out
+    assert "3 ends, 1 junctions" in out
+    twig = [n for n in document["nodes"] if n["position"][0] > 7]
+    assert len(twig) > 10 and all(abs(n["position"][2] - 30) < 0.2 for n in twig)
+    # One octave: the twig is not held.
+    code, one, err = run(surface, "-o", graph, "--octaves", "1")
+    assert code == 0, err
+    assert one != out
+
+
 def test_every_parameter_reaches_the_filters(tmp_path):
     doc = str(tmp_path / "g.json")
     code, _, err = run(

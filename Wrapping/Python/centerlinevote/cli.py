@@ -316,7 +316,7 @@ def write_outputs(args, outputs, surface, extract):
     from .export import branch_table, graph_to_dict, measures_to_dict
 
     centerline = extract.GetOutput()  # the graph, or measured with --geometry / --sections
-    graph = extract.GetGraphFilter().GetOutput()
+    graph = extract.GetCenterlineGraph()
     measured = extract.GetComputeGeometry() or extract.GetComputeSections()
     outputs.write(args.output, vtk_writer(vtkXMLPolyDataWriter, centerline, args.output))
     if args.maps:
@@ -359,7 +359,7 @@ def write_outputs(args, outputs, surface, extract):
 def summary(args, extract):
     from .export import graph_to_dict
 
-    stats = graph_to_dict(extract.GetGraphFilter().GetOutput())
+    stats = graph_to_dict(extract.GetCenterlineGraph())
     ends = sum(1 for n in stats["nodes"] if n["degree"] == 1)
     junctions = sum(1 for n in stats["nodes"] if n["degree"] >= 3)
     return (
@@ -471,7 +471,7 @@ def main(argv=None):
             sys.stderr.write("centerlinevote: warning: %s\n" % warning)
         if errors.messages:
             return fail(EXIT_FAILED, errors.messages[0])
-        if extract.GetGraphFilter().GetOutput().GetNumberOfPoints() == 0:
+        if extract.GetCenterlineGraph().GetNumberOfPoints() == 0:
             return fail(
                 EXIT_EMPTY,
                 "no centerline found in %s: check the accumulation distance "
