@@ -7,7 +7,9 @@ figures the README quotes about them.
 
 y-branch-partial.png: the README's main command on Data/y-branch-partial.off.
 tree-partial-noisy.png: the 7-branch tapering tree of bench/accuracy, scanned from
-above only, vertex noise of 2% of the trunk radius. (The ParaView screenshot,
+above only, vertex noise of 2% of the trunk radius.
+murray-tree.png: bench/accuracy/multiscale.py's Murray tree (radius 5 down to 0.24),
+closed, at default parameters (the octaves). (The ParaView screenshot,
 paraview-y-branch.png, is made by the GUI test: build-paraview/Testing/ParaView.)
 """
 import os
@@ -30,6 +32,7 @@ DATA = os.path.dirname(HERE)
 
 
 def run(surface_path, dacc, png, folder):
+    """The command line tool on the surface, with ray length dacc (None: the defaults)."""
     out = os.path.join(folder, os.path.basename(png) + ".vtp")
     subprocess.run(
         [
@@ -37,8 +40,7 @@ def run(surface_path, dacc, png, folder):
             "-m",
             "centerlinevote",
             surface_path,
-            "-R",
-            str(dacc),
+            *(["-R", str(dacc)] if dacc else []),
             "-o",
             out,
             "--png",
@@ -105,6 +107,19 @@ def main():
         print(
             "tree: %d ends, %d junctions; median radius by level %s"
             % ((degree == 1).sum(), (degree >= 3).sum(), ", ".join("%.2f" % m for m in medians))
+        )
+
+        # The Murray tree, at defaults: its twigs come from the finer octaves.
+        sys.path.insert(0, os.path.join(DATA, "..", "bench", "accuracy"))
+        import multiscale  # noqa: E402
+
+        murray = multiscale.murray_tree()
+        path = os.path.join(folder, "murray.off")
+        shapes.write_off(multiscale.mesh(murray, False), path)
+        points, radius, degree = run(path, None, os.path.join(HERE, "murray-tree.png"), folder)
+        print(
+            "Murray tree: %d ends, %d junctions, radii %.2f to %.2f"
+            % ((degree == 1).sum(), (degree >= 3).sum(), radius.min(), radius.max())
         )
 
 
