@@ -4,6 +4,7 @@
 
 #include "Private/Graph/TraceBranches.h"
 
+#include "vtkIdList.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -76,6 +77,34 @@ void JoinOctaves(Graph& graph, const std::vector<double>& voxel)
   };
   const std::vector<size_t> degrees = graph.Degrees();
   const size_t nVertices = graph.GetNumberOfVertices();
+  // The edges by their midpoints, and the longest reach any join can have: an end
+  // looks only at the edges whose midpoint is within that plus half the longest edge.
+  vtkNew<vtkPoints> midpoints;
+  midpoints->SetDataTypeToDouble();
+  double longest = 0, widest = 0;
+  for (const Edge& e : graph.Edges)
+  {
+    double x[3], y[3];
+    graph.Vertices[e.first].Position(x);
+    graph.Vertices[e.second].Position(y);
+    midpoints->InsertNextPoint(0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1]), 0.5 * (x[2] + y[2]));
+    longest = std::max(longest, std::sqrt(vtkMath::Distance2BetweenPoints(x, y)));
+  }
+  for (size_t v = 0; v < nVertices; ++v)
+  {
+    widest = std::max(widest, graph.Vertices[v].Radius() + voxel[v]);
+  }
+  if (graph.Edges.empty())
+  {
+    return;
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(midpoints);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(cloud);
+  locator->BuildLocator();
+  const double search = 4 * widest + 0.5 * longest; // 1.5 r + h + 2 r + 3 h, at most
+  vtkNew<vtkIdList> near;
   std::vector<Join> joins;
   for (size_t v = 0; v < nVertices; ++v)
   {
@@ -86,8 +115,10 @@ void JoinOctaves(Graph& graph, const std::vector<double>& voxel)
     double p[3];
     graph.Vertices[v].Position(p);
     Join best{ VTK_DOUBLE_MAX, static_cast<int32_t>(v), 0, 0 };
-    for (size_t e = 0; e < graph.Edges.size(); ++e)
+    locator->FindPointsWithinRadius(search, p, near);
+    for (vtkIdType k = 0; k < near->GetNumberOfIds(); ++k)
     {
+      const auto e = static_cast<size_t>(near->GetId(k));
       const int32_t a = graph.Edges[e].first, b = graph.Edges[e].second;
       if (voxel[a] == voxel[v] || voxel[b] == voxel[v])
       {
@@ -111,7 +142,8 @@ void JoinOctaves(Graph& graph, const std::vector<double>& voxel)
       const double rv = graph.Vertices[v].Radius();
       const double reach = voxel[v] < voxel[a] ? 1.5 * r + voxel[a] + 2 * rv + 3 * voxel[v]
                                                : 1.5 * rv + voxel[v] + 2 * r + 3 * voxel[a];
-      if (distance <= reach && distance < best.Distance)
+      if (distance <= reach &&
+        (distance < best.Distance || (distance == best.Distance && e < best.Edge)))
       {
         best = Join{ distance, static_cast<int32_t>(v), e, t };
       }
