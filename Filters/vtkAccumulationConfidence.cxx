@@ -58,13 +58,9 @@ double VoteRise(const centerlinevote::RayCasting& casting,
   for (vtkIdType r = 0; r < nRays; ++r)
   {
     int c[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      c[a] = static_cast<int>(
-        std::floor((casting.Samples.Origins[3 * r + a] - grid.Origin[a]) / grid.Spacing + 0.5));
-    }
-    const vtkIdType at =
-      grid.Contains(c[0], c[1], c[2]) ? casting.Layout.Index(grid.Id(c[0], c[1], c[2])) : -1;
+    const vtkIdType at = grid.VoxelOf(&casting.Samples.Origins[3 * r], c)
+      ? casting.Layout.Index(grid.Id(c[0], c[1], c[2]))
+      : -1;
     atStarts[0] += at < 0 ? 0.0 : casting.Counts[at];
     atStarts[1] += 1;
   }

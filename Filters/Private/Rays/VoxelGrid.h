@@ -11,6 +11,8 @@
 
 #include "vtkType.h"
 
+#include <cmath>
+
 #include <vector>
 
 namespace centerlinevote
@@ -26,6 +28,15 @@ struct VoxelGrid
   vtkIdType GetNumberOfVoxels() const
   {
     return static_cast<vtkIdType>(this->Dimensions[0]) * this->Dimensions[1] * this->Dimensions[2];
+  }
+  /** The voxel whose cell holds x (ijk), and whether it is in the grid. */
+  bool VoxelOf(const double x[3], int ijk[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      ijk[a] = static_cast<int>(std::floor((x[a] - this->Origin[a]) / this->Spacing + 0.5));
+    }
+    return this->Contains(ijk[0], ijk[1], ijk[2]);
   }
   /** Whether (i, j, k) is a voxel of the grid. */
   bool Contains(int i, int j, int k) const

@@ -10,19 +10,6 @@
 
 namespace centerlinevote
 {
-namespace
-{
-// The voxel (as WalkRay numbers them) of a point, false outside the grid.
-bool VoxelOf(const VoxelGrid& grid, const double* x, int c[3])
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    c[a] = static_cast<int>(std::floor((x[a] - grid.Origin[a]) / grid.Spacing + 0.5));
-  }
-  return grid.Contains(c[0], c[1], c[2]);
-}
-} // namespace
-
 void BuildWallMap(
   const VoxelGrid& grid, const RaySamples& samples, const Ranks& ranks, WallMap& walls)
 {
@@ -33,7 +20,7 @@ void BuildWallMap(
   int c[3];
   for (vtkIdType s = 0; s < n; ++s)
   {
-    if (VoxelOf(grid, &samples.Origins[3 * s], c))
+    if (grid.VoxelOf(&samples.Origins[3 * s], c))
     {
       const vtkIdType b = walls.Layout.BlockOf(c[0], c[1], c[2]);
       if (blocks.empty() || blocks.back() != b) // neighbouring samples share blocks
@@ -49,7 +36,7 @@ void BuildWallMap(
   walls.Bits.assign(static_cast<size_t>((walls.Layout.NumberOfValues + 31) / 32), 0u);
   for (vtkIdType s = 0; s < n; ++s)
   {
-    if (VoxelOf(grid, &samples.Origins[3 * s], c))
+    if (grid.VoxelOf(&samples.Origins[3 * s], c))
     {
       const vtkIdType at = walls.Layout.Index(grid.Id(c[0], c[1], c[2]), c[0], c[1], c[2]);
       walls.Bits[at >> 5] |= 1u << (at & 31);
