@@ -15,7 +15,9 @@
 #include "vtkCenterlineGeometry.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkGeodesicCenterlineGraph.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
@@ -506,15 +508,15 @@ bool vtkCenterlineExtraction::RunOctaves(vtkPolyData* output, std::string& warni
   const vtkIdType total = ranks.Sum(n);
   std::vector<char> unexplained(n, 1);
   graph::Graph joined;
-  std::vector<double> voxelOf; // of each vertex of joined, its octave's voxel
-  auto append = [&](const graph::Graph& piece)
+  std::vector<double> voxelOf;           // of each vertex of joined, its octave's voxel
+  std::vector<double> lengths{ length }; // of the octaves that found something
+  auto append = [&](const graph::Graph& piece, double pieceVoxel)
   {
     graph::Append(joined, piece);
-    voxelOf.resize(joined.GetNumberOfVertices(), voxel);
+    voxelOf.resize(joined.GetNumberOfVertices(), pieceVoxel);
   };
   graph::Graph g = graph::ReadGraph(Shared(this->Graph->GetOutput(), ranks, this->Controller));
-  int octave = 2;
-  for (;; ++octave)
+  for (int octave = 2;; ++octave)
   {
     // The tubes this octave resolves, and the surface they leave.
     graph::Graph resolved = g;
@@ -531,19 +533,15 @@ bool vtkCenterlineExtraction::RunOctaves(vtkPolyData* output, std::string& warni
       : 0;
     if (restPoints == 0 || restPoints < total / 200 || length / 2 < 3 * spacing)
     {
-      append(g); // the last octave keeps all it found
+      append(g, voxel); // the last octave keeps all it found
       break;
     }
-    append(resolved);
-    unexplained.swap(left);
-    length /= 2;
-    voxel /= 2;
 
     // The next octave: the inner filters' parameters at half the ray length.
     this->OctaveSurface->ShallowCopy(rest);
     this->OctaveSurface->Modified();
     vtkNormalAccumulation* a = this->OctaveAccumulation;
-    a->SetAccumulationDistance(length);
+    a->SetAccumulationDistance(length / 2);
     a->SetVoxelSize(0);
     a->SetSamplingDensity(this->Accumulation->GetSamplingDensity());
     a->SetSmoothNormals(this->Accumulation->GetSmoothNormals());
@@ -581,18 +579,28 @@ bool vtkCenterlineExtraction::RunOctaves(vtkPolyData* output, std::string& warni
     }
     if (!errors.Messages.empty())
     {
-      warning = "the octave of ray length " + std::to_string(length) +
-        " gave no graph, so the tubes thinner than " + std::to_string(4 * voxel) +
-        " are left out: " + errors.Messages;
+      warning = "the octave of ray length " + std::to_string(length / 2) +
+        " gave no graph, so the tubes thinner than " + std::to_string(2 * voxel) +
+        " are as the octave before found them: " + errors.Messages;
+    }
+    graph::Graph finer = errors.Messages.empty()
+      ? graph::ReadGraph(Shared(o->GetOutput(), ranks, this->Controller))
+      : graph::Graph();
+    if (finer.GetNumberOfVertices() == 0)
+    {
+      // What is left is no tube at this scale, nor at finer ones (noise): the octave
+      // before keeps all it found.
+      append(g, voxel);
       break;
     }
-    g = graph::ReadGraph(Shared(o->GetOutput(), ranks, this->Controller));
-    if (g.GetNumberOfVertices() == 0)
-    {
-      break; // what is left is no tube at this scale, nor at finer ones (noise)
-    }
+    append(resolved, voxel);
+    unexplained.swap(left);
+    length /= 2;
+    voxel /= 2;
+    lengths.push_back(length);
+    g = std::move(finer);
   }
-  if (octave == 2)
+  if (lengths.size() == 1)
   {
     // No finer octave found anything: the first graph, whole, as the graph filter made it.
     output->ShallowCopy(this->Graph->GetOutput());
@@ -608,6 +616,13 @@ bool vtkCenterlineExtraction::RunOctaves(vtkPolyData* output, std::string& warni
   if (ranks.Rank() == 0)
   {
     graph::WriteGraph(joined, graph::TraceBranches(joined), output);
+    vtkNew<vtkDoubleArray> octaves;
+    octaves->SetName("OctaveAccumulationDistances");
+    for (const double l : lengths)
+    {
+      octaves->InsertNextValue(l);
+    }
+    output->GetFieldData()->AddArray(octaves);
   }
   return true;
 }

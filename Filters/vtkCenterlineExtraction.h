@@ -278,8 +278,9 @@ protected:
   bool UsesOctaves();
   /**
    * The octaves after the first (which the inner filters have just run): their graphs
-   * and the first one's, joined, into `output`. False when stopped (abort); `warning`
-   * says why an octave gave nothing (its thinner tubes are then left out).
+   * and the first one's, joined, into `output` (field data OctaveAccumulationDistances:
+   * the ray lengths of the octaves that found something). False when stopped (abort);
+   * `warning` says why an octave failed (the octave before it is then kept whole).
    */
   bool RunOctaves(vtkPolyData* output, std::string& warning);
 

@@ -5,6 +5,8 @@
 #include "vtkAccumulationConfidence.h"
 #include "vtkCellArray.h"
 #include "vtkCenterlineExtraction.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkGeodesicCenterlineGraph.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
@@ -101,6 +103,12 @@ TEST(CenterlineExtraction, AThinBranchOfAThickTubeIsFoundAtItsOwnOctave)
     }
   }
   EXPECT_GT(onTwig, 10);
+  // The octaves that found something, by their ray lengths, each half the one before.
+  vtkDataArray* octaves = graph->GetFieldData()->GetArray("OctaveAccumulationDistances");
+  ASSERT_NE(octaves, nullptr);
+  ASSERT_GE(octaves->GetNumberOfTuples(), 2);
+  EXPECT_EQ(octaves->GetComponent(0, 0), extract->GetEffectiveAccumulationDistance());
+  EXPECT_EQ(octaves->GetComponent(1, 0), octaves->GetComponent(0, 0) / 2);
   // The joined graph is the one the composite hands out as its graph.
   EXPECT_EQ(extract->GetCenterlineGraph()->GetNumberOfPoints(), graph->GetNumberOfPoints());
 

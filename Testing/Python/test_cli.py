@@ -134,6 +134,9 @@ def test_the_octaves_graph_is_the_one_written_everywhere(tmp_path):
     assert len(document["nodes"]) == points
     assert "%d vertices" % points in out
     assert "3 ends, 1 junctions" in out
+    octaves = document["parameters"]["octave_accumulation_distances"]
+    assert len(octaves) >= 2 and octaves[1] == octaves[0] / 2
+    assert "octaves at ray lengths %g, %g" % tuple(octaves[:2]) in out
     twig = [n for n in document["nodes"] if n["position"][0] > 7]
     assert len(twig) > 10 and all(abs(n["position"][2] - 30) < 0.2 for n in twig)
     # One octave: the twig is not held.

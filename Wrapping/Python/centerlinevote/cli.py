@@ -306,7 +306,16 @@ def used_parameters(extract):
     }
     used["accumulation_distance"] = extract.GetEffectiveAccumulationDistance()
     used["voxel_size"] = extract.GetConfidenceImage().GetSpacing()[0]
+    used["octave_accumulation_distances"] = octave_lengths(extract)
     return used
+
+
+def octave_lengths(extract):
+    """The ray lengths of the octaves that found something (the first one's alone: one scale)."""
+    lengths = extract.GetCenterlineGraph().GetFieldData().GetArray("OctaveAccumulationDistances")
+    if lengths is None:
+        return [extract.GetEffectiveAccumulationDistance()]
+    return [lengths.GetValue(k) for k in range(lengths.GetNumberOfTuples())]
 
 
 def write_outputs(args, outputs, surface, extract):
@@ -362,8 +371,9 @@ def summary(args, extract):
     stats = graph_to_dict(extract.GetCenterlineGraph())
     ends = sum(1 for n in stats["nodes"] if n["degree"] == 1)
     junctions = sum(1 for n in stats["nodes"] if n["degree"] >= 3)
+    octaves = octave_lengths(extract)
     return (
-        "%s: %d vertices, %d branches, %d ends, %d junctions (accumulation distance %g, voxel %g)"
+        "%s: %d vertices, %d branches, %d ends, %d junctions (accumulation distance %g, voxel %g%s)"
         % (
             args.output,
             len(stats["nodes"]),
@@ -372,6 +382,9 @@ def summary(args, extract):
             junctions,
             extract.GetEffectiveAccumulationDistance(),
             extract.GetConfidenceImage().GetSpacing()[0],
+            "; octaves at ray lengths %s" % ", ".join("%g" % l for l in octaves)
+            if len(octaves) > 1
+            else "",
         )
     )
 
