@@ -90,6 +90,29 @@ struct StageProgress
   unsigned long Tag = 0;
 };
 
+// A run of the three steps as the share [begin, begin + width) of the composite's
+// progress: their stop requests cleared, their messages collected in `errors`, while
+// this lives.
+struct ThreeSteps
+{
+  StageProgress Accumulation, Confidence, Graph;
+  ThreeSteps(vtkAlgorithm* owner, vtkAlgorithm* accumulation, vtkAlgorithm* confidence,
+    vtkAlgorithm* graph, double begin, double width, centerlinevote::InnerErrors& errors)
+    : Accumulation(owner, begin, 0.4 * width)
+    , Confidence(owner, begin + 0.4 * width, 0.4 * width)
+    , Graph(owner, begin + 0.8 * width, 0.2 * width)
+  {
+    for (vtkAlgorithm* inner : { accumulation, confidence, graph })
+    {
+      inner->SetAbortExecute(0);
+      errors.Watch(inner);
+    }
+    this->Accumulation.Watch(accumulation);
+    this->Confidence.Watch(confidence);
+    this->Graph.Watch(graph);
+  }
+};
+
 // The cells of `surface` whose points are all kept, with their points (and point
 // data); for a cloud without cells, the kept points.
 vtkSmartPointer<vtkPolyData> Subset(vtkPolyData* surface, const std::vector<char>& keep)
@@ -403,22 +426,10 @@ int vtkCenterlineExtraction::RequestData(
   {
     this->Accumulation->Modified(); // run again, and say again why it failed or stopped
   }
-  for (vtkAlgorithm* inner : { static_cast<vtkAlgorithm*>(this->Accumulation),
-         static_cast<vtkAlgorithm*>(this->Confidence), static_cast<vtkAlgorithm*>(this->Graph) })
-  {
-    inner->SetAbortExecute(0);
-  }
-
   centerlinevote::InnerErrors errors;
   const double share = this->UsesOctaves() ? 0.6 : 1.0; // the rest for the octaves
-  StageProgress p1(this, 0.0, 0.4 * share), p2(this, 0.4 * share, 0.4 * share),
-    p3(this, 0.8 * share, 0.2 * share);
-  errors.Watch(this->Accumulation);
-  errors.Watch(this->Confidence);
-  errors.Watch(this->Graph);
-  p1.Watch(this->Accumulation);
-  p2.Watch(this->Confidence);
-  p3.Watch(this->Graph);
+  const ThreeSteps steps(
+    this, this->Accumulation, this->Confidence, this->Graph, 0.0, share, errors);
 
   this->Graph->Update();
   // A stopped step left an empty output that is up to date: run it again next time.
@@ -557,20 +568,9 @@ bool vtkCenterlineExtraction::RunOctaves(vtkPolyData* output, std::string& warni
     o->SetSpurLength(this->Graph->GetSpurLength());
     o->SetGapLength(this->Graph->GetGapLength());
     o->SetBranchSmoothing(this->Graph->GetBranchSmoothing());
-    const double begin = 1 - 0.4 / (1 << (octave - 2)), width = 0.2 / (1 << (octave - 2));
     centerlinevote::InnerErrors errors;
-    StageProgress p1(this, begin, 0.4 * width), p2(this, begin + 0.4 * width, 0.4 * width),
-      p3(this, begin + 0.8 * width, 0.2 * width);
-    for (vtkAlgorithm* inner :
-      { static_cast<vtkAlgorithm*>(a), static_cast<vtkAlgorithm*>(this->OctaveConfidence.Get()),
-        static_cast<vtkAlgorithm*>(o) })
-    {
-      inner->SetAbortExecute(0);
-      errors.Watch(inner);
-    }
-    p1.Watch(a);
-    p2.Watch(this->OctaveConfidence);
-    p3.Watch(o);
+    const ThreeSteps steps(this, a, this->OctaveConfidence, o, 1 - 0.4 / (1 << (octave - 2)),
+      0.2 / (1 << (octave - 2)), errors);
     o->Update();
     // (Every process got the same errors: the filters decide together.)
     if (this->GetAbortExecute())
