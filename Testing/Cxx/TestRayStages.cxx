@@ -2,16 +2,23 @@
 // Copyright (c) CenterlineVote developers
 // The rays' stages alone (Filters/Private/Rays), on surfaces whose answer is known.
 #include "Private/Pipeline/Ranks.h"
+#include "Private/Rays/NormalFitting.h"
 #include "Private/Rays/RaySamples.h"
 #include "Private/Rays/VoxelGrid.h"
 #include "Private/Rays/Walls.h"
 #include "TestShapes.h"
 
+#include "vtkFloatArray.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 using namespace testshapes;
 
@@ -75,4 +82,114 @@ TEST(RayStages, RaysAlongATubeKeepTheirLength)
     ASSERT_GE(samples.Length(s, false, 0), 2.0) << s;
     ASSERT_LT(samples.Length(s, false, 0), 4.0) << s;
   }
+}
+
+TEST(RayStages, SortIntoCellsOrdersByCellThenByPointForAnyThreads)
+{
+  // Three million points (several of the sort's chunks) in a slab of 40 x 40 x 3
+  // cells of side 0.5, many to a cell, some on the cells' faces and some at negative
+  // coordinates: sorted by cell, each cell's points in increasing order, every point
+  // once, the same with one thread as with all.
+  const vtkIdType n = 3000000;
+  std::vector<double> xyz(3 * n);
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> uniform(-10, 10);
+  for (vtkIdType s = 0; s < n; ++s)
+  {
+    xyz[3 * s] = uniform(random);
+    xyz[3 * s + 1] = s % 5 == 0 ? std::floor(uniform(random)) * 0.5 : uniform(random);
+    xyz[3 * s + 2] = 0.5 * (s % 3) + 0.25;
+  }
+  auto cell = [&](vtkIdType s)
+  {
+    return std::vector<double>{ std::floor(xyz[3 * s] / 0.5), std::floor(xyz[3 * s + 1] / 0.5),
+      std::floor(xyz[3 * s + 2] / 0.5) };
+  };
+  std::vector<std::vector<std::pair<uint64_t, vtkIdType>>> sorted;
+  for (int threads : { 1, 0 })
+  {
+    vtkSMPTools::Initialize(threads);
+    double side = 0.5;
+    sorted.push_back(centerlinevote::SortIntoCells(xyz.data(), n, side));
+    EXPECT_EQ(side, 0.5);
+  }
+  vtkSMPTools::Initialize(0);
+  const auto& keys = sorted[0];
+  ASSERT_EQ(static_cast<vtkIdType>(keys.size()), n);
+  EXPECT_TRUE(keys == sorted[1]);
+  std::vector<char> seen(n, 0);
+  vtkIdType cells = 1;
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    const vtkIdType s = keys[k].second;
+    ASSERT_GE(s, 0);
+    ASSERT_LT(s, n);
+    ASSERT_FALSE(seen[s]) << s;
+    seen[s] = 1;
+    if (k > 0)
+    {
+      const vtkIdType before = keys[k - 1].second;
+      ASSERT_LE(keys[k - 1].first, keys[k].first) << k;
+      ASSERT_EQ(keys[k - 1].first == keys[k].first, cell(before) == cell(s)) << k;
+      if (keys[k - 1].first == keys[k].first)
+      {
+        ASSERT_LT(before, s) << k;
+      }
+      cells += keys[k - 1].first != keys[k].first;
+    }
+  }
+  EXPECT_EQ(cells, 40 * 40 * 3);
+}
+
+TEST(RayStages, ADrawOfACloudKeepsItsShareTheSameWhateverTheOrder)
+{
+  // 200 000 points with a point-data array (their index): a draw of a tenth keeps
+  // about a tenth, the same points when the cloud is given in reverse, their values
+  // carried along.
+  const vtkIdType n = 200000;
+  vtkNew<vtkPoints> forward, backward;
+  vtkNew<vtkFloatArray> index, reversedIndex;
+  index->SetName("Index");
+  reversedIndex->SetName("Index");
+  forward->SetDataTypeToDouble();
+  backward->SetDataTypeToDouble();
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  std::vector<double> xyz(3 * n);
+  for (double& x : xyz)
+  {
+    x = uniform(random);
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    forward->InsertNextPoint(&xyz[3 * i]);
+    index->InsertNextValue(static_cast<float>(i));
+    backward->InsertNextPoint(&xyz[3 * (n - 1 - i)]);
+    reversedIndex->InsertNextValue(static_cast<float>(n - 1 - i));
+  }
+  vtkNew<vtkPolyData> a, b;
+  a->SetPoints(forward);
+  a->GetPointData()->AddArray(index);
+  b->SetPoints(backward);
+  b->GetPointData()->AddArray(reversedIndex);
+  vtkSmartPointer<vtkPolyData> da = centerlinevote::DrawPoints(a, 0.1);
+  vtkSmartPointer<vtkPolyData> db = centerlinevote::DrawPoints(b, 0.1);
+  const vtkIdType m = da->GetNumberOfPoints();
+  EXPECT_NEAR(static_cast<double>(m), 0.1 * n, 0.01 * n);
+  ASSERT_EQ(db->GetNumberOfPoints(), m);
+  auto* ia = vtkFloatArray::SafeDownCast(da->GetPointData()->GetArray("Index"));
+  auto* ib = vtkFloatArray::SafeDownCast(db->GetPointData()->GetArray("Index"));
+  ASSERT_TRUE(ia && ib);
+  for (vtkIdType k = 0; k < m; ++k)
+  {
+    const auto i = static_cast<vtkIdType>(ia->GetValue(k));
+    const auto j = static_cast<vtkIdType>(ib->GetValue(m - 1 - k));
+    ASSERT_EQ(i, j) << k;
+    double x[3];
+    da->GetPoint(k, x);
+    EXPECT_EQ(x[0], xyz[3 * i]);
+    EXPECT_EQ(x[2], xyz[3 * i + 2]);
+  }
+  EXPECT_EQ(centerlinevote::DrawPoints(a, 1.5)->GetNumberOfPoints(), n);
+  EXPECT_EQ(centerlinevote::DrawPoints(a, 0)->GetNumberOfPoints(), 0);
 }

@@ -7,6 +7,7 @@
 #include "Private/Pipeline/Ranks.h"
 #include "Private/Rays/Faces.h"
 #include "Private/Rays/RayCasting.h"
+#include "Private/Rays/RaySamples.h"
 #include "Private/Rays/Votes.h"
 #include "Private/Rays/VoxelGrid.h"
 
@@ -36,6 +37,9 @@ namespace
 // (the result is then exactly that of the same shape in other units); from about
 // this many faces drawn among more.
 constexpr double WallSamples = 50000;
+
+// The points of a cloud that its first look (the coarse pass) sees, at most.
+constexpr vtkIdType FirstLookPoints = vtkIdType(1) << 20;
 
 // The distance from each ray's origin (rays: 7 numbers each, origin and unit
 // direction first) to the nearest wall of the whole surface (`locator`: this
@@ -376,7 +380,18 @@ double EstimateAccumulationDistance(
   // Otherwise a coarse accumulation and vote over the whole shape: at voxels of
   // four faces (rays of 32 voxels), so that thin tubes over a wide extent (a
   // neuron scanned from one side) are seen; at a 128th of the extent (rays of a
-  // quarter of it) when that finds no axis, or without faces.
+  // quarter of it) when that finds no axis, or without faces. A cloud of more than
+  // FirstLookPoints points is looked at through a draw of that many: its points all
+  // inform the normal fitting, whose cost grows with them, and a first look at a
+  // 128th of the extent does not need them (16 million points: 26 s, 2 with 1).
+  const vtkIdType points = ranks.Sum(surface ? surface->GetNumberOfPoints() : vtkIdType(0));
+  vtkSmartPointer<vtkPolyData> drawn;
+  if (surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0 &&
+    points > FirstLookPoints)
+  {
+    drawn = DrawPoints(surface, FirstLookPoints / static_cast<double>(points));
+    surface = drawn;
+  }
   const double extentVoxel = diagonal / 128;
   if (faceSize > 0 && 4 * faceSize < extentVoxel)
   {

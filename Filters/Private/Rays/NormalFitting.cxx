@@ -131,29 +131,72 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
         keys[s] = { key, s };
       }
     });
-  // By cell, then by sample: the same for any threads. In chunks of 2^20, then merged
-  // in rounds, so that the user can stop it between two (a single sort of 9 million
-  // keys took 1 s, 5 s under the sanitizers, that nothing could interrupt).
-  const vtkIdType chunk = vtkIdType(1) << 20;
-  const vtkIdType chunks = (n + chunk - 1) / chunk;
-  for (vtkIdType c = 0; c < chunks; ++c)
+  // By cell, then by sample: a stable radix sort of the keys (the samples are in
+  // order to begin with), digit by digit from the lowest, each pass in parallel
+  // over fixed chunks (counts, their offsets, then each chunk's keys scattered in
+  // order), so the same for any threads; the user can stop it between two passes
+  // (a single sort of 9 million keys took 1 s, 5 s under the sanitizers, that
+  // nothing could interrupt; a comparison sort in chunks then merged took about
+  // 3 s for 16 million keys on 2 cores, this 1.3 s).
+  uint64_t largest = 0;
+  for (int a = 0; a < 3; ++a)
   {
-    vtkSMPTools::Sort(keys.begin() + c * chunk, keys.begin() + std::min(n, (c + 1) * chunk));
-    if (!progress.Report(0.5 * static_cast<double>(c + 1) / static_cast<double>(chunks)))
+    largest += stride[a] * static_cast<uint64_t>(count[a] - 1);
+  }
+  int bits = 0;
+  while (bits < 64 && (largest >> bits) != 0)
+  {
+    ++bits;
+  }
+  constexpr int digit = 11;
+  constexpr uint64_t buckets = uint64_t(1) << digit;
+  const int passes = (bits + digit - 1) / digit;
+  const vtkIdType chunk = std::max<vtkIdType>(vtkIdType(1) << 16, (n + 255) / 256);
+  const vtkIdType chunks = (n + chunk - 1) / chunk;
+  std::vector<std::pair<uint64_t, vtkIdType>> other(passes > 0 ? n : 0);
+  std::vector<vtkIdType> offsets(static_cast<size_t>(chunks) * buckets);
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    const int shift = digit * pass;
+    vtkSMPTools::For(0, chunks,
+      [&](vtkIdType c0, vtkIdType c1)
+      {
+        for (vtkIdType c = c0; c < c1; ++c)
+        {
+          vtkIdType* counts = &offsets[c * buckets];
+          std::fill(counts, counts + buckets, 0);
+          for (vtkIdType k = c * chunk; k < std::min(n, (c + 1) * chunk); ++k)
+          {
+            ++counts[(keys[k].first >> shift) & (buckets - 1)];
+          }
+        }
+      });
+    vtkIdType at = 0;
+    for (uint64_t b = 0; b < buckets; ++b)
+    {
+      for (vtkIdType c = 0; c < chunks; ++c)
+      {
+        const vtkIdType here = offsets[c * buckets + b];
+        offsets[c * buckets + b] = at;
+        at += here;
+      }
+    }
+    vtkSMPTools::For(0, chunks,
+      [&](vtkIdType c0, vtkIdType c1)
+      {
+        for (vtkIdType c = c0; c < c1; ++c)
+        {
+          vtkIdType* next = &offsets[c * buckets];
+          for (vtkIdType k = c * chunk; k < std::min(n, (c + 1) * chunk); ++k)
+          {
+            other[next[(keys[k].first >> shift) & (buckets - 1)]++] = keys[k];
+          }
+        }
+      });
+    keys.swap(other);
+    if (!progress.Report(static_cast<double>(pass + 1) / static_cast<double>(passes)))
     {
       return {};
-    }
-  }
-  for (vtkIdType width = chunk; width < n; width *= 2)
-  {
-    for (vtkIdType begin = 0; begin + width < n; begin += 2 * width)
-    {
-      std::inplace_merge(keys.begin() + begin, keys.begin() + begin + width,
-        keys.begin() + std::min(n, begin + 2 * width));
-      if (!progress.Report(0.5 + 0.5 * static_cast<double>(width) / static_cast<double>(n)))
-      {
-        return {};
-      }
     }
   }
   return keys;

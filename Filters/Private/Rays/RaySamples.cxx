@@ -34,6 +34,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <string>
 
 namespace centerlinevote
@@ -481,6 +482,37 @@ bool CheckPoints(vtkPolyData* input, std::string& error)
     return false;
   }
   return true;
+}
+
+vtkSmartPointer<vtkPolyData> DrawPoints(vtkPolyData* cloud, double share)
+{
+  vtkNew<vtkIdList> from;
+  const vtkIdType n = cloud && cloud->GetPoints() ? cloud->GetNumberOfPoints() : 0;
+  double x[3];
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    cloud->GetPoint(i, x);
+    if (CoordinateDraw(x) < share)
+    {
+      from->InsertNextId(i);
+    }
+  }
+  const vtkIdType m = from->GetNumberOfIds();
+  vtkNew<vtkIdList> to;
+  to->SetNumberOfIds(m);
+  std::iota(to->begin(), to->end(), 0);
+  vtkNew<vtkPoints> points;
+  points->SetDataType(n > 0 ? cloud->GetPoints()->GetDataType() : VTK_DOUBLE);
+  points->SetNumberOfPoints(m);
+  auto drawn = vtkSmartPointer<vtkPolyData>::New();
+  if (m > 0)
+  {
+    points->InsertPoints(to, from, cloud->GetPoints());
+    drawn->GetPointData()->CopyAllocate(cloud->GetPointData(), m);
+    drawn->GetPointData()->CopyData(cloud->GetPointData(), from, to);
+  }
+  drawn->SetPoints(points);
+  return drawn;
 }
 
 } // namespace centerlinevote

@@ -12,6 +12,8 @@
 #include "Private/Pipeline/Requests.h"
 #include "Private/Rays/VoxelGrid.h"
 
+#include "vtkSmartPointer.h"
+
 #include <string>
 #include <vector>
 
@@ -86,6 +88,14 @@ bool HasOwnNormals(vtkPolyData* input);
  * (NaN or infinity): no bounds, grid or ray can be made from them.
  */
 bool CheckPoints(vtkPolyData* input, std::string& error);
+
+/**
+ * A share of the points of `cloud` (vertices only: its cells are not kept), about
+ * `share` of them, each kept or not by the draw from its coordinates that thins
+ * dense clouds (the same whatever their order or the process holding them), with
+ * their point data.
+ */
+vtkSmartPointer<vtkPolyData> DrawPoints(vtkPolyData* cloud, double share);
 
 } // namespace centerlinevote
 
