@@ -15,6 +15,8 @@
 #include "Private/Graph/SmoothBranches.h"
 #include "Private/Graph/TraceBranches.h"
 
+#include "vtkMath.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -282,6 +284,90 @@ TEST(GraphStages, MarkExplainedKeepsTheSurfaceThatNoBranchHolds)
   std::vector<char> unexplained(4, 1);
   MarkExplained(g, points, 4, 1.5, 0.5, unexplained); // reach 1.5 x 2 + 0.5 = 3.5
   EXPECT_EQ(unexplained, (std::vector<char>{ 0, 0, 1, 1 }));
+}
+
+TEST(GraphStages, MarkExplainedHoldsWhatAnyBranchReachesNotOnlyTheNearest)
+{
+  // A thick branch (radius 4) along x to (10, 0), a thin one (radius 0.2) on from
+  // there along y: (12.5, 5.5) is 2.5 from the thin branch, beyond its reach of
+  // 0.8, but 6.04 from the thick one's end, within its reach of 6.5.
+  Graph g;
+  AddPath(g, 3, 0, 5, 0, 4);
+  g.Vertices.push_back(At(10, 5, 0, 0.2));
+  g.Vertices.push_back(At(10, 10, 0, 0.2));
+  g.Edges.emplace_back(2, 3);
+  g.Edges.emplace_back(3, 4);
+  g.Vertices[2].Place(std::vector<double>{ 10, 0, 0 }.data(), 4);
+  const double points[] = { 12.5, 5.5, 0, 12.5, 9.5, 0 };
+  std::vector<char> unexplained(2, 1);
+  MarkExplained(g, points, 2, 1.5, 0.5, unexplained);
+  EXPECT_EQ(unexplained, (std::vector<char>{ 0, 1 }));
+}
+
+TEST(GraphStages, MarkExplainedAgreesWithTheDistanceToTheBranches)
+{
+  // A Y of three branches whose radius falls from 3 to 0.5, and 20 000 points in a
+  // box around it: a point is explained when some point x of an edge is within
+  // 1.5 r(x) + 0.5 of it (r interpolated along the edge), found here by brute force
+  // over the edges sampled every 0.02; points within 0.15 of that reach's boundary
+  // (where sampling the edges every half voxel may decide either way) are not judged.
+  Graph g;
+  g.Vertices.push_back(At(0, 0, 0, 3));
+  g.Vertices.push_back(At(12, 1, 0, 2));
+  g.Vertices.push_back(At(20, 8, 3, 0.5));
+  g.Vertices.push_back(At(21, -6, -2, 1));
+  g.Vertices.push_back(At(6, 0.2, 0.5, 2.5));
+  g.Edges = { { 0, 4 }, { 4, 1 }, { 1, 2 }, { 1, 3 } };
+  const vtkIdType n = 20000;
+  std::vector<double> xyz(3 * n);
+  uint64_t state = 12345;
+  auto uniform = [&](double low, double high)
+  {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return low + (high - low) * static_cast<double>(state >> 11) * 0x1p-53;
+  };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    xyz[3 * i] = uniform(-6, 27);
+    xyz[3 * i + 1] = uniform(-12, 14);
+    xyz[3 * i + 2] = uniform(-7, 8);
+  }
+  std::vector<char> unexplained(n, 1);
+  MarkExplained(g, xyz.data(), n, 1.5, 0.5, unexplained);
+  vtkIdType judged = 0, held = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double slack = -1e300; // the largest reach - distance over the edges
+    for (const Edge& e : g.Edges)
+    {
+      double a[3], b[3];
+      g.Vertices[e.first].Position(a);
+      g.Vertices[e.second].Position(b);
+      const double ra = g.Vertices[e.first].Radius(), rb = g.Vertices[e.second].Radius();
+      const int steps =
+        static_cast<int>(std::ceil(std::sqrt(vtkMath::Distance2BetweenPoints(a, b)) / 0.02));
+      for (int k = 0; k <= steps; ++k)
+      {
+        const double t = static_cast<double>(k) / steps;
+        double d2 = 0;
+        for (int c = 0; c < 3; ++c)
+        {
+          const double x = a[c] + t * (b[c] - a[c]) - xyz[3 * i + c];
+          d2 += x * x;
+        }
+        slack = std::max(slack, 1.5 * (ra + t * (rb - ra)) + 0.5 - std::sqrt(d2));
+      }
+    }
+    if (std::abs(slack) < 0.15)
+    {
+      continue;
+    }
+    ++judged;
+    held += slack > 0;
+    ASSERT_EQ(unexplained[i] == 0, slack > 0) << i << " slack " << slack;
+  }
+  EXPECT_GT(judged, 0.9 * n);
+  EXPECT_GT(held, 0.05 * n);
 }
 
 TEST(GraphStages, SmoothBranchesKeepsEndsAndJunctionsAndFlattensZigzags)

@@ -9,11 +9,15 @@
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
 #include "vtkStaticPointLocator.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace centerlinevote
 {
@@ -223,22 +227,21 @@ void MarkExplained(const Graph& graph, const double* xyz, vtkIdType n, double fa
     return;
   }
   // The graph sampled every half voxel along its edges (its vertices too), each
-  // sample with the radius there: the nearest sample is within a quarter voxel of
-  // the nearest point of the graph.
+  // sample with its reach (factor x the radius there, plus a voxel): a point within
+  // a sample's reach is within about a quarter voxel of the graph's reach.
   vtkNew<vtkPoints> samples;
   samples->SetDataTypeToDouble();
-  std::vector<double> radius;
+  std::vector<double> reach;
   auto add = [&](const double x[3], double r)
   {
     samples->InsertNextPoint(x);
-    radius.push_back(r);
+    reach.push_back(factor * r + voxel);
   };
-  const std::vector<size_t> degrees = graph.Degrees();
-  for (size_t v = 0; v < degrees.size(); ++v)
+  for (const Vertex& vertex : graph.Vertices)
   {
     double x[3];
-    graph.Vertices[v].Position(x);
-    add(x, graph.Vertices[v].Radius());
+    vertex.Position(x);
+    add(x, vertex.Radius());
   }
   for (const Edge& e : graph.Edges)
   {
@@ -256,14 +259,105 @@ void MarkExplained(const Graph& graph, const double* xyz, vtkIdType n, double fa
       add(x, ra + t * (rb - ra));
     }
   }
+  const vtkIdType m = samples->GetNumberOfPoints();
+  const double largest = *std::max_element(reach.begin(), reach.end());
+  const double* at = static_cast<double*>(samples->GetVoidPointer(0));
+
+  // Most points (a dense cloud's: millions) lie in cells of a quarter of the
+  // largest reach that some sample's reach holds whole: those are looked up (a
+  // sorted list of the cells' keys), the others asked of every sample within the
+  // largest reach (a 16-million-point cloud took 7.5 s when each asked the nearest).
+  const double side = largest / 4;
+  double low[3], count[3];
+  double cells = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    double lo = at[a], hi = at[a];
+    for (vtkIdType s = 0; s < m; ++s)
+    {
+      lo = std::min(lo, at[3 * s + a]);
+      hi = std::max(hi, at[3 * s + a]);
+    }
+    low[a] = std::floor((lo - largest) / side);
+    count[a] = std::floor((hi + largest) / side) - low[a] + 1;
+    cells *= count[a];
+  }
+  const bool keyed = cells < 0x1p62; // else every point asks the samples
+  auto key = [&](const double x[3], uint64_t& k)
+  {
+    k = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double c = std::floor(x[a] / side) - low[a];
+      if (!(c >= 0 && c < count[a]))
+      {
+        return false;
+      }
+      k = k * static_cast<uint64_t>(count[a]) + static_cast<uint64_t>(c);
+    }
+    return true;
+  };
+  std::vector<uint64_t> held; // the cells some sample's reach holds whole
+  if (keyed)
+  {
+    vtkSMPThreadLocal<std::vector<uint64_t>> local;
+    const double corner = 0.5 * std::sqrt(3.0) * side; // a cell's centre to its corners
+    vtkSMPTools::For(0, m,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        std::vector<uint64_t>& mine = local.Local();
+        for (vtkIdType s = begin; s < end; ++s)
+        {
+          const double* p = at + 3 * s;
+          const double inner = reach[s] - corner; // a cell whose centre is within holds whole
+          if (!(inner > 0))
+          {
+            continue;
+          }
+          int first[3], last[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            first[a] = static_cast<int>(std::floor((p[a] - inner) / side - low[a]));
+            last[a] = static_cast<int>(std::floor((p[a] + inner) / side - low[a]));
+          }
+          for (int i = first[0]; i <= last[0]; ++i)
+          {
+            for (int j = first[1]; j <= last[1]; ++j)
+            {
+              for (int k = first[2]; k <= last[2]; ++k)
+              {
+                const double c[3] = { (low[0] + i + 0.5) * side, (low[1] + j + 0.5) * side,
+                  (low[2] + k + 0.5) * side };
+                if (vtkMath::Distance2BetweenPoints(c, p) <= inner * inner)
+                {
+                  mine.push_back((static_cast<uint64_t>(i) * static_cast<uint64_t>(count[1]) +
+                                   static_cast<uint64_t>(j)) *
+                      static_cast<uint64_t>(count[2]) +
+                    static_cast<uint64_t>(k));
+                }
+              }
+            }
+          }
+        }
+      });
+    for (const std::vector<uint64_t>& mine : local)
+    {
+      held.insert(held.end(), mine.begin(), mine.end());
+    }
+    vtkSMPTools::Sort(held.begin(), held.end());
+    held.erase(std::unique(held.begin(), held.end()), held.end());
+  }
+
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(samples);
   vtkNew<vtkStaticPointLocator> locator; // queries are thread-safe once built
   locator->SetDataSet(cloud);
   locator->BuildLocator();
+  vtkSMPThreadLocalObject<vtkIdList> near;
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
+      vtkIdList* ids = near.Local();
       for (vtkIdType i = begin; i < end; ++i)
       {
         if (!unexplained[i])
@@ -271,17 +365,21 @@ void MarkExplained(const Graph& graph, const double* xyz, vtkIdType n, double fa
           continue;
         }
         const double* p = xyz + 3 * i;
-        const vtkIdType s = locator->FindClosestPoint(p);
-        if (s < 0)
-        {
-          continue;
-        }
-        double q[3];
-        samples->GetPoint(s, q);
-        const double d = std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
-        if (d <= factor * radius[s] + voxel)
+        uint64_t k;
+        if (keyed && key(p, k) && std::binary_search(held.begin(), held.end(), k))
         {
           unexplained[i] = 0;
+          continue;
+        }
+        locator->FindPointsWithinRadius(largest, p, ids);
+        for (vtkIdType q = 0; q < ids->GetNumberOfIds(); ++q)
+        {
+          const vtkIdType s = ids->GetId(q);
+          if (vtkMath::Distance2BetweenPoints(p, at + 3 * s) <= reach[s] * reach[s])
+          {
+            unexplained[i] = 0;
+            break;
+          }
         }
       }
     });

@@ -46,8 +46,10 @@ void JoinOctaves(Graph& graph, const std::vector<double>& voxel);
 
 /**
  * Clear `unexplained[i]` for each of the n points `xyz` (3 doubles each) within
- * `factor` times the local radius plus `voxel` of the graph's edges (or of a
- * vertex without edges): the surface of a tube that the graph holds.
+ * reach of the graph: within `factor` times the radius plus `voxel` of some point
+ * of its edges (or of a vertex without edges), the radius interpolated along each
+ * edge, to within about a quarter voxel (the edges are sampled every half voxel):
+ * the surface of a tube that the graph holds. The same for any threads.
  */
 void MarkExplained(const Graph& graph, const double* xyz, vtkIdType n, double factor, double voxel,
   std::vector<char>& unexplained);
