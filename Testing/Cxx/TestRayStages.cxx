@@ -193,3 +193,46 @@ TEST(RayStages, ADrawOfACloudKeepsItsShareTheSameWhateverTheOrder)
   EXPECT_EQ(centerlinevote::DrawPoints(a, 1.5)->GetNumberOfPoints(), n);
   EXPECT_EQ(centerlinevote::DrawPoints(a, 0)->GetNumberOfPoints(), 0);
 }
+
+TEST(RayStages, ADrawOfADenseCloudCastsAsManyRaysAsTheCloud)
+{
+  // A dense patch (a million points on a 4 x 4 square, 62 500 a unit area) is thinned
+  // to the sampling density (4 a voxel face: about 1 000 rays at voxel 0.25). A draw
+  // of a quarter of its points is as dense as the thinning needs: it casts about as
+  // many rays, not four times as many (the draw must not decide which points the
+  // thinning keeps).
+  const vtkIdType n = 1000000;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> uniform(0, 4);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->InsertNextPoint(uniform(random), uniform(random), 0);
+    normals->InsertNextTuple3(0, 0, 1);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  cloud->GetPointData()->SetNormals(normals);
+  double bounds[6];
+  cloud->GetBounds(bounds);
+  centerlinevote::VoxelGrid grid;
+  centerlinevote::PlanVoxelGrid(bounds, 0.25, 1, grid);
+  const centerlinevote::Ranks alone(nullptr);
+  std::vector<vtkIdType> rays;
+  const vtkSmartPointer<vtkPolyData> drawn = centerlinevote::DrawPoints(cloud, 0.25);
+  for (vtkPolyData* input : { static_cast<vtkPolyData*>(cloud), static_cast<vtkPolyData*>(drawn) })
+  {
+    centerlinevote::RaySamples samples;
+    std::string error;
+    ASSERT_TRUE(centerlinevote::BuildRaySamples(input, grid, 4, 0, 1 << 30, samples, error, alone))
+      << error;
+    rays.push_back(samples.GetNumberOfSamples());
+  }
+  EXPECT_GT(rays[0], 500);
+  EXPECT_LT(rays[0], 2000);
+  EXPECT_NEAR(static_cast<double>(rays[1]), static_cast<double>(rays[0]), 0.15 * rays[0]);
+}

@@ -202,6 +202,21 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
   return keys;
 }
 
+std::vector<vtkIdType> CellStarts(const std::vector<std::pair<uint64_t, vtkIdType>>& keys)
+{
+  const vtkIdType n = static_cast<vtkIdType>(keys.size());
+  std::vector<vtkIdType> starts;
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    if (k == 0 || keys[k].first != keys[k - 1].first)
+    {
+      starts.push_back(k);
+    }
+  }
+  starts.push_back(n);
+  return starts;
+}
+
 namespace
 {
 // Samples gathered in cells: each cell's centroid, its count of samples, the sum
@@ -228,54 +243,51 @@ bool GatherCells(const double* xyz, const float* normals, vtkIdType n, double si
   {
     return false; // stopped
   }
+  // The cells in parallel (each reads its samples wherever they are: the time goes
+  // there, for a dense cloud's millions).
+  cells.Starts = CellStarts(keys);
+  const vtkIdType nCells = static_cast<vtkIdType>(cells.Starts.size()) - 1;
   cells.Members.resize(n);
-  for (vtkIdType k = 0, next = vtkIdType(1) << 20; k < n;)
-  {
-    if (k >= next)
+  cells.Centroids.resize(3 * nCells);
+  cells.Normals.resize(3 * nCells);
+  cells.Weights.resize(nCells);
+  return ForInBatches(
+    nCells,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      next += vtkIdType(1) << 20;
-      if (!progress.Part(0.7, 1).Report(static_cast<double>(k) / static_cast<double>(n)))
+      for (vtkIdType c = begin; c < end; ++c)
       {
-        return false;
+        const vtkIdType first = cells.Starts[c], last = cells.Starts[c + 1];
+        double centroid[3] = { 0, 0, 0 }, normal[3] = { 0, 0, 0 };
+        const float* reference = normals + 3 * keys[first].second; // the first non-zero normal
+        for (vtkIdType j = first;
+             j < last && reference[0] == 0 && reference[1] == 0 && reference[2] == 0; ++j)
+        {
+          reference = normals + 3 * keys[j].second;
+        }
+        for (vtkIdType j = first; j < last; ++j)
+        {
+          const vtkIdType s = keys[j].second;
+          cells.Members[j] = s;
+          const float* own = normals + 3 * s;
+          const double sign =
+            own[0] * reference[0] + own[1] * reference[1] + own[2] * reference[2] < 0 ? -1 : 1;
+          for (int a = 0; a < 3; ++a)
+          {
+            centroid[a] += xyz[3 * s + a];
+            normal[a] += sign * own[a];
+          }
+        }
+        const double weight = static_cast<double>(last - first);
+        for (int a = 0; a < 3; ++a)
+        {
+          cells.Centroids[3 * c + a] = centroid[a] / weight;
+          cells.Normals[3 * c + a] = normal[a];
+        }
+        cells.Weights[c] = weight;
       }
-    }
-    cells.Starts.push_back(k);
-    vtkIdType end = k + 1;
-    while (end < n && keys[end].first == keys[k].first)
-    {
-      ++end;
-    }
-    double centroid[3] = { 0, 0, 0 }, normal[3] = { 0, 0, 0 };
-    const float* reference = normals + 3 * keys[k].second; // the first non-zero normal
-    for (vtkIdType j = k; j < end && reference[0] == 0 && reference[1] == 0 && reference[2] == 0;
-         ++j)
-    {
-      reference = normals + 3 * keys[j].second;
-    }
-    for (vtkIdType j = k; j < end; ++j)
-    {
-      const vtkIdType s = keys[j].second;
-      cells.Members[j] = s;
-      const float* own = normals + 3 * s;
-      const double sign =
-        own[0] * reference[0] + own[1] * reference[1] + own[2] * reference[2] < 0 ? -1 : 1;
-      for (int a = 0; a < 3; ++a)
-      {
-        centroid[a] += xyz[3 * s + a];
-        normal[a] += sign * own[a];
-      }
-    }
-    const double weight = static_cast<double>(end - k);
-    for (int a = 0; a < 3; ++a)
-    {
-      cells.Centroids.push_back(centroid[a] / weight);
-      cells.Normals.push_back(normal[a]);
-    }
-    cells.Weights.push_back(weight);
-    k = end;
-  }
-  cells.Starts.push_back(n);
-  return true;
+    },
+    progress.Part(0.7, 1));
 }
 
 // The quadric that fits the cells around a centre best, each weighted by its

@@ -47,6 +47,9 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
 std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
   const double* xyz, vtkIdType n, double& side, const StageProgress& progress = StageProgress());
 
+/** Where each cell's points start in `keys` (SortIntoCells), and their end, n. */
+std::vector<vtkIdType> CellStarts(const std::vector<std::pair<uint64_t, vtkIdType>>& keys);
+
 } // namespace centerlinevote
 
 #endif

@@ -53,10 +53,11 @@ vtkDataArray* FindNormals(vtkDataSetAttributes* attributes)
 }
 
 // A number in [0, 1) from a point's coordinates (their bits, mixed as SplitMix64
-// does): a draw that depends on the point only.
-double CoordinateDraw(const double* x)
+// does): a draw that depends on the point only. Draws of different `salt` are
+// independent: a point drawn by one is as likely as any to be drawn by another.
+double CoordinateDraw(const double* x, uint64_t salt = 0)
 {
-  uint64_t h = 0x9E3779B97F4A7C15ull;
+  uint64_t h = 0x9E3779B97F4A7C15ull ^ (salt * 0xD6E8FEB86659FD93ull);
   for (int a = 0; a < 3; ++a)
   {
     uint64_t bits;
@@ -235,30 +236,39 @@ std::vector<char> ThinDenseCloud(
   const double wanted = density / 1.5;
   double side = voxel;
   const std::vector<std::pair<uint64_t, vtkIdType>> keys =
-    SortIntoCells(samples.Origins.data(), n, side, progress);
+    SortIntoCells(samples.Origins.data(), n, side, progress.Part(0, 0.5));
   if (static_cast<vtkIdType>(keys.size()) != n)
   {
     return {}; // stopped: the next stage sees it too
   }
+  // The cells in parallel (each draws for its points wherever they are).
+  const std::vector<vtkIdType> starts = CellStarts(keys);
   std::vector<char> keep(n, 1);
-  bool thinned = false;
-  for (vtkIdType k = 0; k < n;)
-  {
-    vtkIdType end = k + 1;
-    while (end < n && keys[end].first == keys[k].first)
+  std::atomic<bool> thinned(false);
+  const bool done = ForInBatches(
+    static_cast<vtkIdType>(starts.size()) - 1,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      ++end;
-    }
-    const double share = wanted / static_cast<double>(end - k);
-    for (vtkIdType j = k; share < 1 && j < end; ++j)
-    {
-      const vtkIdType s = keys[j].second;
-      keep[s] = CoordinateDraw(&samples.Origins[3 * s]) < share;
-      thinned = true;
-    }
-    k = end;
-  }
-  return thinned ? keep : std::vector<char>();
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        const double share = wanted / static_cast<double>(starts[c + 1] - starts[c]);
+        if (share >= 1)
+        {
+          continue;
+        }
+        if (!thinned.load(std::memory_order_relaxed))
+        {
+          thinned = true;
+        }
+        for (vtkIdType j = starts[c]; j < starts[c + 1]; ++j)
+        {
+          const vtkIdType s = keys[j].second;
+          keep[s] = CoordinateDraw(&samples.Origins[3 * s]) < share;
+        }
+      }
+    },
+    progress.Part(0.5, 1));
+  return done && thinned ? keep : std::vector<char>();
 }
 
 // A point of the triangle from a point of the unit square, folded so that the
@@ -486,13 +496,16 @@ bool CheckPoints(vtkPolyData* input, std::string& error)
 
 vtkSmartPointer<vtkPolyData> DrawPoints(vtkPolyData* cloud, double share)
 {
+  // With the thinning's own draw, the points drawn would be those it keeps first:
+  // a drawn cloud thinned again kept 1/share times the rays it should (tested).
+  constexpr uint64_t DrawSalt = 1;
   vtkNew<vtkIdList> from;
   const vtkIdType n = cloud && cloud->GetPoints() ? cloud->GetNumberOfPoints() : 0;
   double x[3];
   for (vtkIdType i = 0; i < n; ++i)
   {
     cloud->GetPoint(i, x);
-    if (CoordinateDraw(x) < share)
+    if (CoordinateDraw(x, DrawSalt) < share) // (not the thinning's draw: see below)
     {
       from->InsertNextId(i);
     }
