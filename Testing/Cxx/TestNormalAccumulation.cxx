@@ -13,6 +13,7 @@
 #include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkNormalAccumulation.h"
 #include "vtkOFFReader.h"
@@ -552,4 +553,53 @@ TEST(NormalAccumulation, RaysFromTheEdgeOfAPartialScanPassThroughTheAxis)
   }
   EXPECT_GT(edgeRays, 100);
   EXPECT_LT(worstEdge, 0.03 * radius);
+}
+
+TEST(NormalAccumulation, ABareSparseCloudCastsTheRaysOfTheSameCloudWithItsNormals)
+{
+  // 3 000 points over half a cylinder of radius 5 and length 60 (3 a unit area, 1%
+  // of the radius of noise): about 20 within the smoothing radius (1.44), fewer than
+  // 8 at places near the scan's edges, too few for a quadric there; about 2 000 cast
+  // rays (the sampling density). Without its
+  // normals (estimated: planes of 16 points, tilted at the edges) every ray must
+  // still go the way it goes with them, to within 3 degrees.
+  constexpr double radius = 5, dacc = 8;
+  uint64_t state = 99;
+  auto uniform = [&](double low, double high)
+  {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return low + (high - low) * static_cast<double>(state >> 11) * 0x1p-53;
+  };
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkFloatArray> given;
+  given->SetName("Normals");
+  given->SetNumberOfComponents(3);
+  for (int i = 0; i < 3000; ++i)
+  {
+    const double a = uniform(0, vtkMath::Pi()), z = uniform(0, 60);
+    const double r = radius * (1 + 0.01 * uniform(-1.7, 1.7));
+    points->InsertNextPoint(r * std::cos(a), r * std::sin(a), z);
+    given->InsertNextTuple3(std::cos(a), std::sin(a), 0);
+  }
+  vtkNew<vtkPolyData> withNormals, bare;
+  withNormals->SetPoints(points);
+  withNormals->GetPointData()->SetNormals(given);
+  bare->SetPoints(points);
+  auto a = Accumulate(withNormals, dacc);
+  auto b = Accumulate(bare, dacc);
+  auto* na = vtkFloatArray::SafeDownCast(a->GetFieldData()->GetAbstractArray("RayNormals"));
+  auto* nb = vtkFloatArray::SafeDownCast(b->GetFieldData()->GetAbstractArray("RayNormals"));
+  ASSERT_TRUE(na && nb);
+  const vtkIdType rays = na->GetNumberOfTuples(); // (thinned to the sampling density)
+  ASSERT_GT(rays, 1500);
+  ASSERT_EQ(nb->GetNumberOfTuples(), rays);
+  double worst = 0;
+  for (vtkIdType s = 0; s < rays; ++s)
+  {
+    double u[3], v[3];
+    na->GetTuple(s, u);
+    nb->GetTuple(s, v);
+    worst = std::max(worst, std::acos(std::min(1.0, std::abs(vtkMath::Dot(u, v)))));
+  }
+  EXPECT_LT(vtkMath::DegreesFromRadians(worst), 3.0);
 }

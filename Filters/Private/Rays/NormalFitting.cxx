@@ -8,6 +8,7 @@
 
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -407,11 +408,12 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
   // cells within the radius, however dense the samples. A mesh's samples are
   // sparser than the cells: a cell of one sample is fitted at the sample, as before
   // (cells of radius/8 merged a few samples of noisy meshes: a Y with 10% noise went
-  // from p95 0.146 to 0.215 radius). The ghosts reach two cells further, so that
-  // every cell within the radius of a cell here is whole.
+  // from p95 0.146 to 0.215 radius). The ghosts reach twice the radius (the
+  // fallback's, below) and two cells further, so that every cell within that of a
+  // cell here is whole.
   const double side = radius / 16;
   const std::vector<double> ghosts = ranks.Parallel()
-    ? GhostSamples(samples, radius + 2 * std::sqrt(3.0) * side, ranks)
+    ? GhostSamples(samples, 2 * radius + 2 * std::sqrt(3.0) * side, ranks)
     : std::vector<double>();
   const vtkIdType n = samples.GetNumberOfSamples();
   const vtkIdType nGhosts = static_cast<vtkIdType>(ghosts.size() / 6);
@@ -469,16 +471,47 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
         }
         const Eigen::Map<const Eigen::Vector3d> centroid(&cells.Centroids[3 * c]);
         locator->FindPointsWithinRadius(radius, centroid.data(), ids);
-        const vtkIdType m = ids->GetNumberOfIds();
+        vtkIdType m = ids->GetNumberOfIds();
         double weight = 0;
         for (vtkIdType k = 0; k < m; ++k)
         {
           weight += cells.Weights[ids->GetId(k)];
         }
         Jet jet;
+        double reach = radius;
+        if (weight < 8)
+        {
+          // Too few for a quadric within the radius (at a sparse scan's edge): the
+          // nearest 8 cells within twice the radius (the ghosts' reach), the fit's
+          // reach as far as the farthest (averaging their normals instead turned a
+          // bare cloud's rays there by up to 60 degrees: its normals are planes of
+          // 16 points, tilted at an edge).
+          locator->FindClosestNPoints(8, centroid.data(), ids);
+          weight = 0;
+          reach = 0;
+          vtkIdType kept = 0;
+          for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+          {
+            const vtkIdType other = ids->GetId(k);
+            const double d = std::sqrt(
+              vtkMath::Distance2BetweenPoints(centroid.data(), &cells.Centroids[3 * other]));
+            if (d <= 2 * radius)
+            {
+              ids->SetId(kept++, other);
+              weight += cells.Weights[other];
+              reach = std::max(reach, d);
+            }
+          }
+          ids->SetNumberOfIds(kept);
+          m = kept;
+          if (!(reach > 0))
+          {
+            reach = radius;
+          }
+        }
         if (weight >= 8) // else too few for a plane: the average of their normals
         {
-          jet = FitJet(cells, ids, centroid, radius);
+          jet = FitJet(cells, ids, centroid, reach);
         }
         for (const vtkIdType* s = first; s != last && *s < n; ++s)
         {
