@@ -6,7 +6,7 @@
 
 Run in a virtual environment with `pip install kimimaro` (PyPI; it needs no VTK).
 MASK.npz holds `mask` (x, y, z order) and `spacing`; OUT.npz gets `vertices` (world
-units from the first voxel's centre) and `edges`; the seconds taken are printed.
+units from the first voxel's centre), `edges` and `radius` (kimimaro's, per vertex); the seconds taken are printed.
 """
 import sys
 import time
@@ -36,5 +36,5 @@ skeletons = kimimaro.skeletonize(
 )
 seconds = time.perf_counter() - start
 skeleton = skeletons[1]
-np.savez(sys.argv[2], vertices=skeleton.vertices, edges=skeleton.edges)
+np.savez(sys.argv[2], vertices=skeleton.vertices, edges=skeleton.edges, radius=skeleton.radius)
 print(seconds)
