@@ -118,20 +118,25 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
   const uint64_t stride[3] = { static_cast<uint64_t>(count[1]) * static_cast<uint64_t>(count[2]),
     static_cast<uint64_t>(count[2]), 1 };
   std::vector<std::pair<uint64_t, vtkIdType>> keys(n);
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType s = begin; s < end; ++s)
-      {
-        uint64_t key = 0;
-        for (int a = 0; a < 3; ++a)
+  if (!ForInBatches(
+        n,
+        [&](vtkIdType begin, vtkIdType end)
         {
-          const double cell = std::floor(xyz[3 * s + a] / side) - first[a];
-          key += stride[a] * static_cast<uint64_t>(std::min(std::max(cell, 0.0), count[a] - 1));
-        }
-        keys[s] = { key, s };
-      }
-    });
+          for (vtkIdType s = begin; s < end; ++s)
+          {
+            uint64_t key = 0;
+            for (int a = 0; a < 3; ++a)
+            {
+              const double cell = std::floor(xyz[3 * s + a] / side) - first[a];
+              key += stride[a] * static_cast<uint64_t>(std::min(std::max(cell, 0.0), count[a] - 1));
+            }
+            keys[s] = { key, s };
+          }
+        },
+        progress.Part(0, 0.1)))
+  {
+    return {};
+  }
   // By cell, then by sample: a stable radix sort of the keys (the samples are in
   // order to begin with), digit by digit from the lowest, each pass in parallel
   // over fixed chunks (counts, their offsets, then each chunk's keys scattered in
@@ -156,10 +161,25 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
   const vtkIdType chunks = (n + chunk - 1) / chunk;
   std::vector<std::pair<uint64_t, vtkIdType>> other(passes > 0 ? n : 0);
   std::vector<vtkIdType> offsets(static_cast<size_t>(chunks) * buckets);
+  // A sweep over the chunks, 16 at a time (a million keys: 0.05 s, 5 times that
+  // under the sanitizers), the user heard between two.
+  auto sweep = [&](auto&& functor, const StageProgress& part)
+  {
+    for (vtkIdType c = 0; c < chunks; c += 16)
+    {
+      vtkSMPTools::For(c, std::min(chunks, c + 16), functor);
+      if (!part.Report(static_cast<double>(std::min(chunks, c + 16)) / chunks))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
   for (int pass = 0; pass < passes; ++pass)
   {
     const int shift = digit * pass;
-    vtkSMPTools::For(0, chunks,
+    const double done = static_cast<double>(pass) / passes, share = 0.9 / passes;
+    const bool counted = sweep(
       [&](vtkIdType c0, vtkIdType c1)
       {
         for (vtkIdType c = c0; c < c1; ++c)
@@ -171,7 +191,12 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
             ++counts[(keys[k].first >> shift) & (buckets - 1)];
           }
         }
-      });
+      },
+      progress.Part(0.1 + 0.9 * done, 0.1 + 0.9 * done + share / 2));
+    if (!counted)
+    {
+      return {};
+    }
     vtkIdType at = 0;
     for (uint64_t b = 0; b < buckets; ++b)
     {
@@ -182,7 +207,7 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
         at += here;
       }
     }
-    vtkSMPTools::For(0, chunks,
+    const bool scattered = sweep(
       [&](vtkIdType c0, vtkIdType c1)
       {
         for (vtkIdType c = c0; c < c1; ++c)
@@ -193,12 +218,13 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
             other[next[(keys[k].first >> shift) & (buckets - 1)]++] = keys[k];
           }
         }
-      });
-    keys.swap(other);
-    if (!progress.Report(static_cast<double>(pass + 1) / static_cast<double>(passes)))
+      },
+      progress.Part(0.1 + 0.9 * done + share / 2, 0.1 + 0.9 * done + share));
+    if (!scattered)
     {
       return {};
     }
+    keys.swap(other);
   }
   return keys;
 }
