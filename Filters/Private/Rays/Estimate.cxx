@@ -39,7 +39,7 @@ namespace
 constexpr double WallSamples = 50000;
 
 // The points of a cloud that its first look (the coarse pass) sees, at most.
-constexpr vtkIdType FirstLookPoints = vtkIdType(1) << 20;
+constexpr vtkIdType FirstLookPoints = vtkIdType(1) << 18;
 
 // The distance from each ray's origin (rays: 7 numbers each, origin and unit
 // direction first) to the nearest wall of the whole surface (`locator`: this
