@@ -19,21 +19,20 @@ bench/results/images.md.
 """
 import argparse
 import os
-import subprocess
 import sys
-import tempfile
 import time
 
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk
-from vtkmodules.vtkCommonCore import vtkFloatArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import centerlinevote as cv
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(HERE, "..", "results")
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "realdata"))
+import aorta  # noqa: E402  (kimimaro_of_mask)
 import run as accuracy  # noqa: E402  (shapes, truth, score, passes)
 
 SHAPES = ["straight", "bent", "helix", "Y", "tree", "loop"]
@@ -66,35 +65,7 @@ def voxelise(truth, voxel):
 
 def kimimaro_graph(python, image, mask):
     """kimimaro's skeleton of `mask` (z, y, x) as a polydata with a Radius array, and its seconds."""
-    with tempfile.TemporaryDirectory() as tmp:
-        mask_path, out = os.path.join(tmp, "mask.npz"), os.path.join(tmp, "skeleton.npz")
-        np.savez(
-            mask_path, mask=np.transpose(mask, (2, 1, 0)), spacing=np.array(image.GetSpacing())
-        )
-        run = subprocess.run(
-            [python, os.path.join(HERE, "..", "realdata", "kimimaro_skeleton.py"), mask_path, out],
-            capture_output=True,
-            text=True,
-            check=True,
-        )
-        skeleton = np.load(out)
-        vertices = skeleton["vertices"] + np.array(image.GetOrigin())
-        edges, radius = skeleton["edges"], skeleton["radius"]
-    points = vtkPoints()
-    for q in vertices:
-        points.InsertNextPoint(*q)
-    lines = vtkCellArray()
-    for a, b in edges:
-        lines.InsertNextCell(2, [int(a), int(b)])
-    poly = vtkPolyData()
-    poly.SetPoints(points)
-    poly.SetLines(lines)
-    radii = vtkFloatArray()
-    radii.SetName("Radius")
-    for value in radius:
-        radii.InsertNextValue(float(value))
-    poly.GetPointData().AddArray(radii)
-    return poly, float(run.stdout.strip().splitlines()[-1])
+    return aorta.kimimaro_of_mask(python, np.transpose(mask, (2, 1, 0)), image)
 
 
 def row(shape, voxels, who, s, truth, seconds):

@@ -129,12 +129,17 @@ def vmtk_network(python, surface_path):
 def kimimaro_skeleton(python, image):
     """kimimaro's TEASAR skeleton of the level set's inside (bench/realdata/kimimaro_skeleton.py,
     run with `python`, a venv with kimimaro), as polylines in world units, and its seconds."""
-    from vtkmodules.vtkCommonCore import vtkPoints
-    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
-
     dims = image.GetDimensions()
     values = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(dims[::-1])  # z, y, x
-    mask = np.transpose(values < 0, (2, 1, 0))
+    return kimimaro_of_mask(python, np.transpose(values < 0, (2, 1, 0)), image)
+
+
+def kimimaro_of_mask(python, mask, image):
+    """kimimaro's skeleton of `mask` (x, y, z order) on `image`'s grid: a polydata of its edges
+    in world units with its radii (point data "Radius"), and the seconds it took."""
+    from vtkmodules.vtkCommonCore import vtkFloatArray, vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
     with tempfile.TemporaryDirectory() as tmp:
         mask_path, out = os.path.join(tmp, "mask.npz"), os.path.join(tmp, "skeleton.npz")
         np.savez(mask_path, mask=mask, spacing=np.array(image.GetSpacing()))
@@ -146,7 +151,7 @@ def kimimaro_skeleton(python, image):
         )
         skeleton = np.load(out)
         vertices = skeleton["vertices"] + np.array(image.GetOrigin())
-        edges = skeleton["edges"]
+        edges, radius = skeleton["edges"], skeleton["radius"]
     points = vtkPoints()
     for p in vertices:
         points.InsertNextPoint(*p)
@@ -156,6 +161,11 @@ def kimimaro_skeleton(python, image):
     poly = vtkPolyData()
     poly.SetPoints(points)
     poly.SetLines(lines)
+    radii = vtkFloatArray()
+    radii.SetName("Radius")
+    for value in radius:
+        radii.InsertNextValue(float(value))
+    poly.GetPointData().AddArray(radii)
     return poly, float(run.stdout.strip().splitlines()[-1])
 
 
