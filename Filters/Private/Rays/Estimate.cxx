@@ -383,7 +383,9 @@ double EstimateAccumulationDistance(
   // quarter of it) when that finds no axis, or without faces. A cloud of more than
   // FirstLookPoints points is looked at through a draw of that many: its points all
   // inform the normal fitting, whose cost grows with them, and a first look at a
-  // 128th of the extent does not need them (16 million points: 26 s, 2 with 1).
+  // 128th of the extent does not need them (16 million points: 26 s; drawn to a
+  // million, 2 s; to 2^18, a million-point cloud's whole run went from 3.3 s to
+  // 2.4 s, the ray length within 0.1%).
   const vtkIdType points = ranks.Sum(surface ? surface->GetNumberOfPoints() : vtkIdType(0));
   vtkSmartPointer<vtkPolyData> drawn;
   if (surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0 &&
