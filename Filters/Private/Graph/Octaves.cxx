@@ -283,18 +283,25 @@ void MarkExplained(const Graph& graph, const double* xyz, vtkIdType n, double fa
     cells *= count[a];
   }
   const bool keyed = cells < 0x1p62; // else every point asks the samples
+  auto cellKey = [&](int i, int j, int k)
+  {
+    return (static_cast<uint64_t>(i) * static_cast<uint64_t>(count[1]) + static_cast<uint64_t>(j)) *
+      static_cast<uint64_t>(count[2]) +
+      static_cast<uint64_t>(k);
+  };
   auto key = [&](const double x[3], uint64_t& k)
   {
-    k = 0;
+    int c[3];
     for (int a = 0; a < 3; ++a)
     {
-      const double c = std::floor(x[a] / side) - low[a];
-      if (!(c >= 0 && c < count[a]))
+      const double cell = std::floor(x[a] / side) - low[a];
+      if (!(cell >= 0 && cell < count[a]))
       {
         return false;
       }
-      k = k * static_cast<uint64_t>(count[a]) + static_cast<uint64_t>(c);
+      c[a] = static_cast<int>(cell);
     }
+    k = cellKey(c[0], c[1], c[2]);
     return true;
   };
   std::vector<uint64_t> held; // the cells some sample's reach holds whole
@@ -330,10 +337,7 @@ void MarkExplained(const Graph& graph, const double* xyz, vtkIdType n, double fa
                   (low[2] + k + 0.5) * side };
                 if (vtkMath::Distance2BetweenPoints(c, p) <= inner * inner)
                 {
-                  mine.push_back((static_cast<uint64_t>(i) * static_cast<uint64_t>(count[1]) +
-                                   static_cast<uint64_t>(j)) *
-                      static_cast<uint64_t>(count[2]) +
-                    static_cast<uint64_t>(k));
+                  mine.push_back(cellKey(i, j, k));
                 }
               }
             }

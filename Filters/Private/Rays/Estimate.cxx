@@ -354,7 +354,8 @@ double EstimateAccumulationDistance(
     *fromWalls = false;
   }
   const Ranks ranks(controller);
-  if (ranks.Sum(surface ? surface->GetNumberOfPoints() : vtkIdType(0)) == 0)
+  const vtkIdType points = ranks.Sum(surface ? surface->GetNumberOfPoints() : vtkIdType(0));
+  if (points == 0)
   {
     return 0;
   }
@@ -386,7 +387,6 @@ double EstimateAccumulationDistance(
   // 128th of the extent does not need them (16 million points: 26 s; drawn to a
   // million, 2 s; to 2^18, a million-point cloud's whole run went from 3.3 s to
   // 2.4 s, the ray length within 0.1%).
-  const vtkIdType points = ranks.Sum(surface ? surface->GetNumberOfPoints() : vtkIdType(0));
   vtkSmartPointer<vtkPolyData> drawn;
   if (surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0 &&
     points > FirstLookPoints)

@@ -140,8 +140,8 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
   // By cell, then by sample: a stable radix sort of the keys (the samples are in
   // order to begin with), digit by digit from the lowest, each pass in parallel
   // over fixed chunks (counts, their offsets, then each chunk's keys scattered in
-  // order), so the same for any threads; the user can stop it between two passes
-  // (a single sort of 9 million keys took 1 s, 5 s under the sanitizers, that
+  // order), so the same for any threads; the user is heard between sweeps of 16
+  // chunks (a single sort of 9 million keys took 1 s, 5 s under the sanitizers, that
   // nothing could interrupt; a comparison sort in chunks then merged took about
   // 3 s for 16 million keys on 2 cores, this 1.3 s).
   uint64_t largest = 0;

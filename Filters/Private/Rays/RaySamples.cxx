@@ -505,7 +505,7 @@ vtkSmartPointer<vtkPolyData> DrawPoints(vtkPolyData* cloud, double share)
   for (vtkIdType i = 0; i < n; ++i)
   {
     cloud->GetPoint(i, x);
-    if (CoordinateDraw(x, DrawSalt) < share) // (not the thinning's draw: see below)
+    if (CoordinateDraw(x, DrawSalt) < share) // (not the thinning's draw: see above)
     {
       from->InsertNextId(i);
     }
