@@ -236,3 +236,83 @@ TEST(RayStages, ADrawOfADenseCloudCastsAsManyRaysAsTheCloud)
   EXPECT_LT(rays[0], 2000);
   EXPECT_NEAR(static_cast<double>(rays[1]), static_cast<double>(rays[0]), 0.15 * rays[0]);
 }
+
+TEST(RayStages, ACloudOfDoublePointsLendsItsPointsToTheSamples)
+{
+  // A dense cloud's points are most of the memory: a cloud whose points are doubles
+  // is sampled from its own array, not a copy of it;
+  // float points, or points some of which cast no ray, are copied. Either way the
+  // samples are the points.
+  for (const bool bare : { false, true })
+  {
+    for (const int type : { VTK_DOUBLE, VTK_FLOAT })
+    {
+      vtkNew<vtkPoints> points;
+      points->SetDataType(type);
+      vtkNew<vtkFloatArray> normals;
+      normals->SetName("Normals");
+      normals->SetNumberOfComponents(3);
+      for (int i = 0; i < 400; ++i)
+      {
+        const double a = 0.1 * i;
+        points->InsertNextPoint(std::cos(a), std::sin(a), 0.01 * i);
+        normals->InsertNextTuple3(std::cos(a), std::sin(a), 0);
+      }
+      vtkNew<vtkPolyData> cloud;
+      cloud->SetPoints(points);
+      if (!bare)
+      {
+        cloud->GetPointData()->SetNormals(normals);
+      }
+      double bounds[6];
+      cloud->GetBounds(bounds);
+      centerlinevote::VoxelGrid grid;
+      centerlinevote::PlanVoxelGrid(bounds, 0.1, 1, grid);
+      const centerlinevote::Ranks alone(nullptr);
+      centerlinevote::RaySamples samples;
+      std::string error;
+      ASSERT_TRUE(
+        centerlinevote::BuildRaySamples(cloud, grid, 4, 0, 1 << 30, samples, error, alone))
+        << error;
+      ASSERT_EQ(samples.GetNumberOfSamples(), 400);
+      ASSERT_EQ(samples.Origins.size(), 3u * 400);
+      EXPECT_EQ(samples.Origins.data() == points->GetData()->GetVoidPointer(0), type == VTK_DOUBLE)
+        << (bare ? "bare " : "") << (type == VTK_DOUBLE ? "double" : "float");
+      for (int i = 0; i < 400; ++i)
+      {
+        double p[3];
+        points->GetPoint(i, p);
+        for (int a = 0; a < 3; ++a)
+        {
+          ASSERT_EQ(samples.Origins[3 * i + a], p[a]);
+        }
+      }
+    }
+  }
+  // A cloud with an invalid normal: that point casts no ray, the others are copied.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  for (int i = 0; i < 400; ++i)
+  {
+    points->InsertNextPoint(std::cos(0.1 * i), std::sin(0.1 * i), 0.01 * i);
+    normals->InsertNextTuple3(i == 7 ? 0 : std::cos(0.1 * i), i == 7 ? 0 : std::sin(0.1 * i), 0);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  cloud->GetPointData()->SetNormals(normals);
+  double bounds[6];
+  cloud->GetBounds(bounds);
+  centerlinevote::VoxelGrid grid;
+  centerlinevote::PlanVoxelGrid(bounds, 0.1, 1, grid);
+  const centerlinevote::Ranks alone(nullptr);
+  centerlinevote::RaySamples samples;
+  std::string error;
+  ASSERT_TRUE(centerlinevote::BuildRaySamples(cloud, grid, 4, 0, 1 << 30, samples, error, alone))
+    << error;
+  ASSERT_EQ(samples.GetNumberOfSamples(), 399);
+  EXPECT_NE(samples.Origins.data(), points->GetData()->GetVoidPointer(0));
+  EXPECT_EQ(samples.Origins[3 * 7], std::cos(0.8));
+}

@@ -458,7 +458,7 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
   }
   else
   {
-    std::vector<double> xyz(samples.Origins);
+    std::vector<double> xyz(samples.Origins.begin(), samples.Origins.end());
     std::vector<float> normals(samples.Normals);
     for (vtkIdType g = 0; g < nGhosts; ++g)
     {
@@ -475,7 +475,9 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
   // shapes: the same, 1.03x.)
   const vtkSmartPointer<vtkKdTreePointLocator> locator =
     PointTree(cells.Centroids.data(), cells.GetNumberOfCells());
-  std::vector<float> smoothed(samples.Normals.size());
+  // Each sample's normal is written in place, once read: a sample is in one cell,
+  // and the fits read the cells' normals, not the samples' (a copy of the normals
+  // was 12 bytes a point of a dense cloud).
   vtkSMPThreadLocalObject<vtkIdList> neighbours;
   const bool done = ForInBatches(
     cells.GetNumberOfCells(),
@@ -576,16 +578,12 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
           }
           for (int a = 0; a < 3; ++a)
           {
-            smoothed[3 * *s + a] = static_cast<float>(sum[a]);
+            samples.Normals[3 * *s + a] = static_cast<float>(sum[a]);
           }
         }
       }
     },
     progress.Part(0.2, 1));
-  if (done)
-  {
-    samples.Normals.swap(smoothed);
-  }
   return done;
 }
 

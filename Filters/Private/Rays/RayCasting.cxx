@@ -66,8 +66,7 @@ bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& ca
     }
     const vtkIdType nBits = rays.AlongNormal->GetNumberOfTuples();
     casting.Samples = RaySamples();
-    casting.Samples.Origins.assign(
-      rays.Origins->GetPointer(0), rays.Origins->GetPointer(0) + 3 * nBits);
+    casting.Samples.Origins.Lend(rays.Origins); // (the image's own: no copy)
     casting.Samples.Normals.assign(
       rays.Normals->GetPointer(0), rays.Normals->GetPointer(0) + 3 * nBits);
   }

@@ -39,8 +39,49 @@
 
 namespace centerlinevote
 {
+
+void SampleOrigins::Lend(vtkDoubleArray* array)
+{
+  this->Owned = std::vector<double>();
+  this->Lent = array;
+  this->LentValues = array->GetPointer(0);
+  this->LentSize = static_cast<std::size_t>(3 * array->GetNumberOfTuples());
+}
+
+std::vector<double>& SampleOrigins::Own()
+{
+  if (this->Lent)
+  {
+    this->Owned.assign(this->LentValues, this->LentValues + this->LentSize);
+    this->Lent = nullptr;
+    this->LentValues = nullptr;
+    this->LentSize = 0;
+  }
+  return this->Owned;
+}
+
 namespace
 {
+
+// The points of `input` as the samples' origins: lent when they are doubles, else copied.
+void TakePoints(vtkPoints* points, SampleOrigins& origins)
+{
+  if (auto* doubles = vtkDoubleArray::FastDownCast(points->GetData()))
+  {
+    origins.Lend(doubles);
+    return;
+  }
+  std::vector<double>& xyz = origins.Own();
+  xyz.resize(3 * points->GetNumberOfPoints());
+  vtkSMPTools::For(0, points->GetNumberOfPoints(),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        points->GetPoint(i, &xyz[3 * i]);
+      }
+    });
+}
 
 vtkDataArray* FindNormals(vtkDataSetAttributes* attributes)
 {
@@ -163,17 +204,8 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
     // Every point a sample; its normal estimated once the rays are chosen.
     samples.FromPointCloud = true;
     samples.NormalsEstimated = true;
-    samples.Origins.resize(3 * n);
+    TakePoints(input->GetPoints(), samples.Origins);
     samples.Normals.assign(3 * n, 0.0f);
-    vtkPoints* points = input->GetPoints();
-    vtkSMPTools::For(0, n,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType i = begin; i < end; ++i)
-        {
-          points->GetPoint(i, &samples.Origins[3 * i]);
-        }
-      });
     return true;
   }
   std::vector<char> valid(n);
@@ -196,9 +228,18 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
   const vtkIdType count = offset[n];
   samples.FromPointCloud = true;
   samples.Skipped = n - count;
-  samples.Origins.resize(3 * count);
-  samples.Normals.resize(3 * count);
   vtkPoints* points = input->GetPoints();
+  double* xyz = nullptr; // (null: every point is a sample, its coordinates lent)
+  if (count == n)
+  {
+    TakePoints(points, samples.Origins);
+  }
+  else
+  {
+    samples.Origins.Own().resize(3 * count);
+    xyz = samples.Origins.Own().data();
+  }
+  samples.Normals.resize(3 * count);
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -210,7 +251,10 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
           continue;
         }
         const vtkIdType s = offset[i];
-        points->GetPoint(i, &samples.Origins[3 * s]);
+        if (xyz)
+        {
+          points->GetPoint(i, xyz + 3 * s);
+        }
         normals->GetTuple(i, v);
         Normalize(v);
         for (int a = 0; a < 3; ++a)
@@ -383,7 +427,8 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
 
   samples.FromPointCloud = false;
   samples.Skipped = skipped.load();
-  samples.Origins.resize(3 * total);
+  samples.Origins.Own().resize(3 * total);
+  double* const xyz = samples.Origins.Own().data();
   samples.Normals.resize(3 * total);
   constexpr double alpha1 = 0.7548776662466927;
   constexpr double alpha2 = 0.5698402909980532;
@@ -408,7 +453,7 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
           {
             const double u = offset[0] + alpha1 * j;
             const double v = offset[1] + alpha2 * j;
-            PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), &samples.Origins[3 * s]);
+            PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), xyz + 3 * s);
             for (int q = 0; q < 3; ++q)
             {
               samples.Normals[3 * s + q] = static_cast<float>(n[q]);
@@ -454,18 +499,21 @@ bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   }
   if (!keep.empty())
   {
+    // (The kept origins in a vector of their own: the cloud's points may be lent.)
+    std::vector<double> origins;
+    origins.reserve(3 * std::count(keep.begin(), keep.end(), 1));
     vtkIdType kept = 0;
     for (vtkIdType s = 0; s < samples.GetNumberOfSamples(); ++s)
     {
       if (keep[s])
       {
-        std::copy_n(&samples.Origins[3 * s], 3, &samples.Origins[3 * kept]);
+        origins.insert(origins.end(), &samples.Origins[3 * s], &samples.Origins[3 * s] + 3);
         std::copy_n(&samples.Normals[3 * s], 3, &samples.Normals[3 * kept]);
         ++kept;
       }
     }
     samples.Thinned = samples.GetNumberOfSamples() - kept;
-    samples.Origins.resize(3 * kept);
+    samples.Origins.Own().swap(origins);
     samples.Normals.resize(3 * kept);
   }
   return true;

@@ -17,17 +17,44 @@
 #include <string>
 #include <vector>
 
+class vtkDoubleArray;
 class vtkPolyData;
 
 namespace centerlinevote
 {
 class Ranks;
 
+/**
+ * The samples' positions, 3 doubles a sample: held here, or lent by a point cloud
+ * whose points are doubles (its own array, held alive here: a dense cloud's points
+ * are most of the memory, so they are not copied). Read like a vector; written only
+ * through Own, which copies what was lent first.
+ */
+class SampleOrigins
+{
+public:
+  const double& operator[](std::size_t i) const { return this->data()[i]; }
+  const double* data() const { return this->LentValues ? this->LentValues : this->Owned.data(); }
+  std::size_t size() const { return this->LentValues ? this->LentSize : this->Owned.size(); }
+  const double* begin() const { return this->data(); }
+  const double* end() const { return this->data() + this->size(); }
+  /** Read `array`'s values (3 components) from now on, without a copy. */
+  void Lend(vtkDoubleArray* array);
+  /** The values to write: those held here (a lent array is copied here first). */
+  std::vector<double>& Own();
+
+private:
+  std::vector<double> Owned;
+  vtkSmartPointer<vtkDoubleArray> Lent;
+  const double* LentValues = nullptr;
+  std::size_t LentSize = 0;
+};
+
 /** Where rays start and the normal they were given there (unit, not yet oriented). */
 struct RaySamples
 {
-  std::vector<double> Origins; // 3 per sample
-  std::vector<float> Normals;  // 3 per sample, unit length
+  SampleOrigins Origins;      // 3 per sample
+  std::vector<float> Normals; // 3 per sample, unit length
   /** The area of the surface sampled (0 for a point cloud). */
   double SurfaceArea = 0;
   /** True when the samples are the points of a point cloud. */
