@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """MPI benchmark: time and peak memory per process for 1 and 2 processes.
 
-    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/parallel/run.py
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/parallel/run.py [--forest]
 
 The largest mesh of bench/performance (the branching tree contoured at edge 1.0 and
 subdivided to 3.7 million faces) is cut into slabs along its height, one per
@@ -12,6 +12,14 @@ the global MPI controller. Times are the slowest process's, medians of 3 runs; p
 memory is each process's peak resident size above what it held once its slab was
 read. For comparison, one process on two threads. Needs mpiexec (openmpi-bin) and
 mpi4py. Writes bench/results/parallel.md and parallel.json.
+
+`--forest`: a synthetic forest plot instead, 100 trees (a trunk of radius 1 that
+splits twice, lying in a wide flat box 300 x 300 x 2, each turned at random), cut
+into slabs along x for 1, 2, 4 and 8 processes of one thread (oversubscribed on
+this machine: time is not the point, memory is). Reports the maps' memory per
+process (the arrays of the accumulation and confidence images, as held: today
+every process holds the whole maps, issue 18) beside the peak. Writes
+bench/results/parallel-forest.md and parallel-forest.json.
 """
 import json
 import os
@@ -41,10 +49,11 @@ status_kib = _PERFORMANCE.status_kib
 three_filters = _PERFORMANCE.three_filters
 RESULTS = os.path.join(HERE, "..", "results")
 DACC = 8.0
+FOREST_DACC, FOREST_VOXEL = 1.5, 0.25
 REPEATS = 3
 
 
-def worker(folder, threads):
+def worker(folder, threads, dacc, voxel):
     from mpi4py import MPI
     from vtkmodules.vtkCommonCore import vtkSMPTools
     from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
@@ -62,7 +71,7 @@ def worker(folder, threads):
     reader.Update()
     surface = reader.GetOutput()
     base = status_kib("VmRSS")
-    accumulate, vote, graph = three_filters(surface, DACC)
+    accumulate, vote, graph = three_filters(surface, dacc, voxel)
     graph.Update()
     peak = status_kib("VmHWM")
     times = {"accumulation": [], "confidence": [], "graph": []}
@@ -81,6 +90,17 @@ def worker(folder, threads):
         times["graph"].append(timed(graph))
     image = accumulate.GetOutput()
     dims = image.GetDimensions()
+
+    def held_kib(*images):
+        """KiB of the images' arrays, each once (the confidence passes the accumulation's on)."""
+        arrays = {}
+        for data in images:
+            for attributes in (data.GetFieldData(), data.GetPointData()):
+                for k in range(attributes.GetNumberOfArrays()):
+                    array = attributes.GetAbstractArray(k)
+                    arrays[array.__this__] = array.GetActualMemorySize()
+        return sum(arrays.values())
+
     row = {
         "rank": rank,
         "faces": surface.GetNumberOfPolys(),
@@ -89,6 +109,8 @@ def worker(folder, threads):
         "peak_mib_above_input": (peak - base) / 1024.0,
         "peak_mib": peak / 1024.0,
         "graph_vertices": graph.GetOutput().GetNumberOfPoints(),
+        "graph_edges": graph.GetOutput().GetNumberOfLines(),
+        "maps_mib": held_kib(image, vote.GetOutput()) / 1024.0,
     }
     for stage, values in times.items():
         row[stage] = statistics.median(values)
@@ -97,23 +119,56 @@ def worker(folder, threads):
         print(json.dumps(rows))
 
 
-def make_pieces(folder):
-    import numpy as np
-    from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-
+def _shapes():
     sys.path.insert(
         0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing", "Python")
     )
     import shapes  # the test shapes (Testing/Python/shapes.py)
 
+    return shapes
+
+
+def tree_mesh():
+    """The largest mesh of bench/performance: (points, triangles), cut along y."""
+    from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
+
+    shapes = _shapes()
     f = vtkLinearSubdivisionFilter()
     f.SetInputData(shapes.tube_surface(shapes.tree(5.0, 40.0, 3), 1.0))
     f.SetNumberOfSubdivisions(4)
     f.Update()
     points, triangles = shapes.arrays(f.GetOutput())
-    order = np.argsort(points[triangles].mean(axis=1)[:, 1], kind="stable")
-    for size in (1, 2):
+    return points, triangles, 1
+
+
+def forest_mesh(trees=100, spacing=30.0, seed=3):
+    """A forest plot: `trees` copies of one tree on a square grid, each turned about z."""
+    import numpy as np
+
+    shapes = _shapes()
+    points, triangles = shapes.arrays(shapes.tube_surface(shapes.tree(1.0, 10.0, 2), 0.5))
+    points = points - points.mean(axis=0)
+    rng = np.random.default_rng(seed)
+    side = int(round(np.sqrt(trees)))
+    all_points, all_triangles = [], []
+    for k in range(side * side):
+        a = rng.uniform(0, 2 * np.pi)
+        turn = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+        shift = np.array([spacing * (k % side), spacing * (k // side), 0.0])
+        all_triangles.append(triangles + sum(len(p) for p in all_points))
+        all_points.append(points @ turn.T + shift)
+    return np.concatenate(all_points), np.concatenate(all_triangles), 0
+
+
+def make_pieces(folder, mesh, sizes):
+    """Slabs of equal face counts along the mesh's axis `cut`, for each number of processes."""
+    import numpy as np
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+    shapes = _shapes()
+    points, triangles, cut = mesh
+    order = np.argsort(points[triangles].mean(axis=1)[:, cut], kind="stable")
+    for size in sizes:
         for rank, part in enumerate(np.array_split(order, size)):
             mine = triangles[np.sort(part)]
             used = np.unique(mine)
@@ -128,9 +183,16 @@ def make_pieces(folder):
 
 
 def main():
-    if len(sys.argv) == 4 and sys.argv[1] == "--worker":
-        worker(sys.argv[2], int(sys.argv[3]))
+    if len(sys.argv) == 6 and sys.argv[1] == "--worker":
+        worker(sys.argv[2], int(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5]))
         return
+    forest = "--forest" in sys.argv[1:]
+    if forest:
+        name, dacc, voxel = "parallel-forest", FOREST_DACC, FOREST_VOXEL
+        configurations = ((1, 1), (2, 1), (4, 1), (8, 1))
+    else:
+        name, dacc, voxel = "parallel", DACC, 0.0
+        configurations = ((1, 1), (1, 2), (2, 1))
     env = dict(
         os.environ,
         OMPI_ALLOW_RUN_AS_ROOT="1",
@@ -141,8 +203,12 @@ def main():
     )
     runs = []
     with tempfile.TemporaryDirectory() as folder:
-        faces = make_pieces(folder)
-        for processes, threads in ((1, 1), (1, 2), (2, 1)):
+        faces = make_pieces(
+            folder,
+            forest_mesh() if forest else tree_mesh(),
+            sorted({p for p, _ in configurations}),
+        )
+        for processes, threads in configurations:
             out = subprocess.run(
                 [
                     "mpiexec",
@@ -153,6 +219,8 @@ def main():
                     "--worker",
                     folder,
                     str(threads),
+                    str(dacc),
+                    str(voxel),
                 ],
                 check=True,
                 capture_output=True,
@@ -166,7 +234,7 @@ def main():
             run["total"] = run["accumulation"] + run["confidence"] + run["graph"]
             runs.append(run)
             print(
-                "%d process(es) x %d thread(s): acc %.3f  conf %.3f  graph %.3f  total %.3f s; peak per process %s MiB"
+                "%d process(es) x %d thread(s): acc %.3f  conf %.3f  graph %.3f  total %.3f s; peak per process %s MiB; maps %s MiB"
                 % (
                     processes,
                     threads,
@@ -175,38 +243,49 @@ def main():
                     run["graph"],
                     run["total"],
                     ", ".join("+%.0f" % r["peak_mib_above_input"] for r in ranks),
+                    ", ".join("%.1f" % r["maps_mib"] for r in ranks),
                 ),
                 flush=True,
             )
     one = runs[0]
-    vertices = {r["ranks"][0]["graph_vertices"] for r in runs}
+    graphs = {(r["ranks"][0]["graph_vertices"], r["ranks"][0]["graph_edges"]) for r in runs}
     os.makedirs(RESULTS, exist_ok=True)
-    with open(os.path.join(RESULTS, "parallel.json"), "w") as f:
+    with open(os.path.join(RESULTS, name + ".json"), "w") as f:
         json.dump({"faces": faces, "runs": runs}, f, indent=1)
+    shape = (
+        "a synthetic forest plot of 100 trees (trunk radius 1), %d faces, cut into slabs along x"
+        if forest
+        else "the %d-face tree of bench/performance, cut into slabs along its height"
+    ) % faces
     lines = [
-        "# Parallel (MPI)",
+        "# Parallel (MPI)" + (": a forest plot" if forest else ""),
         "",
-        "`bench/parallel/run.py`, on %s (%d cores): the %d-face tree of bench/performance, cut into "
-        "slabs of equal face counts, one per process; accumulation distance %g (voxel 1). Times are "
-        "the slowest process's, medians of %d runs; peak memory is each process's peak resident size "
-        "above what it held once its slab was read. Every run gives the same graph (%s vertices)."
+        "`bench/parallel/run.py%s`, on %s (%d cores): %s, of equal face counts, one per process; "
+        "accumulation distance %g (voxel %g). Times are the slowest process's, medians of %d "
+        "runs; peak memory is each process's peak resident size above what it held once its slab "
+        "was read; maps: the accumulation and confidence images' arrays as each process holds "
+        "them. %s (%s vertices and edges)."
         % (
+            " --forest" if forest else "",
             os.uname().nodename,
             os.cpu_count(),
-            faces,
-            DACC,
+            shape,
+            dacc,
+            voxel or dacc / 8,
             REPEATS,
-            " = ".join(str(v) for v in sorted(vertices)),
+            "Every run gives the same graph" if len(graphs) == 1 else "The graphs differ",
+            ", ".join("%d / %d" % g for g in sorted(graphs)),
         ),
         "",
         "| processes x threads | faces per process | rays per process | voxels per process | "
-        "accumulation s | confidence s | graph s | filters s | speed-up | peak MiB per process |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "accumulation s | confidence s | graph s | filters s | speed-up | peak MiB per process | "
+        "maps MiB per process |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for run in runs:
         ranks = run["ranks"]
         lines.append(
-            "| %d x %d | %s | %s | %d | %.3f | %.3f | %.3f | %.3f | %.2fx | %s |"
+            "| %d x %d | %s | %s | %d | %.3f | %.3f | %.3f | %.3f | %.2fx | %s | %s |"
             % (
                 run["processes"],
                 run["threads"],
@@ -219,9 +298,10 @@ def main():
                 run["total"],
                 one["total"] / run["total"],
                 " / ".join("%.0f" % r["peak_mib_above_input"] for r in ranks),
+                " / ".join("%.1f" % r["maps_mib"] for r in ranks),
             )
         )
-    with open(os.path.join(RESULTS, "parallel.md"), "w") as f:
+    with open(os.path.join(RESULTS, name + ".md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
 
