@@ -512,6 +512,59 @@ TEST(GeodesicCenterlineGraph, EndsSitAtTheCapCentres)
     }
 }
 
+TEST(GeodesicCenterlineGraph, EndsOfAnOpenTubeSitAtTheCentresOfItsRims)
+{
+  // A tube cut open at both ends (no caps: a pipe, a vessel cut at its inlet): its
+  // ends have no cap's rays, and its walls' rays hold an end at their mean height,
+  // half a band short of the rim; the end is at the rim's centre, within a tenth
+  // of the radius, and no vertex lies beyond the rims. The same with the axis off
+  // the voxel centres, and for a scan of one side (as a cap not seen).
+  for (const double offset : { 0.0, 0.37 })
+    for (const bool oneSided : { false, true })
+    {
+      const Vec3 start = { offset, 0, 0 }, end = { offset, 0, 40 };
+      auto surface = WithoutBox(WithoutBox(TubeSurface({ { start, end, R, R } }, 0.5),
+                                  { -1e3, -1e3, -1e3 }, { 1e3, 1e3, 0 }),
+        { -1e3, -1e3, 40 }, { 1e3, 1e3, 1e3 });
+      auto graph = Centerline(oneSided ? OneSided(surface, { 0, 1, 0 }) : surface, Dacc);
+      ASSERT_GT(graph->GetNumberOfPoints(), 10);
+      double low = 1e9, high = -1e9;
+      for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+      {
+        low = std::min(low, graph->GetPoint(i)[2]);
+        high = std::max(high, graph->GetPoint(i)[2]);
+      }
+      EXPECT_NEAR(low, 0, 0.1 * R) << "offset " << offset << " one-sided " << oneSided;
+      EXPECT_NEAR(high, 40, 0.1 * R) << "offset " << offset << " one-sided " << oneSided;
+      for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+      {
+        const double* p = graph->GetPoint(i);
+        EXPECT_LT(std::hypot(p[0] - offset, p[1]), 0.1 * R) << "vertex at z " << p[2];
+      }
+    }
+}
+
+TEST(GeodesicCenterlineGraph, AnEndWhoseCapHasAHoleIsNotTakenForARim)
+{
+  // A round cap with a hole in it (a third of the cap's faces gone) still sends
+  // some rays back into the tube: its end is at the cap's centre, not pushed past
+  // it as if the walls ended at an open rim (their rays near the cap's base reach a
+  // fifth of a radius into the cap).
+  const Vec3 start = { 0, 0, 0 }, end = { 0, 0, 40 };
+  for (const double hole : { 0.5 * R, 0.8 * R })
+  {
+    auto surface = WithoutBox(
+      TubeSurface({ { start, end, R, R } }, 0.5), { -1e3, -1e3, 40 + hole }, { 1e3, 1e3, 1e3 });
+    auto graph = Centerline(surface, Dacc);
+    double high = -1e9;
+    for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+    {
+      high = std::max(high, graph->GetPoint(i)[2]);
+    }
+    EXPECT_NEAR(high, 40, 0.1 * R) << "hole from " << 40 + hole;
+  }
+}
+
 TEST(GeodesicCenterlineGraph, NoisyOneSidedScanIsNotPulledToTheScannedSide)
 {
   // Vertex noise of 2% of the radius tilts face normals by about 15 degrees;

@@ -135,13 +135,35 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
     }
   }
 
+  // An end's axis: the direction its rays' lines leave free (the largest
+  // eigenvector of their sum), out of the tube. (The direction from the neighbour
+  // is a band long and tilted by up to 20 degrees on VMTK's aorta.)
+  std::vector<Vector> axes(n, Vector::Zero());
+  for (size_t k = 0; k < n; ++k)
+  {
+    if (vertices[k].Placed && outwards[k].squaredNorm() > 0)
+    {
+      const Vector axis =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(lines[k].A).eigenvectors().col(2);
+      axes[k] = axis.dot(outwards[k]) < 0 ? Vector(-axis) : axis;
+    }
+  }
+  // A ray across the tube at an end, within 3 degrees of square to its axis: along
+  // the axis its origin is within a twentieth of a radius of where the walls end,
+  // on a cap's first ring as on a rim.
+  const auto rimRay = [&](int32_t k, const Vector& d) { return std::abs(d.dot(axes[k])) < 0.05; };
+
   // The radius: the mean distance from there to the rays' origins; at an end, also
-  // that to its walls' origins, across the tube.
+  // that to its walls' origins, across the tube; and the heights of its rim rays'
+  // origins along its axis (how many, their sum and that of their squares).
   enum : size_t
   {
     Distance,
     Walls,
     WallDistance,
+    RimVoters,
+    RimHeight,
+    RimHeight2,
     RadiusSize
   };
   std::vector<double> radii(RadiusSize * n, 0.0);
@@ -155,11 +177,19 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
     const Vector u = origin(s) - Vector(vertices[k].Point);
     double* radius = &radii[RadiusSize * k];
     radius[Distance] += u.norm();
-    if (wallRay(k, direction(s)))
+    const Vector d = direction(s);
+    if (wallRay(k, d))
     {
       const Vector& a = outwards[k];
       radius[Walls] += 1;
       radius[WallDistance] += (u - a * a.dot(u)).norm();
+    }
+    if (axes[k].squaredNorm() > 0 && rimRay(k, d))
+    {
+      const double h = axes[k].dot(origin(s));
+      radius[RimVoters] += 1;
+      radius[RimHeight] += h;
+      radius[RimHeight2] += h * h;
     }
   }
   ranks.Sum(radii.data(), static_cast<vtkIdType>(radii.size()));
@@ -176,21 +206,40 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
     // tube they hold it at their mean height, short of the tube's end. A round cap's
     // rays point at its centre from one radius r (the walls') away: along the tube,
     // it goes to their mean origin + r d (not to where the cap's lines meet, which
-    // noise and the one-sided normals at a partial cap's edge throw far).
+    // noise and the one-sided normals at a partial cap's edge throw far). Without
+    // a cap's ray (at most 2% of them: an open rim, or a cap not scanned; a few are
+    // a cap's last, on a sliver of the end's band, which stays) the walls end where
+    // the tube does:
+    // the rim rays' origins spread evenly along it over the end's band up to there,
+    // so the end goes along its axis to their mean height + sqrt(3) times their
+    // spread (a uniform spread's end), never back.
     const double m = sum[CapVoters];
+    Vector a = outwards[k];
+    Vector x(vertices[k].Point);
+    double height = a.dot(x);
     if (m >= std::max(3.0, 0.1 * sum[Voters]) && radius[Walls] >= 3)
     {
-      const double r = radius[WallDistance] / radius[Walls];
-      const Vector& a = outwards[k];
-      Vector x(vertices[k].Point);
-      x += a * ((sum[CapHeight] + r * sum[CapReach]) / m - a.dot(x));
-      double c[3];
-      vertices[k].Barycentre(c);
-      if ((x - Vector(c[0], c[1], c[2])).norm() <= maximumMove)
-      {
-        std::copy(x.data(), x.data() + 3, vertices[k].Point);
-        vertices[k].PointRadius = r;
-      }
+      height = (sum[CapHeight] + radius[WallDistance] / radius[Walls] * sum[CapReach]) / m;
+    }
+    else if (m <= 0.02 * sum[Voters] && radius[RimVoters] >= 3 && radius[Walls] >= 3)
+    {
+      a = axes[k];
+      const double w = radius[RimVoters];
+      const double mean = radius[RimHeight] / w;
+      const double variance = std::max(0.0, radius[RimHeight2] / w - mean * mean);
+      height = std::max(a.dot(x), mean + std::sqrt(3 * variance));
+    }
+    else
+    {
+      continue;
+    }
+    x += a * (height - a.dot(x));
+    double c[3];
+    vertices[k].Barycentre(c);
+    if ((x - Vector(c[0], c[1], c[2])).norm() <= maximumMove)
+    {
+      std::copy(x.data(), x.data() + 3, vertices[k].Point);
+      vertices[k].PointRadius = radius[WallDistance] / radius[Walls];
     }
   }
 }

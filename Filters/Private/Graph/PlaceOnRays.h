@@ -31,7 +31,10 @@ namespace graph
  * origins, hold it at their mean height, half a band short; the cap's rays (those
  * that go back into the tube, at 60 degrees or less from its axis) point at the
  * centre from one radius away, the radius of the walls' rays across the tube. An
- * open end (no cap's rays) stays where its walls put it.
+ * end without a cap (an open rim, or a cap not scanned) goes along its tube's axis
+ * (the direction its rays' lines leave free) to where its walls end: the rays
+ * square to the axis start evenly along it up to there, at their mean height +
+ * sqrt(3) times their spread.
  * Junctions are left at their barycentre: there the rays of several tubes meet on
  * several axes, not at one point. A ray belongs to the vertex of the voxel it votes
  * for (`vertexOfVoxel`, per voxel of `set`). Sums run over rays in order, so the
