@@ -10,6 +10,12 @@ SOURCE.md; never copied into the project): its closed surface, its open one, and
 level-set image they came from (given to the composite as an image). Scores, in units of the local radius of
 VMTK's centerline (its MaximumInscribedSphereRadius at the nearest point):
   p95 / max   distance from our vertices to VMTK's centerline;
+  p95 within  the same over the vertices alongside VMTK's lines, not beyond their
+              ends (VMTK stops about a radius short of a cap or rim, where its
+              inscribed sphere touches it; the rims score the ends there);
+  rims        on a surface with open ends: the distance from each rim's centre (its
+              boundary loop's centroid) to the nearest end vertex, in units of the
+              rim's mean radius; the largest over the rims (issue 14: within 0.1);
   cover       share of VMTK's centerline points within one radius of our graph;
   ends, junc  degree-1 and degree-3+ vertices (the aorta: 3 ends, 1 junction).
 Extra arguments after DATA are passed to extract_centerline as name=value. With
@@ -52,7 +58,9 @@ def read(path):
     return reader.GetOutput()
 
 
-def segments(poly):
+def segments(poly, ends=None):
+    """Points and segments (a, b) of the lines; `ends`, when given, gets each line's
+    end points with the direction out of the line there ({point: direction})."""
     points = vtk_to_numpy(poly.GetPoints().GetData()).astype(float)
     lines = poly.GetLines()
     off = vtk_to_numpy(lines.GetOffsetsArray())
@@ -62,7 +70,46 @@ def segments(poly):
         chain = con[off[c] : off[c + 1]]
         a.extend(chain[:-1])
         b.extend(chain[1:])
+        if ends is not None and len(chain) > 1:
+            for end, inner in ((chain[0], chain[1:]), (chain[-1], chain[-2::-1])):
+                u = points[end] - points[inner]  # (VMTK's lines repeat points)
+                u = u[np.linalg.norm(u, axis=1) > 0]
+                if len(u):
+                    ends[int(end)] = u[0] / np.linalg.norm(u[0])
     return points, np.array(a, int), np.array(b, int)
+
+
+def rim_error(surface, graph):
+    """The largest, over the surface's open rims, of the distance from the rim's centre to
+    the nearest end vertex, in rim radii; None for a closed surface."""
+    from vtkmodules.vtkFiltersCore import vtkFeatureEdges, vtkPolyDataConnectivityFilter
+
+    edges = vtkFeatureEdges()
+    edges.SetInputData(surface)
+    edges.BoundaryEdgesOn()
+    edges.FeatureEdgesOff()
+    edges.NonManifoldEdgesOff()
+    edges.ManifoldEdgesOff()
+    loops = vtkPolyDataConnectivityFilter()
+    loops.SetInputConnection(edges.GetOutputPort())
+    loops.SetExtractionModeToAllRegions()
+    loops.ColorRegionsOn()
+    loops.Update()
+    rims = loops.GetOutput()
+    if rims.GetNumberOfPoints() == 0:
+        return None
+    points = vtk_to_numpy(rims.GetPoints().GetData()).astype(float)
+    region = vtk_to_numpy(rims.GetPointData().GetArray("RegionId"))
+    _, degree, _ = accuracy.graph_topology(graph)
+    gp = vtk_to_numpy(graph.GetPoints().GetData()).astype(float)
+    ends = gp[degree == 1]
+    worst = 0.0
+    for r in np.unique(region):
+        loop = points[region == r]
+        centre = loop.mean(axis=0)
+        radius = np.linalg.norm(loop - centre, axis=1).mean()
+        worst = max(worst, np.linalg.norm(ends - centre, axis=1).min() / radius)
+    return worst
 
 
 def nearest_on(points, a, b, q):
@@ -76,20 +123,29 @@ def nearest_on(points, a, b, q):
     return dist[k], k, t[k]
 
 
-def score(graph, reference):
-    rp, ra, rb = segments(reference)
+def score(graph, reference, surface=None):
+    terminal = {}
+    rp, ra, rb = segments(reference, terminal)
     radius = vtk_to_numpy(reference.GetPointData().GetArray("MaximumInscribedSphereRadius"))
     gp, ga, gb = segments(graph)
-    errors = []
+    errors, within = [], []
     for q in gp:
         d, k, t = nearest_on(rp, ra, rb, q)
-        errors.append(d / ((1 - t) * radius[ra[k]] + t * radius[rb[k]]))
+        r = (1 - t) * radius[ra[k]] + t * radius[rb[k]]
+        errors.append(d / r)
+        end = ra[k] if t == 0 else rb[k] if t == 1 else -1
+        u = terminal.get(int(end))
+        if u is None or (q - rp[end]) @ u <= 1e-9 * r:
+            within.append(d / r)
     covered = (
         [nearest_on(gp, ga, gb, q)[0] <= r for q, r in zip(rp, radius)] if len(ga) else [False]
     )
     _, degree, _ = accuracy.graph_topology(graph)
+    rims = rim_error(surface, graph) if surface is not None and len(gp) else None
     return {
         "p95": float(np.percentile(errors, 95)),
+        "p95_within": float(np.percentile(within, 95)),
+        "rims": rims,
         "max": float(np.max(errors)),
         "cover": float(np.mean(covered)),
         "ends": int((degree == 1).sum()),
@@ -100,11 +156,13 @@ def score(graph, reference):
 
 def row(surface, tool, s, seconds):
     """A line of the results table."""
-    return "| %s | %s | %.3f | %.3f | %.3f | %d | %d | %d | %.1f |" % (
+    return "| %s | %s | %.3f | %.3f | %.3f | %s | %.3f | %d | %d | %d | %.1f |" % (
         surface,
         tool,
         s["p95"],
         s["max"],
+        s["p95_within"],
+        "-" if s["rims"] is None else "%.3f" % s["rims"],
         s["cover"],
         s["ends"],
         s["junc"],
@@ -189,8 +247,8 @@ def main():
         extra[name] = float(value)
     reference = read(os.path.join(data, "aorta-centerline.vtp"))
     rows = [
-        "| surface | tool | p95 | max | cover | ends | junctions | vertices | seconds |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| surface | tool | p95 | max | p95 within | rims | cover | ends | junctions | vertices | seconds |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for name in ("aorta-surface.vtp", "aorta-surface-open-ends.stl", "aorta-final-levelset.mha"):
         path = os.path.join(data, name)
@@ -198,7 +256,7 @@ def main():
         start = time.perf_counter()
         graph, image, extract = cv.extract_centerline(surface, **extra)
         seconds = time.perf_counter() - start
-        s = score(graph, reference)
+        s = score(graph, reference, None if name.endswith(".mha") else surface)
         tool = "CenterlineVote (R %.1f, voxel %.2f)" % (
             extract.GetEffectiveAccumulationDistance(),
             image.GetSpacing()[0],
@@ -212,7 +270,7 @@ def main():
             print(rows[-1], flush=True)
         if vmtk and not name.endswith(".mha"):
             lines, seconds = vmtk_network(vmtk, path)
-            s = score(lines, reference)
+            s = score(lines, reference, surface)
             rows.append(row(name, "VMTK vmtkCenterlinesNetwork", s, seconds))
             print(rows[-1], flush=True)
     results = os.path.join(HERE, "..", "results", "aorta.md")
