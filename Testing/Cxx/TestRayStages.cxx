@@ -237,43 +237,53 @@ TEST(RayStages, ADrawOfADenseCloudCastsAsManyRaysAsTheCloud)
   EXPECT_NEAR(static_cast<double>(rays[1]), static_cast<double>(rays[0]), 0.15 * rays[0]);
 }
 
+namespace
+{
+// 400 points on a helix of radius 1, their points of `type`, with their normals
+// (out of the helix; point `invalid`'s zero) or bare, and their ray samples.
+vtkSmartPointer<vtkPoints> SampledHelix(
+  int type, bool bare, int invalid, centerlinevote::RaySamples& samples)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataType(type);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  for (int i = 0; i < 400; ++i)
+  {
+    const double a = 0.1 * i, valid = i == invalid ? 0 : 1;
+    points->InsertNextPoint(std::cos(a), std::sin(a), 0.01 * i);
+    normals->InsertNextTuple3(valid * std::cos(a), valid * std::sin(a), 0);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  if (!bare)
+  {
+    cloud->GetPointData()->SetNormals(normals);
+  }
+  double bounds[6];
+  cloud->GetBounds(bounds);
+  centerlinevote::VoxelGrid grid;
+  centerlinevote::PlanVoxelGrid(bounds, 0.1, 1, grid);
+  const centerlinevote::Ranks alone(nullptr);
+  std::string error;
+  EXPECT_TRUE(centerlinevote::BuildRaySamples(cloud, grid, 4, 0, 1 << 30, samples, error, alone))
+    << error;
+  return points;
+}
+} // namespace
+
 TEST(RayStages, ACloudOfDoublePointsLendsItsPointsToTheSamples)
 {
   // A dense cloud's points are most of the memory: a cloud whose points are doubles
-  // is sampled from its own array, not a copy of it;
-  // float points, or points some of which cast no ray, are copied. Either way the
-  // samples are the points.
+  // is sampled from its own array, not a copy of it; float points, or points some
+  // of which cast no ray, are copied. Either way the samples are the points.
   for (const bool bare : { false, true })
   {
     for (const int type : { VTK_DOUBLE, VTK_FLOAT })
     {
-      vtkNew<vtkPoints> points;
-      points->SetDataType(type);
-      vtkNew<vtkFloatArray> normals;
-      normals->SetName("Normals");
-      normals->SetNumberOfComponents(3);
-      for (int i = 0; i < 400; ++i)
-      {
-        const double a = 0.1 * i;
-        points->InsertNextPoint(std::cos(a), std::sin(a), 0.01 * i);
-        normals->InsertNextTuple3(std::cos(a), std::sin(a), 0);
-      }
-      vtkNew<vtkPolyData> cloud;
-      cloud->SetPoints(points);
-      if (!bare)
-      {
-        cloud->GetPointData()->SetNormals(normals);
-      }
-      double bounds[6];
-      cloud->GetBounds(bounds);
-      centerlinevote::VoxelGrid grid;
-      centerlinevote::PlanVoxelGrid(bounds, 0.1, 1, grid);
-      const centerlinevote::Ranks alone(nullptr);
       centerlinevote::RaySamples samples;
-      std::string error;
-      ASSERT_TRUE(
-        centerlinevote::BuildRaySamples(cloud, grid, 4, 0, 1 << 30, samples, error, alone))
-        << error;
+      const vtkSmartPointer<vtkPoints> points = SampledHelix(type, bare, -1, samples);
       ASSERT_EQ(samples.GetNumberOfSamples(), 400);
       ASSERT_EQ(samples.Origins.size(), 3u * 400);
       EXPECT_EQ(samples.Origins.data() == points->GetData()->GetVoidPointer(0), type == VTK_DOUBLE)
@@ -290,28 +300,8 @@ TEST(RayStages, ACloudOfDoublePointsLendsItsPointsToTheSamples)
     }
   }
   // A cloud with an invalid normal: that point casts no ray, the others are copied.
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  for (int i = 0; i < 400; ++i)
-  {
-    points->InsertNextPoint(std::cos(0.1 * i), std::sin(0.1 * i), 0.01 * i);
-    normals->InsertNextTuple3(i == 7 ? 0 : std::cos(0.1 * i), i == 7 ? 0 : std::sin(0.1 * i), 0);
-  }
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(points);
-  cloud->GetPointData()->SetNormals(normals);
-  double bounds[6];
-  cloud->GetBounds(bounds);
-  centerlinevote::VoxelGrid grid;
-  centerlinevote::PlanVoxelGrid(bounds, 0.1, 1, grid);
-  const centerlinevote::Ranks alone(nullptr);
   centerlinevote::RaySamples samples;
-  std::string error;
-  ASSERT_TRUE(centerlinevote::BuildRaySamples(cloud, grid, 4, 0, 1 << 30, samples, error, alone))
-    << error;
+  const vtkSmartPointer<vtkPoints> points = SampledHelix(VTK_DOUBLE, false, 7, samples);
   ASSERT_EQ(samples.GetNumberOfSamples(), 399);
   EXPECT_NE(samples.Origins.data(), points->GetData()->GetVoidPointer(0));
   EXPECT_EQ(samples.Origins[3 * 7], std::cos(0.8));
