@@ -209,10 +209,9 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
     // noise and the one-sided normals at a partial cap's edge throw far). Without
     // a cap's ray (at most 2% of them: an open rim, or a cap not scanned; a few are
     // a cap's last, on a sliver of the end's band, which stays) the walls end where
-    // the tube does:
-    // the rim rays' origins spread evenly along it over the end's band up to there,
-    // so the end goes along its axis to their mean height + sqrt(3) times their
-    // spread (a uniform spread's end), never back.
+    // the tube does: the rim rays' origins spread evenly along it over the end's
+    // band up to there, so the end goes along its axis to their mean height +
+    // sqrt(3) times their spread (a uniform spread's end), never back.
     const double m = sum[CapVoters];
     Vector a = outwards[k];
     Vector x(vertices[k].Point);

@@ -236,8 +236,9 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
   }
   else
   {
-    samples.Origins.Own().resize(3 * count);
-    xyz = samples.Origins.Own().data();
+    std::vector<double>& own = samples.Origins.Own();
+    own.resize(3 * count);
+    xyz = own.data();
   }
   samples.Normals.resize(3 * count);
   vtkSMPTools::For(0, n,
@@ -427,8 +428,9 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
 
   samples.FromPointCloud = false;
   samples.Skipped = skipped.load();
-  samples.Origins.Own().resize(3 * total);
-  double* const xyz = samples.Origins.Own().data();
+  std::vector<double>& own = samples.Origins.Own();
+  own.resize(3 * total);
+  double* const xyz = own.data();
   samples.Normals.resize(3 * total);
   constexpr double alpha1 = 0.7548776662466927;
   constexpr double alpha2 = 0.5698402909980532;
