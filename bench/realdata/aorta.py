@@ -79,9 +79,9 @@ def segments(poly, ends=None):
     return points, np.array(a, int), np.array(b, int)
 
 
-def rim_error(surface, graph):
+def rim_error(surface, ends):
     """The largest, over the surface's open rims, of the distance from the rim's centre to
-    the nearest end vertex, in rim radii; None for a closed surface."""
+    the nearest of the graph's `ends` (their points), in rim radii; None for a closed surface."""
     from vtkmodules.vtkFiltersCore import vtkFeatureEdges, vtkPolyDataConnectivityFilter
 
     edges = vtkFeatureEdges()
@@ -100,9 +100,6 @@ def rim_error(surface, graph):
         return None
     points = vtk_to_numpy(rims.GetPoints().GetData()).astype(float)
     region = vtk_to_numpy(rims.GetPointData().GetArray("RegionId"))
-    _, degree, _ = accuracy.graph_topology(graph)
-    gp = vtk_to_numpy(graph.GetPoints().GetData()).astype(float)
-    ends = gp[degree == 1]
     worst = 0.0
     for r in np.unique(region):
         loop = points[region == r]
@@ -141,7 +138,7 @@ def score(graph, reference, surface=None):
         [nearest_on(gp, ga, gb, q)[0] <= r for q, r in zip(rp, radius)] if len(ga) else [False]
     )
     _, degree, _ = accuracy.graph_topology(graph)
-    rims = rim_error(surface, graph) if surface is not None and len(gp) else None
+    rims = rim_error(surface, gp[degree == 1]) if surface is not None and len(gp) else None
     return {
         "p95": float(np.percentile(errors, 95)),
         "p95_within": float(np.percentile(within, 95)),
