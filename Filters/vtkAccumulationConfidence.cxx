@@ -42,18 +42,21 @@ namespace names = centerlinevote::names;
 // Rays cast towards the axes meet there: 5 to 50 times on the accuracy benchmark's
 // shapes, noisy ones included. Rays cast the wrong way (a forced OrientationMode
 // on normals that point the other way) meet only near the surface: 1.2 to 1.5
-// times on clean meshes. Collective.
-double VoteRise(const centerlinevote::RayCasting& casting,
-  const std::vector<centerlinevote::Tally>& tallies, const centerlinevote::Ranks& ranks)
+// times on clean meshes. From each process's own rays' votes (`keys`), then
+// added up. Collective.
+double VoteRise(const centerlinevote::RayCasting& casting, const std::vector<vtkTypeUInt64>& keys,
+  const centerlinevote::Ranks& ranks)
 {
-  double votes = 0, atVotes = 0;
-  for (const centerlinevote::Tally& t : tallies) // every process holds all the tallies
+  double sums[4] = { 0, 0, 0, 0 }; // votes, the counts there; rays, the counts where they start
+  for (const vtkTypeUInt64 key : keys)
   {
-    votes += static_cast<double>(t.Votes);
-    atVotes += static_cast<double>(t.Votes) * casting.Counts[casting.Layout.Index(t.Voxel)];
+    if (key != centerlinevote::NoVote)
+    {
+      sums[0] += 1;
+      sums[1] += casting.Counts[key >> 32]; // (the key holds where the maps hold the voxel)
+    }
   }
   const centerlinevote::VoxelGrid& grid = casting.Grid;
-  double atStarts[2] = { 0, 0 }; // the counts where this process's rays start, its rays
   const vtkIdType nRays = casting.Samples.GetNumberOfSamples();
   for (vtkIdType r = 0; r < nRays; ++r)
   {
@@ -61,15 +64,15 @@ double VoteRise(const centerlinevote::RayCasting& casting,
     const vtkIdType at = grid.VoxelOf(&casting.Samples.Origins[3 * r], c)
       ? casting.Layout.Index(grid.Id(c[0], c[1], c[2]))
       : -1;
-    atStarts[0] += at < 0 ? 0.0 : casting.Counts[at];
-    atStarts[1] += 1;
+    sums[2] += 1;
+    sums[3] += at < 0 ? 0.0 : casting.Counts[at];
   }
-  ranks.Sum(atStarts, 2);
-  if (!(votes > 0) || !(atStarts[0] > 0))
+  ranks.Sum(sums, 4);
+  if (!(sums[0] > 0) || !(sums[3] > 0))
   {
     return -1;
   }
-  return (atVotes / votes) / (atStarts[0] / atStarts[1]);
+  return (sums[1] / sums[0]) / (sums[3] / sums[2]);
 }
 } // namespace
 
@@ -152,9 +155,9 @@ int vtkAccumulationConfidence::RequestData(
   }
   const std::vector<centerlinevote::Tally> tallies =
     centerlinevote::TallyVotes(casting, keys, ranks);
+  const double rise = VoteRise(casting, keys, ranks);
   std::vector<vtkTypeUInt64>().swap(keys);
   this->UpdateProgress(0.7);
-  const double rise = VoteRise(casting, tallies, ranks);
   if (ranks.Rank() == 0 && rise >= 0 && rise < 2)
   {
     vtkWarningMacro("The rays hardly meet: where they vote, "

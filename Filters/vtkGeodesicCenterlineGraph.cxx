@@ -98,9 +98,11 @@ int vtkGeodesicCenterlineGraph::RequestData(
   vtkPolyData* surface = vtkPolyData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
-  // With several processes, each holds the whole image (the accumulation adds
-  // up all pieces' counts), so all make the same graph; they add up the sums
-  // of their own rays to place its vertices, and process 0 hands it out.
+  // With several processes, each holds the blocks of the maps its own rays
+  // cross (with the values of all rays there): they share the confident voxels
+  // and the maps' values on their dilation (a thin set), so that all make the
+  // same graph; they add up the sums of their own rays to place its vertices,
+  // and process 0 hands it out.
   const centerlinevote::Ranks ranks(this->Controller);
   if (!image || image->GetNumberOfPoints() == 0)
   {
@@ -126,9 +128,9 @@ int vtkGeodesicCenterlineGraph::RequestData(
   const graph::Scales scales =
     graph::Scales::Of(maps.Grid.Spacing, this->DilationRadius, this->GeodesicStep);
 
-  // 1. The confident voxels.
-  const std::vector<vtkIdType> confident =
-    graph::ThresholdConfidence(maps, this->ConfidenceThreshold);
+  // 1. The confident voxels (of all processes).
+  std::vector<vtkIdType> confident = graph::ThresholdConfidence(maps, this->ConfidenceThreshold);
+  ranks.Union(confident);
   this->UpdateProgress(0.1);
   if (confident.empty())
   {
@@ -141,6 +143,13 @@ int vtkGeodesicCenterlineGraph::RequestData(
   {
     vtkErrorMacro(<< "Cannot make a graph: " << error << ".");
     return 0;
+  }
+  // (Where a process does not hold a voxel its values are 0; where it does, they
+  // are all rays': the largest is the value.)
+  const vtkIdType nSet = static_cast<vtkIdType>(set.GetNumberOfVoxels());
+  for (std::vector<double>* values : { &set.Accumulation, &set.Confidence, &set.Radius })
+  {
+    ranks.Max(values->data(), nSet);
   }
   this->UpdateProgress(0.3);
 

@@ -288,12 +288,13 @@ int vtkNormalAccumulation::RequestData(
 
   // Plan the grid first so that one too large is refused before anything is built.
   // A grid within MaximumNumberOfVoxels is held whole; a larger one in blocks,
-  // where rays go (see Accepted).
+  // where rays go (see Accepted). With several processes, always in blocks:
+  // each process holds the blocks its own rays cross, not the whole grid.
   VoxelGrid grid;
   const double voxels = centerlinevote::PlanVoxelGrid(bounds, h, dacc, grid);
   const double limit = static_cast<double>(this->MaximumNumberOfVoxels);
   // (Whole, a voxel's place is its id, which the votes' keys hold in 32 bits.)
-  const bool inBlocks = voxels > limit || voxels >= 4294967296.0;
+  const bool inBlocks = ranks.Parallel() || voxels > limit || voxels >= 4294967296.0;
   if (!Accepted(grid, voxels, limit))
   {
     std::ostringstream msg;
@@ -323,16 +324,18 @@ int vtkNormalAccumulation::RequestData(
   // fitting) is marked first, so that a grid far over it is refused before the
   // samples are made (a point cloud's points are its samples: no probe).
   const vtkIdType maximumBlocks = this->MaximumNumberOfVoxels / VoxelLayout::BlockVoxels;
-  // `share`: of the rays, those walked before the marking stopped.
-  const auto tooManyBlocks = [&](const std::vector<vtkIdType>& blocks, double share)
+  // `nBlocks`: the blocks all processes hold together (the guard is on the whole
+  // grid's, whatever the number of processes); `share`: of the rays, those walked
+  // before the marking stopped.
+  const auto tooManyBlocks = [&](vtkIdType nBlocks, double share)
   {
-    if (static_cast<vtkIdType>(blocks.size()) <= maximumBlocks)
+    if (nBlocks <= maximumBlocks)
     {
       return false;
     }
     // (The marking stopped at the guard: the blocks held are at least these, and
     // all the rays would hold about held / share, voxels falling as h^3.)
-    const double held = static_cast<double>(blocks.size()) * VoxelLayout::BlockVoxels;
+    const double held = static_cast<double>(nBlocks) * VoxelLayout::BlockVoxels;
     const double all = held / std::max(share, 1e-9);
     vtkErrorMacro("The accumulation grid ("
       << grid.Dimensions[0] << " x " << grid.Dimensions[1] << " x " << grid.Dimensions[2]
@@ -346,7 +349,7 @@ int vtkNormalAccumulation::RequestData(
       << static_cast<vtkIdType>(held) << ".");
     return true;
   };
-  if (inBlocks && input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0)
+  if (inBlocks && ranks.Any(input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0))
   {
     RaySamples probe;
     VoxelLayout shape;
@@ -361,10 +364,10 @@ int vtkNormalAccumulation::RequestData(
         grid, shape, probe, dacc, nullptr, maximumBlocks, blocks, StageProgress(), &walked);
     }
     error.clear(); // the samples will say it again
-    ranks.Union(blocks);
+    const vtkIdType nBlocks = ranks.CountDistinct(blocks);
     const double share = static_cast<double>(ranks.Sum(walked)) /
       static_cast<double>(std::max<vtkIdType>(1, ranks.Sum(probe.GetNumberOfSamples())));
-    if (tooManyBlocks(blocks, share))
+    if (tooManyBlocks(nBlocks, share))
     {
       return 0;
     }
@@ -450,25 +453,35 @@ int vtkNormalAccumulation::RequestData(
     {
       return 1;
     }
-    ranks.Union(blocks); // the blocks any process needs
-    if (tooManyBlocks(
-          blocks, static_cast<double>(ranks.Sum(walked)) / static_cast<double>(ranks.Sum(nRays))))
+    if (tooManyBlocks(ranks.CountDistinct(blocks),
+          static_cast<double>(ranks.Sum(walked)) / static_cast<double>(ranks.Sum(nRays))))
     {
       return 0;
     }
-    layout.Blocks(grid, blocks.data(), static_cast<vtkIdType>(blocks.size()));
+    layout.Blocks(grid, blocks.data(), static_cast<vtkIdType>(blocks.size())); // this process's
   }
   const vtkIdType nValues = layout.NumberOfValues;
   vtkNew<vtkUnsignedIntArray> counts;
   counts->SetName(centerlinevote::names::Accumulation);
   counts->SetNumberOfTuples(nValues);
   counts->FillValue(0);
+  // Each process counted its own rays: the counts of the blocks it holds summed
+  // with those of the processes that hold them too (so that each of its rays
+  // meets the counts of all rays, as on one process).
+  // (A grid held whole is one process's: nothing to add.)
+  const auto addUp = [&]()
+  {
+    if (layout.InBlocks)
+    {
+      ranks.SumShared(layout.BlockOfSlot, counts->GetPointer(0), VoxelLayout::BlockVoxels);
+    }
+  };
 
   if (this->OrientationMode == AUTOMATIC)
   {
     centerlinevote::AccumulateRays(grid, layout, samples, dacc, nullptr, counts->GetPointer(0),
       StageProgress(this, 0.4, 0.6, alone));
-    ranks.Sum(counts->GetPointer(0), nValues);
+    addUp();
     if (ranks.Any(centerlinevote::AbortRequested(this)))
     {
       return 1; // stopped: the output stays empty
@@ -483,7 +496,7 @@ int vtkNormalAccumulation::RequestData(
   }
   centerlinevote::AccumulateRays(grid, layout, samples, dacc, &alongNormal, counts->GetPointer(0),
     StageProgress(this, this->OrientationMode == AUTOMATIC ? 0.75 : 0.4, 0.95, alone));
-  ranks.Sum(counts->GetPointer(0), nValues); // every process holds the whole image
+  addUp();
   if (ranks.Any(centerlinevote::AbortRequested(this)))
   {
     return 1;

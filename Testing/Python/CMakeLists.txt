@@ -36,13 +36,20 @@ find_program(CENTERLINEVOTE_MPIEXEC NAMES mpiexec mpirun)
 execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import mpi4py, vtkmodules.vtkParallelMPI"
   RESULT_VARIABLE _no_mpi OUTPUT_QUIET ERROR_QUIET)
 if (CENTERLINEVOTE_MPIEXEC AND NOT _no_mpi)
-  add_test(NAME Python.mpi
-    COMMAND "${CENTERLINEVOTE_MPIEXEC}" -n 2 "${Python3_EXECUTABLE}"
-            "${CMAKE_CURRENT_SOURCE_DIR}/mpi_pieces.py")
-  # OpenMPI refuses root and more processes than cores unless told (CI runs as root).
-  set_tests_properties(Python.mpi PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CENTERLINEVOTE_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;${_sanitizer_environment}"
-    TIMEOUT 300)
+  # 2 processes, and 3 for a cut into uneven thirds (an odd count of slabs).
+  foreach (_processes 2 3)
+    set(_name Python.mpi)
+    if (_processes GREATER 2)
+      set(_name Python.mpi${_processes})
+    endif ()
+    add_test(NAME ${_name}
+      COMMAND "${CENTERLINEVOTE_MPIEXEC}" -n ${_processes} "${Python3_EXECUTABLE}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/mpi_pieces.py")
+    # OpenMPI refuses root and more processes than cores unless told (CI runs as root).
+    set_tests_properties(${_name} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CENTERLINEVOTE_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;${_sanitizer_environment}"
+      TIMEOUT 300)
+  endforeach ()
 else ()
   message(STATUS "CenterlineVote: no mpiexec, mpi4py or VTK MPI module: the MPI test is skipped")
 endif ()

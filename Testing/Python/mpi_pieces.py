@@ -1,21 +1,24 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The filters on a surface split among MPI processes give the graph of the whole.
 
-    mpiexec -np 2 python3 Testing/Python/mpi_pieces.py
+    mpiexec -np 2 python3 Testing/Python/mpi_pieces.py   (or -np 3)
 
 Every process builds the same branching, partial sample (a one-sided scan of a
 7-branch tree, so that the accumulation distance estimate and every stage run),
 takes its piece of it (several uneven ways of cutting it, one leaving a process
-empty) and runs the composite filter (also with its maps held in blocks) and the
-three filters chained, with the global controller. Process 0 compares with the whole surface run alone
-(controller None): same vertices (to rounding), same edges. A process with a
-NaN point must make every process fail with the same message, not hang.
-Exits non-zero on any difference.
+empty) and runs the composite filter (also with a lower voxel limit) and the
+three filters chained, with the global controller. Process 0 compares with the
+whole surface run alone (controller None): same vertices (to rounding), same
+edges. The maps are distributed: each process holds the blocks its own rays
+cross, no more (on slabs, less than the whole), with the values one process
+alone finds there. A process with a NaN point must make every process fail
+with the same message, not hang. Exits non-zero on any difference.
 """
 import sys
 
-from mpi4py import MPI  # noqa: F401  (initialises MPI for VTK's controller)
+from mpi4py import MPI  # (also initialises MPI for VTK's controller)
 import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkIdList
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 from vtkmodules.vtkParallelMPI import vtkMPIController
@@ -61,7 +64,7 @@ def composite(mesh, controller, maximum_voxels=None):
         f.SetMaximumNumberOfVoxels(maximum_voxels)
     log = cv.ErrorLog(f)
     f.Update()
-    composite.image_points = f.GetConfidenceImage().GetNumberOfPoints()
+    composite.image = f.GetConfidenceImage()
     return f.GetOutput(), log
 
 
@@ -113,16 +116,72 @@ def same_graph(name, got, want, voxel):
         )
 
 
-# The whole surface, on this process alone.
+def held(image):
+    """The blocks an image holds and its maps there (field data), or None if held whole."""
+    fields = image.GetFieldData()
+    if not fields.GetArray("AccumulationBlocks"):
+        return None
+    return {
+        name: vtk_to_numpy(fields.GetArray(name)).reshape(-1)
+        for name in ("AccumulationBlocks", "Accumulation", "Confidence", "Radius")
+    }
+
+
+def distributed(name, image, whole):
+    """Each process holds the blocks its rays cross, with the values alone gives there."""
+    mine = held(image)
+    check(mine is not None, f"{name}: under MPI the maps are held in blocks")
+    if mine is None:
+        return
+    blocks = mine["AccumulationBlocks"]
+    every = MPI.COMM_WORLD.allgather(blocks)
+    union = np.unique(np.concatenate(every))
+    check(
+        np.array_equal(union, whole["AccumulationBlocks"]),
+        f"{name}: the processes' blocks together are {len(union)}, alone "
+        f"{len(whole['AccumulationBlocks'])}",
+    )
+    at = np.searchsorted(whole["AccumulationBlocks"], blocks)
+    found = at < len(whole["AccumulationBlocks"])
+    found[found] = whole["AccumulationBlocks"][at[found]] == blocks[found]
+    check(found.all(), f"{name}: process {rank} holds blocks alone holds not")
+    if not found.all():
+        return
+    slots = (at[:, None] * 4096 + np.arange(4096)).reshape(-1)
+    for array, tolerance in (("Accumulation", 0), ("Confidence", 0), ("Radius", 1e-5)):
+        got, want = mine[array].astype(float), whole[array][slots].astype(float)
+        worst = float(np.abs(got - want).max()) if len(got) else 0.0
+        check(
+            worst <= tolerance * max(1.0, float(np.abs(want).max(initial=0))),
+            f"{name}: {array} differs from alone's by {worst:.3g} on process {rank}",
+        )
+    if rank == 0:
+        print(
+            f"{name}: blocks held per process {[len(b) for b in every]}, " f"all {len(union)}",
+            flush=True,
+        )
+    distributed.counts = [len(b) for b in every], len(union)
+
+
+# The whole surface, on this process alone (held whole, and in blocks).
 alone, _ = composite(surface, None)
-grid_voxels = composite.image_points
+grid_voxels = composite.image.GetNumberOfPoints()
 check(alone.GetNumberOfPoints() > 20, "the whole surface gives a graph")
+_, _ = composite(surface, None, grid_voxels - 1)
+whole = held(composite.image)
+check(whole is not None, "alone, with a limit under the grid's size, the maps are in blocks")
 voxel = 7.5 / 8  # the estimate on this sample is about 7.5; differences are tiny anyway
 rng = np.random.default_rng(7)
 hashed = rng.random(len(triangles))
+# Uneven shares (70/30 for 2 processes, 50/30/20 for 3, ...): rank r takes
+# the share between bounds[r] and bounds[r + 1], interleaved or as a slab along y.
+shares = np.array([0.7, 0.3] if size == 2 else [2.0**-r for r in range(size)])
+bounds = np.concatenate([[0.0], np.cumsum(shares / shares.sum())])
+bounds[-1] = 1.0 + 1e-9
+along_y = (np.argsort(np.argsort(centres[:, 1])) + 0.5) / len(centres)  # ranks in [0, 1)
 cuts = {
-    "interleaved 70/30": hashed < 0.7 if rank == 0 else hashed >= 0.7,
-    "two slabs 80/20": (centres[:, 1] < np.quantile(centres[:, 1], 0.8)) == (rank == 0),
+    "interleaved, uneven": (hashed >= bounds[rank]) & (hashed < bounds[rank + 1]),
+    "slabs along y, uneven": (along_y >= bounds[rank]) & (along_y < bounds[rank + 1]),
     "all on process 0": np.full(len(triangles), rank == 0),
 }
 for name, keep in cuts.items():
@@ -133,24 +192,28 @@ for name, keep in cuts.items():
         same_graph(name, graph, alone, voxel)
     else:
         check(graph.GetNumberOfPoints() == 0, f"{name}: process {rank} hands out no graph")
+    if whole is not None:
+        distributed(name, composite.image, whole)
+        if name.startswith("slabs"):
+            # A slab's rays cross its own blocks and a halo: not all of them.
+            per, union = distributed.counts
+            check(max(per) < union, f"{name}: a process holds every block ({per} of {union})")
 
-# The grid held in blocks (a limit just under its size: this compact tree touches
-# most of its blocks): the blocks any process needs
-# are held by all, and the graph is still the whole surface's.
-graph, log = composite(piece(cuts["interleaved 70/30"]), controller, grid_voxels - 1)
-check(not log.messages, f"blocks: errors {log.messages}")
+# A lower voxel limit (just under the grid's size) changes nothing under MPI.
+graph, log = composite(piece(cuts["interleaved, uneven"]), controller, grid_voxels - 1)
+check(not log.messages, f"limit under the grid: errors {log.messages}")
 if rank == 0:
-    same_graph("interleaved 70/30, maps in blocks", graph, alone, voxel)
+    same_graph("interleaved, limit under the grid", graph, alone, voxel)
 
 # The three filters chained, with the global controller they take by default.
 mine = three_filters(
-    piece(cuts["interleaved 70/30"]), vtkMultiProcessController.GetGlobalController()
+    piece(cuts["interleaved, uneven"]), vtkMultiProcessController.GetGlobalController()
 )
 if rank == 0:
     same_graph("three filters, interleaved", mine, three_filters(surface, None), voxel)
 
 # A NaN on one process only: every process fails with the message, none hangs.
-bad = piece(hashed < 0.5 if rank == 0 else hashed >= 0.5)
+bad = piece(cuts["interleaved, uneven"])
 if rank == size - 1:
     bad.GetPoints().SetPoint(0, float("nan"), 0.0, 0.0)
 graph, log = composite(bad, controller)

@@ -17,9 +17,14 @@ mpi4py. Writes bench/results/parallel.md and parallel.json.
 splits twice, lying in a wide flat box 300 x 300 x 2, each turned at random), cut
 into slabs along x for 1, 2, 4 and 8 processes of one thread (oversubscribed on
 this machine: time is not the point, memory is). Reports the maps' memory per
-process (the arrays of the accumulation and confidence images, as held: today
-every process holds the whole maps, issue 18) beside the peak. Writes
+process (the arrays of the accumulation and confidence images, as held: each
+process holds the blocks its own rays cross) beside the peak. Writes
 bench/results/parallel-forest.md and parallel-forest.json.
+
+Both report the bytes each process sends, as OpenMPI's monitoring component
+counts them (point to point and inside collectives: `--mca pml_monitoring_enable
+2`), over the whole run divided by the pipeline's runs (the first and REPEATS
+timed ones).
 """
 import json
 import os
@@ -90,6 +95,7 @@ def worker(folder, threads, dacc, voxel):
         times["graph"].append(timed(graph))
     image = accumulate.GetOutput()
     dims = image.GetDimensions()
+    blocks = image.GetFieldData().GetAbstractArray("AccumulationBlocks")
 
     def held_kib(*images):
         """KiB of the images' arrays, each once (the confidence passes the accumulation's on)."""
@@ -106,6 +112,7 @@ def worker(folder, threads, dacc, voxel):
         "faces": surface.GetNumberOfPolys(),
         "rays": image.GetFieldData().GetAbstractArray("RayAlongNormal").GetNumberOfTuples(),
         "voxels": dims[0] * dims[1] * dims[2],
+        "voxels_held": blocks.GetNumberOfTuples() * 4096 if blocks else dims[0] * dims[1] * dims[2],
         "peak_mib_above_input": (peak - base) / 1024.0,
         "peak_mib": peak / 1024.0,
         "graph_vertices": graph.GetOutput().GetNumberOfPoints(),
@@ -202,6 +209,20 @@ def main():
         OMPI_MCA_hwloc_base_binding_policy="none",
     )
     runs = []
+
+    def sent_mib(folder, processes):
+        """MiB each process sent (OpenMPI monitoring: E explicit, I internal lines), per run."""
+        sent = []
+        for rank in range(processes):
+            total = 0
+            with open(os.path.join(folder, "traffic.%d.prof" % rank)) as f:
+                for line in f:
+                    fields = line.split("\t")
+                    if fields[0] in ("E", "I"):
+                        total += int(fields[3].split()[0])
+            sent.append(total / (REPEATS + 1) / 2**20)
+        return sent
+
     with tempfile.TemporaryDirectory() as folder:
         faces = make_pieces(
             folder,
@@ -214,6 +235,15 @@ def main():
                     "mpiexec",
                     "-n",
                     str(processes),
+                    "--mca",
+                    "pml_monitoring_enable",
+                    "2",
+                    "--mca",
+                    "pml_monitoring_enable_output",
+                    "3",
+                    "--mca",
+                    "pml_monitoring_filename",
+                    os.path.join(folder, "traffic"),
                     sys.executable,
                     __file__,
                     "--worker",
@@ -228,13 +258,15 @@ def main():
                 env=env,
             ).stdout
             ranks = json.loads(out.strip().splitlines()[-1])
+            for r, mib in zip(ranks, sent_mib(folder, processes)):
+                r["sent_mib"] = mib
             run = {"processes": processes, "threads": threads, "ranks": ranks}
             for stage in ("accumulation", "confidence", "graph"):
                 run[stage] = max(r[stage] for r in ranks)
             run["total"] = run["accumulation"] + run["confidence"] + run["graph"]
             runs.append(run)
             print(
-                "%d process(es) x %d thread(s): acc %.3f  conf %.3f  graph %.3f  total %.3f s; peak per process %s MiB; maps %s MiB"
+                "%d process(es) x %d thread(s): acc %.3f  conf %.3f  graph %.3f  total %.3f s; peak per process %s MiB; maps %s MiB; sent %s MiB"
                 % (
                     processes,
                     threads,
@@ -244,6 +276,7 @@ def main():
                     run["total"],
                     ", ".join("+%.0f" % r["peak_mib_above_input"] for r in ranks),
                     ", ".join("%.1f" % r["maps_mib"] for r in ranks),
+                    ", ".join("%.1f" % r["sent_mib"] for r in ranks),
                 ),
                 flush=True,
             )
@@ -264,7 +297,9 @@ def main():
         "accumulation distance %g (voxel %g). Times are the slowest process's, medians of %d "
         "runs; peak memory is each process's peak resident size above what it held once its slab "
         "was read; maps: the accumulation and confidence images' arrays as each process holds "
-        "them. %s (%s vertices and edges)."
+        "them (the blocks its own rays cross); sent: the bytes each process sends for one run "
+        "of the three filters (OpenMPI's monitoring, point to point and inside collectives). "
+        "%s (%s vertices and edges)."
         % (
             " --forest" if forest else "",
             os.uname().nodename,
@@ -277,21 +312,21 @@ def main():
             ", ".join("%d / %d" % g for g in sorted(graphs)),
         ),
         "",
-        "| processes x threads | faces per process | rays per process | voxels per process | "
+        "| processes x threads | faces per process | rays per process | voxels held per process | "
         "accumulation s | confidence s | graph s | filters s | speed-up | peak MiB per process | "
-        "maps MiB per process |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "maps MiB per process | MiB sent per process |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for run in runs:
         ranks = run["ranks"]
         lines.append(
-            "| %d x %d | %s | %s | %d | %.3f | %.3f | %.3f | %.3f | %.2fx | %s | %s |"
+            "| %d x %d | %s | %s | %s | %.3f | %.3f | %.3f | %.3f | %.2fx | %s | %s | %s |"
             % (
                 run["processes"],
                 run["threads"],
                 " / ".join(str(r["faces"]) for r in ranks),
                 " / ".join(str(r["rays"]) for r in ranks),
-                ranks[0]["voxels"],
+                " / ".join(str(r["voxels_held"]) for r in ranks),
                 run["accumulation"],
                 run["confidence"],
                 run["graph"],
@@ -299,6 +334,7 @@ def main():
                 one["total"] / run["total"],
                 " / ".join("%.0f" % r["peak_mib_above_input"] for r in ranks),
                 " / ".join("%.1f" % r["maps_mib"] for r in ranks),
+                " / ".join("%.1f" % r["sent_mib"] for r in ranks),
             )
         )
     with open(os.path.join(RESULTS, name + ".md"), "w") as f:

@@ -62,16 +62,26 @@ void Ranks::Reduce(vtkTypeUInt32* values, vtkIdType n, int operation) const
 
 void Ranks::Sum(double* values, vtkIdType n) const
 {
+  this->Reduce(values, n, vtkCommunicator::SUM_OP);
+}
+
+void Ranks::Max(double* values, vtkIdType n) const
+{
+  this->Reduce(values, n, vtkCommunicator::MAX_OP);
+}
+
+void Ranks::Reduce(double* values, vtkIdType n, int operation) const
+{
   if (!this->Parallel())
   {
     return;
   }
-  std::vector<double> sum(static_cast<size_t>(std::min(n, Slice)));
+  std::vector<double> all(static_cast<size_t>(std::min(n, Slice)));
   for (vtkIdType begin = 0; begin < n; begin += Slice)
   {
     const vtkIdType length = std::min(Slice, n - begin);
-    this->Controller->AllReduce(values + begin, sum.data(), length, vtkCommunicator::SUM_OP);
-    std::copy(sum.begin(), sum.begin() + length, values + begin);
+    this->Controller->AllReduce(values + begin, all.data(), length, operation);
+    std::copy(all.begin(), all.begin() + length, values + begin);
   }
 }
 
@@ -152,9 +162,11 @@ void Ranks::Bounds(vtkPolyData* piece, double bounds[6]) const
 
 namespace
 {
-// Every process's values, concatenated in rank order, on every process.
+// Every process's values, concatenated in rank order, on every process; with
+// `lengths` and `offsets`, where each process's are.
 template <typename T>
-std::vector<T> GatherAll(vtkMultiProcessController* controller, const std::vector<T>& mine)
+std::vector<T> GatherAll(vtkMultiProcessController* controller, const std::vector<T>& mine,
+  std::vector<vtkIdType>* lengthsOut = nullptr, std::vector<vtkIdType>* offsetsOut = nullptr)
 {
   const int size = controller->GetNumberOfProcesses();
   vtkIdType length = static_cast<vtkIdType>(mine.size());
@@ -166,8 +178,19 @@ std::vector<T> GatherAll(vtkMultiProcessController* controller, const std::vecto
   }
   std::vector<T> all(static_cast<size_t>(offsets.back() + lengths.back()));
   controller->AllGatherV(mine.data(), all.data(), length, lengths.data(), offsets.data());
+  if (lengthsOut)
+  {
+    lengthsOut->swap(lengths);
+  }
+  if (offsetsOut)
+  {
+    offsetsOut->swap(offsets);
+  }
   return all;
 }
+
+// The tag of the messages of SumShared.
+constexpr int SharedBlocksTag = 731;
 }
 
 std::vector<double> Ranks::Gather(const std::vector<double>& mine) const
@@ -185,6 +208,126 @@ void Ranks::Union(std::vector<vtkIdType>& ids) const
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
   ids.swap(all);
+}
+
+vtkIdType Ranks::CountDistinct(const std::vector<vtkIdType>& ids) const
+{
+  if (!this->Parallel())
+  {
+    return static_cast<vtkIdType>(ids.size());
+  }
+  std::vector<vtkIdType> all(ids);
+  this->Union(all);
+  return static_cast<vtkIdType>(all.size());
+}
+
+void Ranks::SumShared(
+  const std::vector<vtkIdType>& blocks, vtkTypeUInt32* values, vtkIdType perBlock) const
+{
+  if (!this->Parallel())
+  {
+    return;
+  }
+  // Which blocks each other process holds too (the lists, not the values: a
+  // block's id for its perBlock values), as places in `blocks`, in block order
+  // (so that two processes list the blocks they share alike).
+  std::vector<std::vector<vtkIdType>> shared(this->Size);
+  std::vector<vtkIdType> extraOf(blocks.size(), -1); // place in `received`
+  vtkIdType nExtra = 0;
+  {
+    std::vector<vtkIdType> lengths, offsets;
+    const std::vector<vtkIdType> all = GatherAll(this->Controller, blocks, &lengths, &offsets);
+    for (int q = 0; q < this->Size; ++q)
+    {
+      if (q == this->Id)
+      {
+        continue;
+      }
+      const vtkIdType* theirs = all.data() + offsets[q];
+      const vtkIdType n = static_cast<vtkIdType>(blocks.size());
+      for (vtkIdType i = 0, j = 0; i < n && j < lengths[q];)
+      {
+        if (blocks[i] < theirs[j])
+        {
+          ++i;
+        }
+        else if (theirs[j] < blocks[i])
+        {
+          ++j;
+        }
+        else
+        {
+          shared[q].push_back(i);
+          if (extraOf[i] < 0)
+          {
+            extraOf[i] = nExtra++;
+          }
+          ++i;
+          ++j;
+        }
+      }
+    }
+  }
+  // Pair by pair (in round r, process p with process (r - p) mod Size: each pair
+  // meets once, in a round both are in), the lower rank sending first. What is
+  // received is kept apart until the end, so that every process sends its own
+  // values, not sums.
+  std::vector<vtkTypeUInt32> received(static_cast<size_t>(nExtra * perBlock), 0u);
+  const vtkIdType chunkBlocks = std::max<vtkIdType>(1, Slice / perBlock);
+  std::vector<unsigned int> out, in;
+  for (int round = 0; round < this->Size; ++round)
+  {
+    const int q = ((round - this->Id) % this->Size + this->Size) % this->Size;
+    if (q == this->Id || shared[q].empty())
+    {
+      continue;
+    }
+    const std::vector<vtkIdType>& places = shared[q];
+    const vtkIdType nPlaces = static_cast<vtkIdType>(places.size());
+    for (vtkIdType begin = 0; begin < nPlaces; begin += chunkBlocks)
+    {
+      const vtkIdType end = std::min(nPlaces, begin + chunkBlocks);
+      const vtkIdType length = (end - begin) * perBlock;
+      out.resize(static_cast<size_t>(length));
+      in.resize(static_cast<size_t>(length));
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        std::copy(values + places[k] * perBlock, values + (places[k] + 1) * perBlock,
+          out.begin() + (k - begin) * perBlock);
+      }
+      if (this->Id < q)
+      {
+        this->Controller->Send(out.data(), length, q, SharedBlocksTag);
+        this->Controller->Receive(in.data(), length, q, SharedBlocksTag);
+      }
+      else
+      {
+        this->Controller->Receive(in.data(), length, q, SharedBlocksTag);
+        this->Controller->Send(out.data(), length, q, SharedBlocksTag);
+      }
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        vtkTypeUInt32* sum = received.data() + extraOf[places[k]] * perBlock;
+        const unsigned int* theirs = in.data() + (k - begin) * perBlock;
+        for (vtkIdType v = 0; v < perBlock; ++v)
+        {
+          sum[v] += theirs[v];
+        }
+      }
+    }
+  }
+  const vtkIdType n = static_cast<vtkIdType>(blocks.size());
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (extraOf[i] >= 0)
+    {
+      const vtkTypeUInt32* sum = received.data() + extraOf[i] * perBlock;
+      for (vtkIdType v = 0; v < perBlock; ++v)
+      {
+        values[i * perBlock + v] += sum[v];
+      }
+    }
+  }
 }
 
 void Ranks::RequestPiece(vtkInformation* inputInfo) const

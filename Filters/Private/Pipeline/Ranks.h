@@ -43,6 +43,18 @@ public:
   void Sum(double* values, vtkIdType n) const;
   vtkIdType Sum(vtkIdType value) const;
   double Sum(double value) const;
+  /** Element-wise maxima over the processes, in place. */
+  void Max(double* values, vtkIdType n) const;
+  /**
+   * The sums over the processes of maps held in blocks, each process holding its
+   * own blocks: `blocks` (sorted) are this process's, block k's `perBlock` values
+   * at values + k perBlock. Every process ends with, in each of its blocks, the
+   * sum of the values of all the processes that hold that block (integer sums:
+   * exact, in any order). Only the blocks two processes share pass between them,
+   * pair by pair; the others stay where they are.
+   */
+  void SumShared(
+    const std::vector<vtkIdType>& blocks, vtkTypeUInt32* values, vtkIdType perBlock) const;
   /** Element-wise bitwise or over the processes, in place. */
   void Or(vtkTypeUInt32* values, vtkIdType n) const;
   /** True on every process when `value` is true on some process. */
@@ -55,6 +67,8 @@ public:
   std::vector<double> Gather(const std::vector<double>& mine) const;
   /** The sorted ids of all the processes, without repeats, on every process (`ids` sorted). */
   void Union(std::vector<vtkIdType>& ids) const;
+  /** How many distinct ids the processes have together (`ids` sorted). */
+  vtkIdType CountDistinct(const std::vector<vtkIdType>& ids) const;
 
   /**
    * For RequestUpdateExtent: ask the input for this process's piece (with
@@ -70,6 +84,7 @@ public:
 private:
   /** Element-wise `operation` (a vtkCommunicator::StandardOperations) over the processes. */
   void Reduce(vtkTypeUInt32* values, vtkIdType n, int operation) const;
+  void Reduce(double* values, vtkIdType n, int operation) const;
 
   vtkMultiProcessController* Controller = nullptr;
   int Id = 0;

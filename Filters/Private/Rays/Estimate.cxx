@@ -22,6 +22,7 @@
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -325,17 +326,43 @@ double CoarsePass(vtkPolyData* surface, double voxel, double length, double diag
   const VoxelLayout& layout = casting.Layout;
   std::vector<float> confidence(layout.NumberOfValues), radius(layout.NumberOfValues);
   VoteMaps(casting, tallies, confidence.data(), radius.data());
-  std::vector<std::pair<double, double>> votes; // (radius, votes)
-  double total = 0;
+  std::vector<double> held; // (voxel, radius, votes) of the confident voxels held here
   for (vtkIdType v = 0; v < layout.NumberOfValues; ++v) // held values: 0 elsewhere
   {
     const double c = confidence[v];
     if (c >= 0.5)
     {
-      const double w = c * static_cast<double>(casting.Counts[v]);
-      votes.emplace_back(static_cast<double>(radius[v]), w);
-      total += w;
+      held.insert(held.end(),
+        { static_cast<double>(layout.VoxelAt(v)), static_cast<double>(radius[v]),
+          c * static_cast<double>(casting.Counts[v]) });
     }
+  }
+  if (ranks.Parallel())
+  {
+    // Each process holds the blocks its rays cross, with all rays' values there:
+    // a voxel that several hold is taken once.
+    const std::vector<double> all = ranks.Gather(held);
+    std::vector<std::array<double, 3>> triples(all.size() / 3);
+    for (size_t k = 0; k < triples.size(); ++k)
+    {
+      triples[k] = { all[3 * k], all[3 * k + 1], all[3 * k + 2] };
+    }
+    std::sort(triples.begin(), triples.end());
+    triples.erase(std::unique(triples.begin(), triples.end(),
+                    [](const auto& a, const auto& b) { return a[0] == b[0]; }),
+      triples.end());
+    held.clear();
+    for (const auto& t : triples)
+    {
+      held.insert(held.end(), t.begin(), t.end());
+    }
+  }
+  std::vector<std::pair<double, double>> votes; // (radius, votes)
+  double total = 0;
+  for (size_t k = 0; k < held.size(); k += 3)
+  {
+    votes.emplace_back(held[k + 1], held[k + 2]);
+    total += held[k + 2];
   }
   if (votes.empty() || !(total > 0))
   {

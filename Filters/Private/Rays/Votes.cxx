@@ -148,7 +148,11 @@ void VoteMaps(
       for (vtkIdType k = begin; k < end; ++k)
       {
         const Tally& t = tallies[k];
-        const vtkIdType at = layout.Index(t.Voxel); // held: a ray voted there, it crossed it
+        const vtkIdType at = layout.Index(t.Voxel); // -1: another process's voxel
+        if (at < 0)
+        {
+          continue;
+        }
         confidence[at] = static_cast<float>(static_cast<double>(t.Votes) / casting.Counts[at]);
         radius[at] = static_cast<float>(t.Distance / t.Votes);
       }

@@ -45,16 +45,17 @@ std::vector<vtkTypeUInt64> FindVotes(
 
 /**
  * The tallies of the voted voxels, in voxel order, added up over the processes
- * (collective over `ranks`; each voted with its own rays). Sorts `keys`; sums run
- * over the voters in ray order.
+ * (collective over `ranks`; each voted with its own rays): every process's
+ * voxels, also those of blocks it does not hold. Sorts `keys`; sums run over the
+ * voters in ray order.
  */
 std::vector<Tally> TallyVotes(
   const RayCasting& casting, std::vector<vtkTypeUInt64>& keys, const Ranks& ranks);
 
 /**
  * The maps of the vote, held as casting.Layout holds the counts (NumberOfValues
- * each, 0 where nothing voted): confidence = votes / count, radius = the voters'
- * mean distance.
+ * each, 0 where nothing voted; tallies of voxels it does not hold are another
+ * process's): confidence = votes / count, radius = the voters' mean distance.
  */
 void VoteMaps(
   const RayCasting& casting, const std::vector<Tally>& tallies, float* confidence, float* radius);
