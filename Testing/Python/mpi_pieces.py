@@ -212,6 +212,25 @@ mine = three_filters(
 if rank == 0:
     same_graph("three filters, interleaved", mine, three_filters(surface, None), voxel)
 
+# An accumulation made by each process alone (its grid held whole, not its
+# blocks) is refused by the vote under MPI, on every process, with no hang.
+mesh = piece(cuts["interleaved, uneven"])
+alone_accumulation = cv.vtkNormalAccumulation()
+alone_accumulation.SetController(None)
+alone_accumulation.SetInputData(mesh)
+alone_accumulation.SetAccumulationDistance(7.5)
+vote = cv.vtkAccumulationConfidence()
+vote.SetController(controller)
+vote.SetInputConnection(alone_accumulation.GetOutputPort())
+vote.SetSurfaceData(mesh)
+log = cv.ErrorLog(vote)
+vote.Update()
+check(
+    "holds its whole grid" in " ".join(log.messages),
+    f"a whole grid under MPI: errors {log.messages}",
+)
+check(vote.GetOutput().GetNumberOfPoints() == 0, "a whole grid under MPI: empty output")
+
 # A NaN on one process only: every process fails with the message, none hangs.
 bad = piece(cuts["interleaved, uneven"])
 if rank == size - 1:

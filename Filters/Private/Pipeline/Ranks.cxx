@@ -221,6 +221,36 @@ vtkIdType Ranks::CountDistinct(const std::vector<vtkIdType>& ids) const
   return static_cast<vtkIdType>(all.size());
 }
 
+std::vector<std::vector<vtkIdType>> Ranks::SharedPlaces(const std::vector<vtkIdType>& blocks) const
+{
+  std::vector<std::vector<vtkIdType>> shared(this->Size);
+  std::vector<vtkIdType> lengths, offsets;
+  const std::vector<vtkIdType> all = GatherAll(this->Controller, blocks, &lengths, &offsets);
+  const vtkIdType n = static_cast<vtkIdType>(blocks.size());
+  for (int q = 0; q < this->Size; ++q)
+  {
+    const vtkIdType* theirs = all.data() + offsets[q];
+    for (vtkIdType i = 0, j = 0; q != this->Id && i < n && j < lengths[q];)
+    {
+      if (blocks[i] < theirs[j])
+      {
+        ++i;
+      }
+      else if (theirs[j] < blocks[i])
+      {
+        ++j;
+      }
+      else
+      {
+        shared[q].push_back(i);
+        ++i;
+        ++j;
+      }
+    }
+  }
+  return shared;
+}
+
 void Ranks::SumShared(
   const std::vector<vtkIdType>& blocks, vtkTypeUInt32* values, vtkIdType perBlock) const
 {
@@ -228,61 +258,26 @@ void Ranks::SumShared(
   {
     return;
   }
-  // Which blocks each other process holds too (the lists, not the values: a
-  // block's id for its perBlock values), as places in `blocks`, in block order
-  // (so that two processes list the blocks they share alike).
-  std::vector<std::vector<vtkIdType>> shared(this->Size);
+  // Only the lists of blocks go to every process (a block's id for its perBlock
+  // values); what is received is kept apart until the end, so that every process
+  // sends its own values, not sums.
+  const std::vector<std::vector<vtkIdType>> shared = this->SharedPlaces(blocks);
   std::vector<vtkIdType> extraOf(blocks.size(), -1); // place in `received`
   vtkIdType nExtra = 0;
+  for (const std::vector<vtkIdType>& places : shared)
   {
-    std::vector<vtkIdType> lengths, offsets;
-    const std::vector<vtkIdType> all = GatherAll(this->Controller, blocks, &lengths, &offsets);
-    for (int q = 0; q < this->Size; ++q)
+    for (const vtkIdType i : places)
     {
-      if (q == this->Id)
-      {
-        continue;
-      }
-      const vtkIdType* theirs = all.data() + offsets[q];
-      const vtkIdType n = static_cast<vtkIdType>(blocks.size());
-      for (vtkIdType i = 0, j = 0; i < n && j < lengths[q];)
-      {
-        if (blocks[i] < theirs[j])
-        {
-          ++i;
-        }
-        else if (theirs[j] < blocks[i])
-        {
-          ++j;
-        }
-        else
-        {
-          shared[q].push_back(i);
-          if (extraOf[i] < 0)
-          {
-            extraOf[i] = nExtra++;
-          }
-          ++i;
-          ++j;
-        }
-      }
+      extraOf[i] = extraOf[i] < 0 ? nExtra++ : extraOf[i];
     }
   }
-  // Pair by pair (in round r, process p with process (r - p) mod Size: each pair
-  // meets once, in a round both are in), the lower rank sending first. What is
-  // received is kept apart until the end, so that every process sends its own
-  // values, not sums.
   std::vector<vtkTypeUInt32> received(static_cast<size_t>(nExtra * perBlock), 0u);
   const vtkIdType chunkBlocks = std::max<vtkIdType>(1, Slice / perBlock);
   std::vector<unsigned int> out, in;
   for (int round = 0; round < this->Size; ++round)
   {
-    const int q = ((round - this->Id) % this->Size + this->Size) % this->Size;
-    if (q == this->Id || shared[q].empty())
-    {
-      continue;
-    }
-    const std::vector<vtkIdType>& places = shared[q];
+    const int q = this->Partner(round);
+    const std::vector<vtkIdType>& places = shared[q]; // (none with itself)
     const vtkIdType nPlaces = static_cast<vtkIdType>(places.size());
     for (vtkIdType begin = 0; begin < nPlaces; begin += chunkBlocks)
     {
@@ -295,7 +290,7 @@ void Ranks::SumShared(
         std::copy(values + places[k] * perBlock, values + (places[k] + 1) * perBlock,
           out.begin() + (k - begin) * perBlock);
       }
-      if (this->Id < q)
+      if (this->Id < q) // the lower rank sends first
       {
         this->Controller->Send(out.data(), length, q, SharedBlocksTag);
         this->Controller->Receive(in.data(), length, q, SharedBlocksTag);
@@ -326,6 +321,72 @@ void Ranks::SumShared(
       {
         values[i * perBlock + v] += sum[v];
       }
+    }
+  }
+}
+
+void Ranks::ExchangeShared(const std::vector<vtkIdType>& blocks,
+  const std::function<std::vector<double>(int, const std::vector<vtkIdType>&)>& send,
+  const std::function<void(int, const std::vector<double>&)>& receive) const
+{
+  if (!this->Parallel())
+  {
+    return;
+  }
+  const std::vector<std::vector<vtkIdType>> shared = this->SharedPlaces(blocks);
+  std::vector<std::vector<double>> from(this->Size);
+  for (int round = 0; round < this->Size; ++round)
+  {
+    const int q = this->Partner(round);
+    if (shared[q].empty()) // (none with itself; two processes know alike what they share)
+    {
+      continue;
+    }
+    const std::vector<double> out = send(q, shared[q]);
+    vtkIdType length = static_cast<vtkIdType>(out.size()), theirs = 0;
+    std::vector<double>& in = from[q];
+    if (this->Id < q) // the lower rank sends first
+    {
+      this->Controller->Send(&length, 1, q, SharedBlocksTag);
+      this->Controller->Receive(&theirs, 1, q, SharedBlocksTag);
+    }
+    else
+    {
+      this->Controller->Receive(&theirs, 1, q, SharedBlocksTag);
+      this->Controller->Send(&length, 1, q, SharedBlocksTag);
+    }
+    in.resize(static_cast<size_t>(theirs));
+    // (Both know both lengths: an empty message is not sent.)
+    const auto sendValues = [&]()
+    {
+      if (length > 0)
+      {
+        this->Controller->Send(out.data(), length, q, SharedBlocksTag);
+      }
+    };
+    const auto receiveValues = [&]()
+    {
+      if (theirs > 0)
+      {
+        this->Controller->Receive(in.data(), theirs, q, SharedBlocksTag);
+      }
+    };
+    if (this->Id < q)
+    {
+      sendValues();
+      receiveValues();
+    }
+    else
+    {
+      receiveValues();
+      sendValues();
+    }
+  }
+  for (int q = 0; q < this->Size; ++q)
+  {
+    if (!shared[q].empty())
+    {
+      receive(q, from[q]);
     }
   }
 }

@@ -17,6 +17,7 @@
 
 #include "vtkType.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,15 @@ public:
    */
   void SumShared(
     const std::vector<vtkIdType>& blocks, vtkTypeUInt32* values, vtkIdType perBlock) const;
+  /**
+   * Pair by pair with each other process that holds some of the same blocks
+   * (`blocks` sorted, this process's): `send(q, places)` gives what to send to
+   * process q, `places` being where in `blocks` are the blocks both hold (in
+   * block order); `receive(q, values)` takes what q sent. In rank order of q.
+   */
+  void ExchangeShared(const std::vector<vtkIdType>& blocks,
+    const std::function<std::vector<double>(int, const std::vector<vtkIdType>&)>& send,
+    const std::function<void(int, const std::vector<double>&)>& receive) const;
   /** Element-wise bitwise or over the processes, in place. */
   void Or(vtkTypeUInt32* values, vtkIdType n) const;
   /** True on every process when `value` is true on some process. */
@@ -85,6 +95,21 @@ private:
   /** Element-wise `operation` (a vtkCommunicator::StandardOperations) over the processes. */
   void Reduce(vtkTypeUInt32* values, vtkIdType n, int operation) const;
   void Reduce(double* values, vtkIdType n, int operation) const;
+  /**
+   * Per process, where in `blocks` (sorted, this process's) are the blocks it
+   * holds too (in block order, so that two processes list theirs alike; none for
+   * this process).
+   */
+  std::vector<std::vector<vtkIdType>> SharedPlaces(const std::vector<vtkIdType>& blocks) const;
+  /**
+   * This process's partner in `round` (0 to Count() - 1) of a pairwise exchange:
+   * process p meets (round - p) mod Count(), so that each pair meets once, in a
+   * round both are in; itself when it sits the round out.
+   */
+  int Partner(int round) const
+  {
+    return ((round - this->Id) % this->Size + this->Size) % this->Size;
+  }
 
   vtkMultiProcessController* Controller = nullptr;
   int Id = 0;

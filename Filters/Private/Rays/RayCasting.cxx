@@ -37,6 +37,12 @@ bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& ca
   {
     return false;
   }
+  if (ranks.Parallel() && !casting.Layout.InBlocks)
+  {
+    error = "the image holds its whole grid, but with several processes each holds the blocks "
+            "its own rays cross: connect vtkNormalAccumulation run with the same controller";
+    return false;
+  }
   vtkDataArray* accumulation = FindMap(image, names::Accumulation, casting.Layout);
   RayRecord rays;
   if (!ReadRays(image, rays) || !accumulation)

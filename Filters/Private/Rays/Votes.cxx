@@ -80,27 +80,63 @@ std::vector<Tally> TallyKeys(const VoxelGrid& grid, const VoxelLayout& layout,
   return tallies;
 }
 
-// The tallies of all processes (each voted with its own rays) added up, voxel
-// by voxel, in rank order.
-std::vector<Tally> MergeTallies(const std::vector<Tally>& mine, const Ranks& ranks)
+// The tallies of the voxels this process holds, added up over the processes
+// that voted for them (each with its own rays), in rank order. A voted voxel is
+// in a block of its voters' processes (a ray crosses the voxel it votes for):
+// each process sends the tallies of the blocks it shares to the other processes
+// that hold them, and only those.
+std::vector<Tally> MergeTallies(const std::vector<Tally>& mine, const VoxelGrid& grid,
+  const VoxelLayout& layout, const Ranks& ranks)
 {
   if (!ranks.Parallel())
   {
     return mine;
   }
-  std::vector<double> flat;
-  flat.reserve(3 * mine.size());
-  for (const Tally& t : mine)
+  const std::vector<vtkIdType>& blocks = layout.BlockOfSlot; // (in blocks under MPI)
+  std::vector<vtkIdType> blockOf(mine.size());
+  for (size_t t = 0; t < mine.size(); ++t)
   {
-    flat.insert(
-      flat.end(), { static_cast<double>(t.Voxel), static_cast<double>(t.Votes), t.Distance });
+    int c[3];
+    grid.Coordinates(mine[t].Voxel, c);
+    blockOf[t] = layout.BlockOf(c[0], c[1], c[2]);
   }
-  const std::vector<double> all = ranks.Gather(flat);
-  std::vector<Tally> tallies(all.size() / 3);
-  for (size_t k = 0; k < tallies.size(); ++k)
+  std::vector<std::vector<Tally>> byRank(static_cast<size_t>(ranks.Count()));
+  byRank[ranks.Rank()] = mine;
+  ranks.ExchangeShared(
+    blocks,
+    [&](int, const std::vector<vtkIdType>& places)
+    {
+      std::vector<vtkIdType> shared(places.size());
+      for (size_t k = 0; k < places.size(); ++k)
+      {
+        shared[k] = blocks[places[k]]; // sorted, as `blocks`
+      }
+      std::vector<double> out;
+      for (size_t t = 0; t < mine.size(); ++t)
+      {
+        if (std::binary_search(shared.begin(), shared.end(), blockOf[t]))
+        {
+          out.insert(out.end(),
+            { static_cast<double>(mine[t].Voxel), static_cast<double>(mine[t].Votes),
+              mine[t].Distance });
+        }
+      }
+      return out;
+    },
+    [&](int q, const std::vector<double>& in)
+    {
+      std::vector<Tally>& theirs = byRank[q];
+      theirs.resize(in.size() / 3);
+      for (size_t k = 0; k < theirs.size(); ++k)
+      {
+        theirs[k] = { static_cast<vtkIdType>(in[3 * k]), static_cast<vtkIdType>(in[3 * k + 1]),
+          in[3 * k + 2] };
+      }
+    });
+  std::vector<Tally> tallies;
+  for (const std::vector<Tally>& theirs : byRank)
   {
-    tallies[k] = { static_cast<vtkIdType>(all[3 * k]), static_cast<vtkIdType>(all[3 * k + 1]),
-      all[3 * k + 2] };
+    tallies.insert(tallies.end(), theirs.begin(), theirs.end());
   }
   std::stable_sort(tallies.begin(), tallies.end(),
     [](const Tally& a, const Tally& b) { return a.Voxel < b.Voxel; });
@@ -133,7 +169,8 @@ std::vector<Tally> TallyVotes(
   const RayCasting& casting, std::vector<vtkTypeUInt64>& keys, const Ranks& ranks)
 {
   vtkSMPTools::Sort(keys.begin(), keys.end());
-  return MergeTallies(TallyKeys(casting.Grid, casting.Layout, casting.Samples, keys), ranks);
+  return MergeTallies(TallyKeys(casting.Grid, casting.Layout, casting.Samples, keys), casting.Grid,
+    casting.Layout, ranks);
 }
 
 void VoteMaps(
@@ -148,11 +185,7 @@ void VoteMaps(
       for (vtkIdType k = begin; k < end; ++k)
       {
         const Tally& t = tallies[k];
-        const vtkIdType at = layout.Index(t.Voxel); // -1: another process's voxel
-        if (at < 0)
-        {
-          continue;
-        }
+        const vtkIdType at = layout.Index(t.Voxel); // held: a ray voted there, it crossed it
         confidence[at] = static_cast<float>(static_cast<double>(t.Votes) / casting.Counts[at]);
         radius[at] = static_cast<float>(t.Distance / t.Votes);
       }

@@ -44,18 +44,19 @@ std::vector<vtkTypeUInt64> FindVotes(
   const RayCasting& casting, const StageProgress& progress = StageProgress());
 
 /**
- * The tallies of the voted voxels, in voxel order, added up over the processes
- * (collective over `ranks`; each voted with its own rays): every process's
- * voxels, also those of blocks it does not hold. Sorts `keys`; sums run over the
- * voters in ray order.
+ * The tallies of the voted voxels that this process holds, in voxel order, added
+ * up over the processes (collective over `ranks`; each voted with its own rays,
+ * and sends the tallies of the blocks it shares to the others that hold them).
+ * Sorts `keys`; sums run over the voters in ray order, then over the processes in
+ * rank order.
  */
 std::vector<Tally> TallyVotes(
   const RayCasting& casting, std::vector<vtkTypeUInt64>& keys, const Ranks& ranks);
 
 /**
  * The maps of the vote, held as casting.Layout holds the counts (NumberOfValues
- * each, 0 where nothing voted; tallies of voxels it does not hold are another
- * process's): confidence = votes / count, radius = the voters' mean distance.
+ * each, 0 where nothing voted): confidence = votes / count, radius = the voters'
+ * mean distance.
  */
 void VoteMaps(
   const RayCasting& casting, const std::vector<Tally>& tallies, float* confidence, float* radius);
