@@ -144,13 +144,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
     vtkErrorMacro(<< "Cannot make a graph: " << error << ".");
     return 0;
   }
-  // (Where a process does not hold a voxel its values are 0; where it does, they
-  // are all rays': the largest is the value.)
-  const vtkIdType nSet = static_cast<vtkIdType>(set.GetNumberOfVoxels());
-  for (std::vector<double>* values : { &set.Accumulation, &set.Confidence, &set.Radius })
-  {
-    ranks.Max(values->data(), nSet);
-  }
+  graph::ShareValues(set, ranks);
   this->UpdateProgress(0.3);
 
   // 3. Its connected parts, each from its voxel of largest accumulation.

@@ -2,6 +2,8 @@
 // Copyright (c) CenterlineVote developers
 #include "Private/Graph/ConfidentSet.h"
 
+#include "Private/Pipeline/Ranks.h"
+
 #include "vtkDataArray.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
@@ -164,6 +166,31 @@ bool Dilate(const std::vector<vtkIdType>& confident, const Maps& maps, double ra
     set.Confident[i] = c < confident.size() && confident[c] == set.Voxels[i];
   }
   return true;
+}
+
+void ShareValues(VoxelSet& set, const Ranks& ranks)
+{
+  if (!ranks.Parallel())
+  {
+    return;
+  }
+  const size_t n = set.GetNumberOfVoxels();
+  std::vector<vtkTypeUInt32> counts(n);
+  std::vector<float> maps(2 * n); // confidence, then radius
+  for (size_t i = 0; i < n; ++i)
+  {
+    counts[i] = static_cast<vtkTypeUInt32>(set.Accumulation[i]);
+    maps[i] = static_cast<float>(set.Confidence[i]);
+    maps[n + i] = static_cast<float>(set.Radius[i]);
+  }
+  ranks.Max(counts.data(), static_cast<vtkIdType>(n));
+  ranks.Max(maps.data(), static_cast<vtkIdType>(2 * n));
+  for (size_t i = 0; i < n; ++i)
+  {
+    set.Accumulation[i] = counts[i];
+    set.Confidence[i] = maps[i];
+    set.Radius[i] = maps[n + i];
+  }
 }
 
 } // namespace graph

@@ -22,6 +22,8 @@ class vtkDataArray;
 
 namespace centerlinevote
 {
+class Ranks;
+
 namespace graph
 {
 
@@ -66,6 +68,15 @@ std::vector<vtkIdType> ThresholdConfidence(const Maps& maps, double threshold);
  */
 bool Dilate(const std::vector<vtkIdType>& confident, const Maps& maps, double radius, VoxelSet& set,
   std::string& error);
+
+/**
+ * With several processes, each holding the blocks of the maps its own rays cross:
+ * the maps' values on `set` (the same set on every process) from the processes
+ * that hold each voxel (where a process does not hold one its values are 0;
+ * where it does they are all rays': the largest is the value). Sent as the maps
+ * hold them (32-bit counts, floats: exact). Collective.
+ */
+void ShareValues(VoxelSet& set, const Ranks& ranks);
 
 } // namespace graph
 } // namespace centerlinevote

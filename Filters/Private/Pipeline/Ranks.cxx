@@ -34,55 +34,49 @@ Ranks::Ranks(vtkMultiProcessController* controller)
   }
 }
 
+namespace
+{
+// Element-wise `operation` over the processes, in place, in slices.
+template <typename T>
+void Reduce(vtkMultiProcessController* controller, T* values, vtkIdType n, int operation)
+{
+  if (!controller)
+  {
+    return;
+  }
+  std::vector<T> all(static_cast<size_t>(std::min(n, Slice)));
+  for (vtkIdType begin = 0; begin < n; begin += Slice)
+  {
+    const vtkIdType length = std::min(Slice, n - begin);
+    controller->AllReduce(values + begin, all.data(), length, operation);
+    std::copy(all.begin(), all.begin() + length, values + begin);
+  }
+}
+}
+
 void Ranks::Sum(vtkTypeUInt32* values, vtkIdType n) const
 {
-  this->Reduce(values, n, vtkCommunicator::SUM_OP);
+  Reduce(this->Controller, values, n, vtkCommunicator::SUM_OP);
 }
 
 void Ranks::Or(vtkTypeUInt32* values, vtkIdType n) const
 {
-  this->Reduce(values, n, vtkCommunicator::BITWISE_OR_OP);
-}
-
-void Ranks::Reduce(vtkTypeUInt32* values, vtkIdType n, int operation) const
-{
-  if (!this->Parallel())
-  {
-    return;
-  }
-  std::vector<unsigned int> all(static_cast<size_t>(std::min(n, Slice)));
-  for (vtkIdType begin = 0; begin < n; begin += Slice)
-  {
-    const vtkIdType length = std::min(Slice, n - begin);
-    this->Controller->AllReduce(
-      reinterpret_cast<unsigned int*>(values + begin), all.data(), length, operation);
-    std::copy(all.begin(), all.begin() + length, values + begin);
-  }
+  Reduce(this->Controller, values, n, vtkCommunicator::BITWISE_OR_OP);
 }
 
 void Ranks::Sum(double* values, vtkIdType n) const
 {
-  this->Reduce(values, n, vtkCommunicator::SUM_OP);
+  Reduce(this->Controller, values, n, vtkCommunicator::SUM_OP);
 }
 
-void Ranks::Max(double* values, vtkIdType n) const
+void Ranks::Max(vtkTypeUInt32* values, vtkIdType n) const
 {
-  this->Reduce(values, n, vtkCommunicator::MAX_OP);
+  Reduce(this->Controller, values, n, vtkCommunicator::MAX_OP);
 }
 
-void Ranks::Reduce(double* values, vtkIdType n, int operation) const
+void Ranks::Max(float* values, vtkIdType n) const
 {
-  if (!this->Parallel())
-  {
-    return;
-  }
-  std::vector<double> all(static_cast<size_t>(std::min(n, Slice)));
-  for (vtkIdType begin = 0; begin < n; begin += Slice)
-  {
-    const vtkIdType length = std::min(Slice, n - begin);
-    this->Controller->AllReduce(values + begin, all.data(), length, operation);
-    std::copy(all.begin(), all.begin() + length, values + begin);
-  }
+  Reduce(this->Controller, values, n, vtkCommunicator::MAX_OP);
 }
 
 vtkIdType Ranks::Sum(vtkIdType value) const

@@ -45,7 +45,8 @@ public:
   vtkIdType Sum(vtkIdType value) const;
   double Sum(double value) const;
   /** Element-wise maxima over the processes, in place. */
-  void Max(double* values, vtkIdType n) const;
+  void Max(vtkTypeUInt32* values, vtkIdType n) const;
+  void Max(float* values, vtkIdType n) const;
   /**
    * The sums over the processes of maps held in blocks, each process holding its
    * own blocks: `blocks` (sorted) are this process's, block k's `perBlock` values
@@ -92,9 +93,6 @@ public:
   vtkDataObject* UpdateInput(vtkAlgorithm* consumer, int port) const;
 
 private:
-  /** Element-wise `operation` (a vtkCommunicator::StandardOperations) over the processes. */
-  void Reduce(vtkTypeUInt32* values, vtkIdType n, int operation) const;
-  void Reduce(double* values, vtkIdType n, int operation) const;
   /**
    * Per process, where in `blocks` (sorted, this process's) are the blocks it
    * holds too (in block order, so that two processes list theirs alike; none for
