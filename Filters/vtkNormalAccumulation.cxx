@@ -288,13 +288,16 @@ int vtkNormalAccumulation::RequestData(
 
   // Plan the grid first so that one too large is refused before anything is built.
   // A grid within MaximumNumberOfVoxels is held whole; a larger one in blocks,
-  // where rays go (see Accepted). With several processes, always in blocks:
-  // each process holds the blocks its own rays cross, not the whole grid.
+  // where rays go (see Accepted), and refused when those would be over the limit.
+  // With several processes, always in blocks: each process holds the blocks its
+  // own rays cross, not the whole grid (a grid within the limit is not refused,
+  // as on one process).
   VoxelGrid grid;
   const double voxels = centerlinevote::PlanVoxelGrid(bounds, h, dacc, grid);
   const double limit = static_cast<double>(this->MaximumNumberOfVoxels);
   // (Whole, a voxel's place is its id, which the votes' keys hold in 32 bits.)
-  const bool inBlocks = ranks.Parallel() || voxels > limit || voxels >= 4294967296.0;
+  const bool overLimit = voxels > limit || voxels >= 4294967296.0;
+  const bool inBlocks = overLimit || ranks.Parallel();
   if (!Accepted(grid, voxels, limit))
   {
     std::ostringstream msg;
@@ -349,7 +352,7 @@ int vtkNormalAccumulation::RequestData(
       << static_cast<vtkIdType>(held) << ".");
     return true;
   };
-  if (inBlocks && ranks.Any(input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0))
+  if (overLimit && ranks.Any(input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0))
   {
     RaySamples probe;
     VoxelLayout shape;
@@ -447,14 +450,16 @@ int vtkNormalAccumulation::RequestData(
     std::vector<vtkIdType> blocks;
     vtkIdType walked = 0;
     centerlinevote::MarkBlocks(grid, layout, samples, dacc,
-      this->OrientationMode == AUTOMATIC ? nullptr : &alongNormal, maximumBlocks, blocks,
+      this->OrientationMode == AUTOMATIC ? nullptr : &alongNormal,
+      overLimit ? maximumBlocks : std::numeric_limits<vtkIdType>::max(), blocks,
       StageProgress(this, ownLengths ? 0.35 : 0.3, 0.4, alone), &walked);
     if (ranks.Any(centerlinevote::AbortRequested(this)))
     {
       return 1;
     }
-    if (tooManyBlocks(ranks.CountDistinct(blocks),
-          static_cast<double>(ranks.Sum(walked)) / static_cast<double>(ranks.Sum(nRays))))
+    if (overLimit &&
+      tooManyBlocks(ranks.CountDistinct(blocks),
+        static_cast<double>(ranks.Sum(walked)) / static_cast<double>(ranks.Sum(nRays))))
     {
       return 0;
     }

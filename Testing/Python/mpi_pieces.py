@@ -199,6 +199,28 @@ for name, keep in cuts.items():
             per, union = distributed.counts
             check(max(per) < union, f"{name}: a process holds every block ({per} of {union})")
 
+# A voxel limit at the grid's size (held whole alone) is not a limit on the
+# blocks under MPI, whose padding to 16 voxels a side may hold more: a thin
+# straight tube, whose grid is a few voxels less than 16 across.
+tube = shapes.tube_surface([((0.0, 0.0, 0.0), (20.0, 0.0, 0.0), 1.0, 1.0)], 0.25)
+tube_alone, _ = composite(tube, None)
+tube_voxels = composite.image.GetNumberOfPoints()
+tube_points, tube_triangles = shapes.arrays(tube)
+mine = tube_triangles[
+    np.array_split(np.argsort(tube_points[tube_triangles].mean(axis=1)[:, 0]), size)[rank]
+]
+used = np.unique(mine)
+remap = np.full(len(tube_points), -1)
+remap[used] = np.arange(len(used))
+graph, log = composite(shapes.polydata(tube_points[used], remap[mine]), controller, tube_voxels)
+check(not log.messages, f"tube, limit at the grid's size: errors {log.messages}")
+blocks = held(composite.image)
+if blocks is not None:
+    together = np.unique(np.concatenate(MPI.COMM_WORLD.allgather(blocks["AccumulationBlocks"])))
+    check(len(together) * 4096 > tube_voxels, "the tube's blocks hold more than its grid")
+if rank == 0:
+    same_graph("tube, limit at the grid's size", graph, tube_alone, 0.25)
+
 # A lower voxel limit (just under the grid's size) changes nothing under MPI.
 graph, log = composite(piece(cuts["interleaved, uneven"]), controller, grid_voxels - 1)
 check(not log.messages, f"limit under the grid: errors {log.messages}")

@@ -121,8 +121,15 @@ def worker(folder, threads, dacc, voxel):
     }
     for stage, values in times.items():
         row[stage] = statistics.median(values)
+    # How many of the blocks held are held by more than one process (the halo).
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    every = comm.gather(vtk_to_numpy(blocks) if blocks else None, root=0)
     rows = comm.gather(row, root=0)
     if rank == 0:
+        if all(b is not None for b in every):
+            rows[0]["distinct_voxels"] = int(len(np.unique(np.concatenate(every)))) * 4096
         print(json.dumps(rows))
 
 
@@ -211,16 +218,18 @@ def main():
     runs = []
 
     def sent_mib(folder, processes):
-        """MiB each process sent (OpenMPI monitoring: E explicit, I internal lines), per run."""
+        """Per process, MiB sent point to point and in collectives, per run (OpenMPI
+        monitoring: its E lines are explicit sends, its I lines those inside collectives)."""
         sent = []
         for rank in range(processes):
-            total = 0
+            total = {"E": 0, "I": 0}
             with open(os.path.join(folder, "traffic.%d.prof" % rank)) as f:
                 for line in f:
                     fields = line.split("\t")
-                    if fields[0] in ("E", "I"):
-                        total += int(fields[3].split()[0])
-            sent.append(total / (REPEATS + 1) / 2**20)
+                    if fields[0] in total:
+                        total[fields[0]] += int(fields[3].split()[0])
+            runs = (REPEATS + 1) * 2**20
+            sent.append((total["E"] / runs, total["I"] / runs))
         return sent
 
     with tempfile.TemporaryDirectory() as folder:
@@ -258,8 +267,9 @@ def main():
                 env=env,
             ).stdout
             ranks = json.loads(out.strip().splitlines()[-1])
-            for r, mib in zip(ranks, sent_mib(folder, processes)):
-                r["sent_mib"] = mib
+            for r, (pairs, collectives) in zip(ranks, sent_mib(folder, processes)):
+                r["sent_mib"] = pairs + collectives
+                r["sent_pairs_mib"], r["sent_collectives_mib"] = pairs, collectives
             run = {"processes": processes, "threads": threads, "ranks": ranks}
             for stage in ("accumulation", "confidence", "graph"):
                 run[stage] = max(r[stage] for r in ranks)
@@ -297,8 +307,8 @@ def main():
         "accumulation distance %g (voxel %g). Times are the slowest process's, medians of %d "
         "runs; peak memory is each process's peak resident size above what it held once its slab "
         "was read; maps: the accumulation and confidence images' arrays as each process holds "
-        "them (the blocks its own rays cross); sent: the bytes each process sends for one run "
-        "of the three filters (OpenMPI's monitoring, point to point and inside collectives). "
+        "them (the blocks its own rays cross); sent: the MiB each process sends for one run "
+        "of the three filters, point to point + inside collectives (OpenMPI's monitoring). "
         "%s (%s vertices and edges)."
         % (
             " --forest" if forest else "",
@@ -314,13 +324,13 @@ def main():
         "",
         "| processes x threads | faces per process | rays per process | voxels held per process | "
         "accumulation s | confidence s | graph s | filters s | speed-up | peak MiB per process | "
-        "maps MiB per process | MiB sent per process |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "maps MiB per process | MiB sent per process | voxels held together / distinct |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for run in runs:
         ranks = run["ranks"]
         lines.append(
-            "| %d x %d | %s | %s | %s | %.3f | %.3f | %.3f | %.3f | %.2fx | %s | %s | %s |"
+            "| %d x %d | %s | %s | %s | %.3f | %.3f | %.3f | %.3f | %.2fx | %s | %s | %s | %s |"
             % (
                 run["processes"],
                 run["threads"],
@@ -334,7 +344,14 @@ def main():
                 one["total"] / run["total"],
                 " / ".join("%.0f" % r["peak_mib_above_input"] for r in ranks),
                 " / ".join("%.1f" % r["maps_mib"] for r in ranks),
-                " / ".join("%.1f" % r["sent_mib"] for r in ranks),
+                " / ".join(
+                    "%.1f + %.1f" % (r["sent_pairs_mib"], r["sent_collectives_mib"]) for r in ranks
+                ),
+                (
+                    "%.3f" % (sum(r["voxels_held"] for r in ranks) / ranks[0]["distinct_voxels"])
+                    if "distinct_voxels" in ranks[0]
+                    else "(whole)"
+                ),
             )
         )
     with open(os.path.join(RESULTS, name + ".md"), "w") as f:
