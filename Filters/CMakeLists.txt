@@ -28,7 +28,7 @@ set(private
   Graph/PlaceJunctions
   Graph/PlaceOnRays
   Graph/PruneSpurs
-  Graph/PruneUnvotedTips
+  Graph/TrimTips
   Graph/Seeds
   Graph/SmoothBranches
   Graph/TraceBranches

@@ -12,11 +12,11 @@
 #include "Private/Graph/PlaceJunctions.h"
 #include "Private/Graph/PlaceOnRays.h"
 #include "Private/Graph/PruneSpurs.h"
-#include "Private/Graph/PruneUnvotedTips.h" // repairs and placements
 #include "Private/Graph/Scales.h"
 #include "Private/Graph/Seeds.h" // 3
 #include "Private/Graph/SmoothBranches.h"
 #include "Private/Graph/TraceBranches.h" // 7
+#include "Private/Graph/TrimTips.h"      // repairs and placements
 
 #include "Private/Pipeline/ImageProtocol.h"
 #include "Private/Pipeline/Ranks.h"
@@ -165,7 +165,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
   // 5, 6. Bands: a vertex per connected piece, edges between consecutive ones.
   std::vector<int32_t> vertexOfVoxel;
   graph::Graph g = graph::BandGraph(set, maps.Grid, distance, scales.BandStep, vertexOfVoxel);
-  const std::vector<int32_t> renumber = graph::PruneUnvotedTips(g);
+  const std::vector<int32_t> renumber = graph::TrimTips(g);
   for (int32_t& v : vertexOfVoxel)
   {
     v = v >= 0 ? renumber[v] : -1;

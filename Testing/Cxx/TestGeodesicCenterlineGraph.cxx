@@ -544,6 +544,49 @@ TEST(GeodesicCenterlineGraph, EndsOfAnOpenTubeSitAtTheCentresOfItsRims)
     }
 }
 
+TEST(GeodesicCenterlineGraph, EndsOfAnOpenYSitOnItsArmsAtTheirRims)
+{
+  // A Y whose arms are cut open by a sphere about the junction: each arm's end is
+  // on its axis, within a tenth of the radius, at its rim's centre. Where the cut
+  // leaves a sliver of a band past the last full one (a voxel or two that one or
+  // two rays voted for: cut at 27 here), that sliver is no end of its own,
+  // placed nowhere, wherever its vote fell.
+  const auto axis = YAxis(R, 40);
+  const auto whole = TubeSurface(axis, 0.5);
+  for (const double cut : { 26.0, 27.0, 28.0, 29.0, 30.0 })
+  {
+    auto graph = Centerline(WithinBall(whole, { 0, 0, 0 }, cut), 7.5);
+    const GraphStats stats = Analyze(graph);
+    ASSERT_EQ(stats.Ends, 3) << "cut " << cut;
+    const double rim = std::sqrt(cut * cut - R * R); // along the arm: its rim's centre
+    for (const Segment& arm : axis)
+    {
+      const Vec3 u = { arm.B[0] / 40, arm.B[1] / 40, arm.B[2] / 40 };
+      double best = 1e9, along = 0, across = 0; // of the end nearest its rim's centre
+      vtkDataArray* degree = graph->GetPointData()->GetArray("Degree");
+      ASSERT_NE(degree, nullptr);
+      for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+      {
+        if (degree->GetComponent(i, 0) != 1)
+        {
+          continue;
+        }
+        const double* p = graph->GetPoint(i);
+        const double t = p[0] * u[0] + p[1] * u[1] + p[2] * u[2];
+        const double off = std::hypot(p[0] - t * u[0], p[1] - t * u[1], p[2] - t * u[2]);
+        if (std::abs(t - rim) + off < best)
+        {
+          best = std::abs(t - rim) + off;
+          along = t;
+          across = off;
+        }
+      }
+      EXPECT_LT(across, 0.1 * R) << "cut " << cut << ": the end off its arm's axis";
+      EXPECT_NEAR(along, rim, 0.1 * R) << "cut " << cut;
+    }
+  }
+}
+
 TEST(GeodesicCenterlineGraph, AnEndWhoseCapHasAHoleIsNotTakenForARim)
 {
   // A round cap with a hole in it (a third of the cap's faces gone) still sends

@@ -11,9 +11,9 @@
 #include "Private/Graph/Octaves.h"
 #include "Private/Graph/PlaceJunctions.h"
 #include "Private/Graph/PruneSpurs.h"
-#include "Private/Graph/PruneUnvotedTips.h"
 #include "Private/Graph/SmoothBranches.h"
 #include "Private/Graph/TraceBranches.h"
+#include "Private/Graph/TrimTips.h"
 
 #include "vtkMath.h"
 
@@ -106,7 +106,7 @@ TEST(GraphStages, PathLengthStopsAtTheLimitAndCanAvoidTheDirectEdge)
   EXPECT_TRUE(std::isinf(PathLength(adjacency, 0, 2, 1.5, false)));
 }
 
-TEST(GraphStages, PruneUnvotedTipsRemovesUnvotedEndsButKeepsUnvotedLinks)
+TEST(GraphStages, TrimTipsRemovesUnvotedEndsButKeepsUnvotedLinks)
 {
   Graph g;
   AddPath(g, 6, 0, 1);
@@ -114,11 +114,35 @@ TEST(GraphStages, PruneUnvotedTipsRemovesUnvotedEndsButKeepsUnvotedLinks)
   g.Vertices[5].Votes = 0; // two unvoted vertices at the other end
   g.Vertices[4].Votes = 0;
   g.Vertices[2].Votes = 0; // an unvoted link between voted vertices
-  const std::vector<int32_t> renumber = PruneUnvotedTips(g);
+  for (Vertex& v : g.Vertices)
+  {
+    v.Votes = v.Votes > 0 ? 10 : 0; // enough to place each voted one
+  }
+  const std::vector<int32_t> renumber = TrimTips(g);
   EXPECT_EQ(g.GetNumberOfVertices(), 3u);
   EXPECT_EQ(g.Edges.size(), 2u);
   const std::vector<int32_t> expected{ -1, 0, 1, 2, -1, -1 };
   EXPECT_EQ(renumber, expected);
+}
+
+TEST(GraphStages, TrimTipsMergesTipsTooThinlyVotedToPlaceIntoTheirNeighbours)
+{
+  // 0-1-2-3-4 with 10 votes each but the tip 4 (1 vote: a sliver of a band), and
+  // apart a pair 5-6 of 2 votes each (no neighbour with enough: both stay).
+  Graph g;
+  AddPath(g, 5, 0, 1);
+  AddPath(g, 2, 10, 1);
+  for (Vertex& v : g.Vertices)
+  {
+    v.Votes = 10;
+  }
+  g.Vertices[4].Votes = 1;
+  g.Vertices[5].Votes = g.Vertices[6].Votes = 2;
+  const std::vector<int32_t> renumber = TrimTips(g);
+  EXPECT_EQ(g.GetNumberOfVertices(), 6u);
+  EXPECT_EQ(renumber, (std::vector<int32_t>{ 0, 1, 2, 3, 3, 4, 5 })); // 4's voxels are 3's
+  EXPECT_DOUBLE_EQ(g.Vertices[3].Votes, 11);                          // with its votes
+  EXPECT_EQ(g.Edges.size(), 4u);
 }
 
 TEST(GraphStages, PruneSpursRemovesShortSideBranchesOnly)

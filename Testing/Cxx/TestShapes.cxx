@@ -225,21 +225,38 @@ vtkSmartPointer<vtkPolyData> OneSided(vtkPolyData* mesh, const Vec3& direction)
     });
 }
 
+// The centre of a face (the mean of its points).
+Vec3 FaceCentre(vtkPolyData* mesh, vtkIdType n, const vtkIdType* ids)
+{
+  Vec3 centre{ 0, 0, 0 };
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    double p[3];
+    mesh->GetPoint(ids[k], p);
+    for (int a = 0; a < 3; ++a)
+    {
+      centre[a] += p[a] / n;
+    }
+  }
+  return centre;
+}
+
+vtkSmartPointer<vtkPolyData> WithinBall(vtkPolyData* mesh, const Vec3& centre, double radius)
+{
+  return KeptFaces(mesh,
+    [&](vtkIdType n, const vtkIdType* ids)
+    {
+      const Vec3 c = FaceCentre(mesh, n, ids);
+      return std::hypot(c[0] - centre[0], c[1] - centre[1], c[2] - centre[2]) <= radius;
+    });
+}
+
 vtkSmartPointer<vtkPolyData> WithoutBox(vtkPolyData* mesh, const Vec3& low, const Vec3& high)
 {
   return KeptFaces(mesh,
     [&](vtkIdType n, const vtkIdType* ids)
     {
-      Vec3 centre{ 0, 0, 0 };
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        double p[3];
-        mesh->GetPoint(ids[k], p);
-        for (int a = 0; a < 3; ++a)
-        {
-          centre[a] += p[a] / n;
-        }
-      }
+      const Vec3 centre = FaceCentre(mesh, n, ids);
       bool inside = true;
       for (int a = 0; a < 3; ++a)
       {

@@ -120,7 +120,7 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
   // The point nearest the lines.
   for (size_t k = 0; k < n; ++k)
   {
-    if (sums[Size * k + Voters] < 3 || neighbours[k].size() > 2)
+    if (sums[Size * k + Voters] < PlacementVoters || neighbours[k].size() > 2)
     {
       continue;
     }

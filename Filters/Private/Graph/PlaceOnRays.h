@@ -19,6 +19,9 @@ struct RayCasting;
 namespace graph
 {
 
+/** The fewest rays a vertex is placed on (fewer: it stays at its barycentre). */
+constexpr double PlacementVoters = 3;
+
 /**
  * Sub-voxel vertices. The rays that voted for the voxels of a vertex on a branch
  * or at an end all pass near one point of the axis: move the vertex to the point

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Copyright (c) CenterlineVote developers
-#include "Private/Graph/PruneUnvotedTips.h"
+#include "Private/Graph/TrimTips.h"
+
+#include "Private/Graph/PlaceOnRays.h"
 
 #include <vector>
 
@@ -9,7 +11,7 @@ namespace centerlinevote
 namespace graph
 {
 
-std::vector<int32_t> PruneUnvotedTips(Graph& graph)
+std::vector<int32_t> TrimTips(Graph& graph)
 {
   std::vector<Vertex>& vertices = graph.Vertices;
   const size_t n = vertices.size();
@@ -42,7 +44,33 @@ std::vector<int32_t> PruneUnvotedTips(Graph& graph)
       }
     }
   }
-  return graph.Remove(removed);
+  // Tips too thinly voted to place, into their neighbour (once: not a chain).
+  std::vector<int32_t> into(n, -1);
+  for (size_t v = 0; v < n; ++v)
+  {
+    if (removed[v] || degree[v] != 1 || !(vertices[v].Votes < PlacementVoters))
+    {
+      continue;
+    }
+    for (const int32_t w : neighbours[v])
+    {
+      if (!removed[w] && into[w] < 0 && vertices[w].Votes >= PlacementVoters)
+      {
+        vertices[w].Merge(vertices[v]);
+        into[v] = w;
+        removed[v] = 1;
+      }
+    }
+  }
+  std::vector<int32_t> renumber = graph.Remove(removed);
+  for (size_t v = 0; v < n; ++v)
+  {
+    if (into[v] >= 0)
+    {
+      renumber[v] = renumber[into[v]];
+    }
+  }
+  return renumber;
 }
 } // namespace graph
 } // namespace centerlinevote
