@@ -121,12 +121,37 @@ bool Dilate(const std::vector<vtkIdType>& confident, const Maps& maps, double ra
     set = VoxelSet();
     return false;
   }
-  set.Index.reserve(2 * n);
-  for (size_t i = 0; i < n; ++i)
-  {
-    set.Index.emplace(set.Voxels[i], static_cast<int32_t>(i));
-  }
+  // The neighbours: for each of the 26 offsets, the voxels' neighbour ids grow
+  // with theirs, so one sweep along the sorted voxels finds them all.
   set.Neighbours.assign(26 * n, -1);
+  vtkSMPTools::For(0, 26,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType k = first; k < last; ++k)
+      {
+        const int* o = offsets.Offset[k];
+        size_t at = 0;
+        for (size_t i = 0; i < n; ++i)
+        {
+          int c[3];
+          grid.Coordinates(set.Voxels[i], c);
+          const int x = c[0] + o[0], y = c[1] + o[1], z = c[2] + o[2];
+          if (!grid.Contains(x, y, z))
+          {
+            continue;
+          }
+          const vtkIdType w = grid.Id(x, y, z);
+          while (at < n && set.Voxels[at] < w)
+          {
+            ++at;
+          }
+          if (at < n && set.Voxels[at] == w)
+          {
+            set.Neighbours[26 * i + k] = static_cast<int32_t>(at);
+          }
+        }
+      }
+    });
   set.Accumulation.resize(n);
   set.Confidence.resize(n);
   set.Radius.resize(n);
@@ -136,21 +161,6 @@ bool Dilate(const std::vector<vtkIdType>& confident, const Maps& maps, double ra
       for (vtkIdType i = b; i < e; ++i)
       {
         const vtkIdType v = set.Voxels[i];
-        int c[3];
-        grid.Coordinates(v, c);
-        for (int k = 0; k < 26; ++k)
-        {
-          const int x = c[0] + offsets.Offset[k][0], y = c[1] + offsets.Offset[k][1],
-                    z = c[2] + offsets.Offset[k][2];
-          if (grid.Contains(x, y, z))
-          {
-            auto it = set.Index.find(grid.Id(x, y, z));
-            if (it != set.Index.end())
-            {
-              set.Neighbours[26 * i + k] = it->second;
-            }
-          }
-        }
         set.Accumulation[i] = maps.Value(maps.Accumulation, v);
         set.Confidence[i] = maps.Value(maps.Confidence, v);
         set.Radius[i] = maps.Value(maps.Radius, v);

@@ -13,9 +13,9 @@
 
 #include "Private/Rays/VoxelGrid.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 class vtkDataArray;
@@ -45,16 +45,16 @@ struct VoxelSet
 {
   std::vector<vtkIdType> Voxels;   // sorted voxel ids
   std::vector<int32_t> Neighbours; // 26 per voxel (the first 6 share a face): place or -1
-  std::unordered_map<vtkIdType, int32_t> Index;         // voxel id -> place in the set
-  std::vector<char> Confident;                          // 1 for the voxels that were confident
+  std::vector<char> Confident;     // 1 for the voxels that were confident
   std::vector<double> Accumulation, Confidence, Radius; // the maps' values at each voxel
 
   size_t GetNumberOfVoxels() const { return this->Voxels.size(); }
   /** The place of voxel v in the set, or -1. */
   int32_t Find(vtkIdType v) const
   {
-    auto it = this->Index.find(v);
-    return it == this->Index.end() ? -1 : it->second;
+    auto it = std::lower_bound(this->Voxels.begin(), this->Voxels.end(), v);
+    return it == this->Voxels.end() || *it != v ? -1
+                                                : static_cast<int32_t>(it - this->Voxels.begin());
   }
 };
 
