@@ -28,10 +28,11 @@ set(private
   Graph/PlaceJunctions
   Graph/PlaceOnRays
   Graph/PruneSpurs
-  Graph/TrimTips
+  Graph/Rims
   Graph/Seeds
   Graph/SmoothBranches
   Graph/TraceBranches
+  Graph/TrimTips
   Measures/Curve
   Measures/Junctions
   Measures/Sections

@@ -12,6 +12,7 @@
 #include "Private/Graph/PlaceJunctions.h"
 #include "Private/Graph/PlaceOnRays.h"
 #include "Private/Graph/PruneSpurs.h"
+#include "Private/Graph/Rims.h"
 #include "Private/Graph/Scales.h"
 #include "Private/Graph/Seeds.h" // 3
 #include "Private/Graph/SmoothBranches.h"
@@ -185,6 +186,7 @@ int vtkGeodesicCenterlineGraph::RequestData(
       return 0;
     }
     graph::PlaceOnRays(g, casting, set, vertexOfVoxel, scales.PlacementMove, ranks);
+    graph::PlaceEndsAtRims(g, graph::FindRims(surface, ranks));
   }
   this->UpdateProgress(0.7);
   graph::JoinGaps(g, this->GapLength, scales.SmallestRepair);

@@ -544,6 +544,59 @@ TEST(GeodesicCenterlineGraph, EndsOfAnOpenTubeSitAtTheCentresOfItsRims)
     }
 }
 
+TEST(GeodesicCenterlineGraph, EndsOfAnObliquelyCutTubeSitAtItsRimsCentres)
+{
+  // A tube cut open by planes at 35 degrees to its cross-sections (a vessel cut
+  // obliquely at its inlet): each rim is an ellipse whose centre is on the axis;
+  // the ends are there, within a twentieth of the radius (the walls' rays end
+  // unevenly along the tube there, from one side of the rim to the other).
+  const double tilt = std::tan(35.0 * vtkMath::Pi() / 180.0);
+  auto whole = TubeSurface({ { { 0, 0, -10 }, { 0, 0, 50 }, R, R } }, 0.5);
+  const auto inside = [&](const double c[3])
+  { return c[2] > tilt * c[0] && c[2] < 40 + tilt * c[0]; };
+  vtkNew<vtkCellArray> kept;
+  auto it = vtk::TakeSmartPointer(whole->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    double c[3] = { 0, 0, 0 };
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      double p[3];
+      whole->GetPoint(ids[k], p);
+      for (int a = 0; a < 3; ++a)
+      {
+        c[a] += p[a] / n;
+      }
+    }
+    if (inside(c))
+    {
+      kept->InsertNextCell(n, ids);
+    }
+  }
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(whole->GetPoints());
+  surface->SetPolys(kept);
+  auto graph = Centerline(surface, Dacc);
+  vtkDataArray* degree = graph->GetPointData()->GetArray("Degree");
+  ASSERT_NE(degree, nullptr);
+  for (const double height : { 0.0, 40.0 })
+  {
+    double best = 1e9;
+    for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+    {
+      const double* p = graph->GetPoint(i);
+      if (degree->GetComponent(i, 0) == 1)
+      {
+        best = std::min(best, std::hypot(p[0], p[1], p[2] - height));
+      }
+    }
+    EXPECT_LT(best, 0.05 * R) << "the rim at height " << height;
+  }
+}
+
 TEST(GeodesicCenterlineGraph, EndsOfAnOpenYSitOnItsArmsAtTheirRims)
 {
   // A Y whose arms are cut open by a sphere about the junction: each arm's end is

@@ -221,6 +221,32 @@ if blocks is not None:
 if rank == 0:
     same_graph("tube, limit at the grid's size", graph, tube_alone, 0.25)
 
+# An open tube (its caps cut off) with its faces dealt at random among the
+# processes: its rims are the loops of the surface's boundary edges, which every
+# piece has only in part, among the seams between pieces. The ends are at the
+# rims' centres, as alone.
+tube = shapes.tube_surface([((-5.0, 0.0, 0.0), (25.0, 0.0, 0.0), 1.0, 1.0)], 0.25)
+tube_points, tube_triangles = shapes.arrays(tube)
+x = tube_points[tube_triangles].mean(axis=1)[:, 0]
+tube_triangles = tube_triangles[(x > 0.0) & (x < 20.0)]
+used = np.unique(tube_triangles)
+remap = np.full(len(tube_points), -1)
+remap[used] = np.arange(len(used))
+tube_points, tube_triangles = tube_points[used], remap[tube_triangles]
+open_alone, _ = composite(shapes.polydata(tube_points, tube_triangles), None)
+dealt = np.random.default_rng(3).integers(0, size, len(tube_triangles)) == rank
+used = np.unique(tube_triangles[dealt])
+remap = np.full(len(tube_points), -1)
+remap[used] = np.arange(len(used))
+graph, log = composite(shapes.polydata(tube_points[used], remap[tube_triangles[dealt]]), controller)
+check(not log.messages, f"open tube: errors {log.messages}")
+if rank == 0:
+    same_graph("open tube, faces dealt at random", graph, open_alone, 0.25)
+    ends = np.array([open_alone.GetPoint(i) for i in range(open_alone.GetNumberOfPoints())])
+    for rim in (0.0, 20.0):
+        nearest = np.linalg.norm(ends - [rim, 0.0, 0.0], axis=1).min()
+        check(nearest < 0.05, f"open tube: no end within 0.05 radius of the rim at x = {rim}")
+
 # A lower voxel limit (just under the grid's size) changes nothing under MPI.
 graph, log = composite(piece(cuts["interleaved, uneven"]), controller, grid_voxels - 1)
 check(not log.messages, f"limit under the grid: errors {log.messages}")

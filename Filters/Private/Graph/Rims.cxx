@@ -1,0 +1,278 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Copyright (c) CenterlineVote developers
+#include "Private/Graph/Rims.h"
+
+#include "Private/Pipeline/Ranks.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkFeatureEdges.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <vtk_eigen.h>
+#include VTK_EIGEN(Eigenvalues)
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+namespace centerlinevote
+{
+namespace graph
+{
+namespace
+{
+using Point = std::array<double, 3>;
+using Segment = std::array<Point, 2>; // its lower point first
+
+// This piece's boundary edges (of one face only).
+std::vector<double> BoundaryEdges(vtkPolyData* surface, int rank)
+{
+  std::vector<double> edges;
+  if (!surface || surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0)
+  {
+    return edges;
+  }
+  vtkNew<vtkFeatureEdges> boundary;
+  boundary->SetInputData(surface);
+  boundary->BoundaryEdgesOn();
+  boundary->FeatureEdgesOff();
+  boundary->NonManifoldEdgesOff();
+  boundary->ManifoldEdgesOff();
+  boundary->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  boundary->Update();
+  vtkPolyData* lines = boundary->GetOutput();
+  auto it = vtk::TakeSmartPointer(lines->GetLines()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k + 1 < n; ++k)
+    {
+      Point a, b;
+      lines->GetPoint(ids[k], a.data());
+      lines->GetPoint(ids[k + 1], b.data());
+      if (b < a)
+      {
+        std::swap(a, b);
+      }
+      edges.insert(edges.end(), { a[0], a[1], a[2], b[0], b[1], b[2], static_cast<double>(rank) });
+    }
+  }
+  return edges;
+}
+
+// The loop of `edges` (a closed chain) as a rim, if it is flat and round enough.
+bool AsRim(const std::vector<Segment>& edges, Rim& rim)
+{
+  using Vector = Eigen::Vector3d;
+  double perimeter = 0;
+  Vector centre = Vector::Zero();
+  for (const Segment& e : edges)
+  {
+    const Vector a(e[0].data()), b(e[1].data());
+    const double length = (b - a).norm();
+    perimeter += length;
+    centre += length * 0.5 * (a + b);
+  }
+  if (!(perimeter > 0))
+  {
+    return false;
+  }
+  centre /= perimeter;
+  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  double smallest = 1e300, largest = 0;
+  for (const Segment& e : edges)
+  {
+    for (const Point& p : e) // (each point as often as it is on an edge)
+    {
+      const Vector u = Vector(p.data()) - centre;
+      spread += u * u.transpose();
+      smallest = std::min(smallest, u.norm());
+      largest = std::max(largest, u.norm());
+    }
+  }
+  spread /= static_cast<double>(2 * edges.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> plane(spread);
+  const double offPlane = std::sqrt(std::max(0.0, plane.eigenvalues()(0)));
+  if (!(smallest > 0) || offPlane > 0.1 * smallest || largest > 1.6 * smallest)
+  {
+    return false;
+  }
+  const Vector normal = plane.eigenvectors().col(0);
+  std::copy(centre.data(), centre.data() + 3, rim.Centre);
+  std::copy(normal.data(), normal.data() + 3, rim.Normal);
+  rim.Radius = smallest;
+  rim.Perimeter = perimeter;
+  return true;
+}
+}
+
+std::vector<Rim> FindRims(vtkPolyData* surface, const Ranks& ranks)
+{
+  // All pieces' boundary edges (with the rank they come from); one that two
+  // pieces share is a seam between them. (An edge twice in one piece, its
+  // points repeated, is one edge.)
+  const std::vector<double> flat = ranks.Gather(BoundaryEdges(surface, ranks.Rank()));
+  std::vector<std::pair<Segment, int>> all(flat.size() / 7);
+  for (size_t e = 0; e < all.size(); ++e)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      all[e].first[0][a] = flat[7 * e + a];
+      all[e].first[1][a] = flat[7 * e + 3 + a];
+    }
+    all[e].second = static_cast<int>(flat[7 * e + 6]);
+  }
+  std::sort(all.begin(), all.end());
+  std::vector<Segment> edges;
+  for (size_t e = 0; e < all.size();)
+  {
+    size_t same = e + 1;
+    while (same < all.size() && all[same].first == all[e].first)
+    {
+      ++same;
+    }
+    if (all[same - 1].second == all[e].second) // (sorted: one rank only)
+    {
+      edges.push_back(all[e].first);
+    }
+    e = same;
+  }
+
+  // The loops: what is left once dangling edges are pruned (a degenerate face at
+  // the rim leaves one), in chains that close, every point on an even number of
+  // edges (two, or four where a jagged rim touches itself at a point).
+  std::vector<Point> points;
+  for (const Segment& e : edges)
+  {
+    points.push_back(e[0]);
+    points.push_back(e[1]);
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  const auto id = [&](const Point& p) {
+    return static_cast<size_t>(std::lower_bound(points.begin(), points.end(), p) - points.begin());
+  };
+  std::vector<std::vector<size_t>> edgesAt(points.size());
+  for (size_t e = 0; e < edges.size(); ++e)
+  {
+    if (edges[e][0] != edges[e][1])
+    {
+      edgesAt[id(edges[e][0])].push_back(e);
+      edgesAt[id(edges[e][1])].push_back(e);
+    }
+  }
+  std::vector<char> kept(edges.size(), 1);
+  std::vector<int> degree(points.size());
+  std::vector<size_t> dangling;
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    degree[v] = static_cast<int>(edgesAt[v].size());
+    if (degree[v] == 1)
+    {
+      dangling.push_back(v);
+    }
+  }
+  while (!dangling.empty())
+  {
+    const size_t v = dangling.back();
+    dangling.pop_back();
+    for (const size_t e : edgesAt[v])
+    {
+      if (kept[e])
+      {
+        kept[e] = 0;
+        --degree[v];
+        const size_t w = id(edges[e][0]) == v ? id(edges[e][1]) : id(edges[e][0]);
+        if (--degree[w] == 1)
+        {
+          dangling.push_back(w);
+        }
+      }
+    }
+  }
+  std::vector<size_t> parent(points.size());
+  std::iota(parent.begin(), parent.end(), size_t(0));
+  const auto root = [&](size_t v)
+  {
+    while (parent[v] != v)
+    {
+      v = parent[v] = parent[parent[v]];
+    }
+    return v;
+  };
+  for (size_t e = 0; e < edges.size(); ++e)
+  {
+    if (kept[e] && edges[e][0] != edges[e][1])
+    {
+      parent[root(id(edges[e][0]))] = root(id(edges[e][1]));
+    }
+  }
+  std::vector<std::vector<Segment>> loops(points.size());
+  std::vector<char> closed(points.size(), 1);
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    closed[root(v)] = closed[root(v)] && degree[v] % 2 == 0;
+  }
+  for (size_t e = 0; e < edges.size(); ++e)
+  {
+    if (kept[e] && edges[e][0] != edges[e][1])
+    {
+      loops[root(id(edges[e][0]))].push_back(edges[e]);
+    }
+  }
+  std::vector<Rim> rims;
+  for (size_t r = 0; r < points.size(); ++r)
+  {
+    Rim rim;
+    if (closed[r] && loops[r].size() >= 6 && AsRim(loops[r], rim))
+    {
+      rims.push_back(rim);
+    }
+  }
+  return rims;
+}
+
+void PlaceEndsAtRims(Graph& graph, const std::vector<Rim>& rims)
+{
+  using Vector = Eigen::Vector3d;
+  const std::vector<std::vector<int32_t>> neighbours = graph.Neighbours();
+  for (size_t k = 0; k < graph.Vertices.size(); ++k)
+  {
+    if (neighbours[k].size() != 1)
+    {
+      continue;
+    }
+    Vertex& end = graph.Vertices[k];
+    double x[3], b[3];
+    end.Position(x);
+    graph.Vertices[neighbours[k][0]].Position(b);
+    const Vector at(x), out = (at - Vector(b)).normalized();
+    const double radius = end.Radius();
+    const Rim* best = nullptr;
+    double nearest = 1e300;
+    for (const Rim& rim : rims)
+    {
+      const Vector c(rim.Centre), n(rim.Normal);
+      const double d = (c - at).norm();
+      if (d <= rim.Radius && std::abs(rim.Radius - radius) <= 0.1 * radius &&
+        std::abs(n.dot(out)) >= std::sqrt(0.5) && d < nearest)
+      {
+        nearest = d;
+        best = &rim;
+      }
+    }
+    if (best)
+    {
+      end.Place(best->Centre, best->Radius);
+    }
+  }
+}
+
+} // namespace graph
+} // namespace centerlinevote
