@@ -551,34 +551,8 @@ TEST(GeodesicCenterlineGraph, EndsOfAnObliquelyCutTubeSitAtItsRimsCentres)
   // the ends are there, within a twentieth of the radius (the walls' rays end
   // unevenly along the tube there, from one side of the rim to the other).
   const double tilt = std::tan(35.0 * vtkMath::Pi() / 180.0);
-  auto whole = TubeSurface({ { { 0, 0, -10 }, { 0, 0, 50 }, R, R } }, 0.5);
-  const auto inside = [&](const double c[3])
-  { return c[2] > tilt * c[0] && c[2] < 40 + tilt * c[0]; };
-  vtkNew<vtkCellArray> kept;
-  auto it = vtk::TakeSmartPointer(whole->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    double c[3] = { 0, 0, 0 };
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      double p[3];
-      whole->GetPoint(ids[k], p);
-      for (int a = 0; a < 3; ++a)
-      {
-        c[a] += p[a] / n;
-      }
-    }
-    if (inside(c))
-    {
-      kept->InsertNextCell(n, ids);
-    }
-  }
-  vtkNew<vtkPolyData> surface;
-  surface->SetPoints(whole->GetPoints());
-  surface->SetPolys(kept);
+  auto surface = WithFacesWhere(TubeSurface({ { { 0, 0, -10 }, { 0, 0, 50 }, R, R } }, 0.5),
+    [&](const Vec3& c) { return c[2] > tilt * c[0] && c[2] < 40 + tilt * c[0]; });
   auto graph = Centerline(surface, Dacc);
   vtkDataArray* degree = graph->GetPointData()->GetArray("Degree");
   ASSERT_NE(degree, nullptr);

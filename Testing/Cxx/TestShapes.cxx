@@ -241,26 +241,29 @@ Vec3 FaceCentre(vtkPolyData* mesh, vtkIdType n, const vtkIdType* ids)
   return centre;
 }
 
+vtkSmartPointer<vtkPolyData> WithFacesWhere(
+  vtkPolyData* mesh, const std::function<bool(const Vec3& centre)>& keep)
+{
+  return KeptFaces(
+    mesh, [&](vtkIdType n, const vtkIdType* ids) { return keep(FaceCentre(mesh, n, ids)); });
+}
+
 vtkSmartPointer<vtkPolyData> WithinBall(vtkPolyData* mesh, const Vec3& centre, double radius)
 {
-  return KeptFaces(mesh,
-    [&](vtkIdType n, const vtkIdType* ids)
-    {
-      const Vec3 c = FaceCentre(mesh, n, ids);
-      return std::hypot(c[0] - centre[0], c[1] - centre[1], c[2] - centre[2]) <= radius;
-    });
+  return WithFacesWhere(mesh,
+    [&](const Vec3& c)
+    { return std::hypot(c[0] - centre[0], c[1] - centre[1], c[2] - centre[2]) <= radius; });
 }
 
 vtkSmartPointer<vtkPolyData> WithoutBox(vtkPolyData* mesh, const Vec3& low, const Vec3& high)
 {
-  return KeptFaces(mesh,
-    [&](vtkIdType n, const vtkIdType* ids)
+  return WithFacesWhere(mesh,
+    [&](const Vec3& c)
     {
-      const Vec3 centre = FaceCentre(mesh, n, ids);
       bool inside = true;
       for (int a = 0; a < 3; ++a)
       {
-        inside = inside && centre[a] >= low[a] && centre[a] <= high[a];
+        inside = inside && c[a] >= low[a] && c[a] <= high[a];
       }
       return !inside;
     });

@@ -61,6 +61,9 @@ vtkSmartPointer<vtkPolyData> Reversed(vtkPolyData* mesh, double share = 1.0);
 vtkSmartPointer<vtkPolyData> PointCloud(vtkPolyData* mesh);
 /** The mesh without the faces whose centre lies in the box from `low` to `high`: a hole. */
 vtkSmartPointer<vtkPolyData> WithoutBox(vtkPolyData* mesh, const Vec3& low, const Vec3& high);
+/** The mesh with only the faces whose centre `keep` accepts. */
+vtkSmartPointer<vtkPolyData> WithFacesWhere(
+  vtkPolyData* mesh, const std::function<bool(const Vec3& centre)>& keep);
 /** The mesh with only the faces whose centre lies within `radius` of `centre`: tubes cut open. */
 vtkSmartPointer<vtkPolyData> WithinBall(vtkPolyData* mesh, const Vec3& centre, double radius);
 /** Translate the mesh by `offset`. */
