@@ -185,8 +185,9 @@ int vtkGeodesicCenterlineGraph::RequestData(
       vtkErrorMacro(<< "Cannot place the vertices on the rays (Surface input): " << error << ".");
       return 0;
     }
-    graph::PlaceOnRays(g, casting, set, vertexOfVoxel, scales.PlacementMove, ranks);
-    graph::PlaceEndsAtRims(g, graph::FindRims(surface, ranks));
+    const std::vector<int32_t> withoutCaps =
+      graph::PlaceOnRays(g, casting, set, vertexOfVoxel, scales.PlacementMove, ranks);
+    graph::PlaceEndsAtRims(g, withoutCaps, surface, ranks);
   }
   this->UpdateProgress(0.7);
   graph::JoinGaps(g, this->GapLength, scales.SmallestRepair);

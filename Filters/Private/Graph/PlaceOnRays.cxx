@@ -21,9 +21,10 @@ namespace centerlinevote
 namespace graph
 {
 
-void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
+std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
   const std::vector<int32_t>& vertexOfVoxel, double maximumMove, const Ranks& ranks)
 {
+  std::vector<int32_t> withoutCaps;
   std::vector<Vertex>& vertices = graph.Vertices;
   std::vector<int32_t> rayVertex(casting.Samples.GetNumberOfSamples(), -1);
   vtkSMPTools::For(0, static_cast<vtkIdType>(rayVertex.size()),
@@ -213,6 +214,10 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
     // band up to there, so the end goes along its axis to their mean height +
     // sqrt(3) times their spread (a uniform spread's end), never back.
     const double m = sum[CapVoters];
+    if (neighbours[k].size() == 1 && m <= 0.02 * sum[Voters])
+    {
+      withoutCaps.push_back(static_cast<int32_t>(k));
+    }
     Vector a = outwards[k];
     Vector x(vertices[k].Point);
     double height = a.dot(x);
@@ -241,6 +246,7 @@ void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
       vertices[k].PointRadius = radius[WallDistance] / radius[Walls];
     }
   }
+  return withoutCaps;
 }
 
 } // namespace graph

@@ -42,9 +42,10 @@ constexpr double PlacementVoters = 3;
  * several axes, not at one point. A ray belongs to the vertex of the voxel it votes
  * for (`vertexOfVoxel`, per voxel of `set`). Sums run over rays in order, so the
  * result does not depend on the threads; with several processes, each sums its own
- * rays and the sums are added up (collective over `ranks`).
+ * rays and the sums are added up (collective over `ranks`). Returns the ends
+ * without a cap's rays (an open rim, or a cap not scanned).
  */
-void PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
+std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const VoxelSet& set,
   const std::vector<int32_t>& vertexOfVoxel, double maximumMove, const Ranks& ranks);
 
 } // namespace graph

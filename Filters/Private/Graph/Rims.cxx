@@ -5,10 +5,12 @@
 #include "Private/Pipeline/Ranks.h"
 
 #include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
-#include "vtkFeatureEdges.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
 #include <vtk_eigen.h>
@@ -18,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <unordered_map>
 
 namespace centerlinevote
 {
@@ -28,40 +31,134 @@ namespace
 using Point = std::array<double, 3>;
 using Segment = std::array<Point, 2>; // its lower point first
 
-// This piece's boundary edges (of one face only).
-std::vector<double> BoundaryEdges(vtkPolyData* surface, int rank)
+// Where rims are looked for: about the graph's ends.
+struct Ball
+{
+  double Centre[3];
+  double Reach;
+};
+
+// This piece's boundary edges (of one face only) between points within a ball
+// (all the faces around such a point are at hand, so an edge between two of them
+// that one face has is on the boundary), as coordinates and the rank they come
+// from. One pass over the faces, with the balls in a grid of their largest reach:
+// no edge table of the whole surface.
+std::vector<double> BoundaryEdges(vtkPolyData* surface, const std::vector<Ball>& balls, int rank)
 {
   std::vector<double> edges;
-  if (!surface || surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0)
+  if (!surface || surface->GetNumberOfPolys() == 0 || balls.empty())
   {
     return edges;
   }
-  vtkNew<vtkFeatureEdges> boundary;
-  boundary->SetInputData(surface);
-  boundary->BoundaryEdgesOn();
-  boundary->FeatureEdgesOff();
-  boundary->NonManifoldEdgesOff();
-  boundary->ManifoldEdgesOff();
-  boundary->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-  boundary->Update();
-  vtkPolyData* lines = boundary->GetOutput();
-  auto it = vtk::TakeSmartPointer(lines->GetLines()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  double cell = 0;
+  for (const Ball& b : balls)
   {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    for (vtkIdType k = 0; k + 1 < n; ++k)
+    cell = std::max(cell, b.Reach);
+  }
+  if (!(cell > 0) || !std::isfinite(cell))
+  {
+    return edges;
+  }
+  // Each ball in the 27 cells about its own, so that a point looks in its cell only.
+  const auto cellOf = [&](const double x[3], int dx, int dy, int dz)
+  {
+    vtkTypeUInt64 key = 1469598103934665603ull; // (a hash of the cell's three indices)
+    for (const long long c : { static_cast<long long>(std::floor(x[0] / cell)) + dx,
+           static_cast<long long>(std::floor(x[1] / cell)) + dy,
+           static_cast<long long>(std::floor(x[2] / cell)) + dz })
+    {
+      key = (key ^ static_cast<vtkTypeUInt64>(c)) * 1099511628211ull;
+    }
+    return key;
+  };
+  std::unordered_map<vtkTypeUInt64, std::vector<size_t>> grid;
+  for (size_t b = 0; b < balls.size(); ++b)
+  {
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          grid[cellOf(balls[b].Centre, dx, dy, dz)].push_back(b);
+        }
+  }
+  const vtkIdType nPoints = surface->GetNumberOfPoints();
+  std::vector<char> near(static_cast<size_t>(nPoints), 0);
+  vtkSMPTools::For(0, nPoints,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType p = first; p < last; ++p)
+      {
+        double x[3];
+        surface->GetPoint(p, x);
+        if (!std::isfinite(x[0] + x[1] + x[2]))
+        {
+          continue;
+        }
+        auto it = grid.find(cellOf(x, 0, 0, 0));
+        if (it == grid.end())
+        {
+          continue;
+        }
+        for (const size_t b : it->second) // (a hash collision only adds balls to test)
+        {
+          const double* c = balls[b].Centre;
+          if (std::hypot(x[0] - c[0], x[1] - c[1], x[2] - c[2]) <= balls[b].Reach)
+          {
+            near[p] = 1;
+            break;
+          }
+        }
+      }
+    });
+  using IdPair = std::pair<vtkIdType, vtkIdType>;
+  vtkCellArray* polys = surface->GetPolys();
+  vtkSMPThreadLocal<std::vector<IdPair>> local;
+  vtkSMPThreadLocalObject<vtkIdList> scratch;
+  vtkSMPTools::For(0, polys->GetNumberOfCells(),
+    [&](vtkIdType first, vtkIdType last)
+    {
+      std::vector<IdPair>& mine = local.Local();
+      vtkIdList* list = scratch.Local();
+      for (vtkIdType cellId = first; cellId < last; ++cellId)
+      {
+        polys->GetCellAtId(cellId, list); // (a copy: thread-safe)
+        const vtkIdType n = list->GetNumberOfIds();
+        const vtkIdType* ids = list->GetPointer(0);
+        for (vtkIdType k = 0; k < n; ++k)
+        {
+          const vtkIdType a = ids[k], b = ids[(k + 1) % n];
+          if (a >= 0 && b >= 0 && a < nPoints && b < nPoints && near[a] && near[b])
+          {
+            mine.emplace_back(std::min(a, b), std::max(a, b));
+          }
+        }
+      }
+    });
+  std::vector<IdPair> faceEdges;
+  for (const std::vector<IdPair>& part : local)
+  {
+    faceEdges.insert(faceEdges.end(), part.begin(), part.end());
+  }
+  std::sort(faceEdges.begin(), faceEdges.end());
+  for (size_t e = 0; e < faceEdges.size();)
+  {
+    size_t same = e + 1;
+    while (same < faceEdges.size() && faceEdges[same] == faceEdges[e])
+    {
+      ++same;
+    }
+    if (same == e + 1 && faceEdges[e].first != faceEdges[e].second)
     {
       Point a, b;
-      lines->GetPoint(ids[k], a.data());
-      lines->GetPoint(ids[k + 1], b.data());
+      surface->GetPoint(faceEdges[e].first, a.data());
+      surface->GetPoint(faceEdges[e].second, b.data());
       if (b < a)
       {
         std::swap(a, b);
       }
       edges.insert(edges.end(), { a[0], a[1], a[2], b[0], b[1], b[2], static_cast<double>(rank) });
     }
+    e = same;
   }
   return edges;
 }
@@ -110,14 +207,18 @@ bool AsRim(const std::vector<Segment>& edges, Rim& rim)
   rim.Perimeter = perimeter;
   return true;
 }
-}
 
-std::vector<Rim> FindRims(vtkPolyData* surface, const Ranks& ranks)
+// The open rims of `surface` within the balls: the loops of its boundary edges
+// that are flat (within a tenth of their radius of a plane) and round (the largest
+// distance from the centre at most 1.6 times the smallest: a tube cut at up to
+// about 50 degrees). With several processes, of all the pieces together: an edge
+// on the boundary of two pieces is a seam, not a boundary (collective).
+std::vector<Rim> FindRims(vtkPolyData* surface, const std::vector<Ball>& balls, const Ranks& ranks)
 {
   // All pieces' boundary edges (with the rank they come from); one that two
   // pieces share is a seam between them. (An edge twice in one piece, its
   // points repeated, is one edge.)
-  const std::vector<double> flat = ranks.Gather(BoundaryEdges(surface, ranks.Rank()));
+  const std::vector<double> flat = ranks.Gather(BoundaryEdges(surface, balls, ranks.Rank()));
   std::vector<std::pair<Segment, int>> all(flat.size() / 7);
   for (size_t e = 0; e < all.size(); ++e)
   {
@@ -237,12 +338,28 @@ std::vector<Rim> FindRims(vtkPolyData* surface, const Ranks& ranks)
   }
   return rims;
 }
+}
 
-void PlaceEndsAtRims(Graph& graph, const std::vector<Rim>& rims)
+void PlaceEndsAtRims(
+  Graph& graph, const std::vector<int32_t>& ends, vtkPolyData* surface, const Ranks& ranks)
 {
   using Vector = Eigen::Vector3d;
   const std::vector<std::vector<int32_t>> neighbours = graph.Neighbours();
-  for (size_t k = 0; k < graph.Vertices.size(); ++k)
+  // A rim within one of its radii of an end, 1.6 times wider at most across: its
+  // points are within 3 of the end's radii (10% narrower than the rim) of the end.
+  std::vector<Ball> balls;
+  for (const int32_t k : ends)
+  {
+    Ball b;
+    graph.Vertices[k].Position(b.Centre);
+    b.Reach = 3 * graph.Vertices[k].Radius();
+    if (std::isfinite(b.Centre[0] + b.Centre[1] + b.Centre[2]) && b.Reach > 0)
+    {
+      balls.push_back(b);
+    }
+  }
+  const std::vector<Rim> rims = FindRims(surface, balls, ranks);
+  for (const int32_t k : ends)
   {
     if (neighbours[k].size() != 1)
     {

@@ -33,22 +33,19 @@ struct Rim
 };
 
 /**
- * The open rims of `surface`: the loops of its boundary edges (edges of one face)
- * that are flat (within a tenth of their radius of a plane) and round (the
- * largest distance from the centre at most 1.6 times the smallest: a tube cut at
- * up to about 50 degrees). With several processes, of all the pieces together: an
- * edge on the boundary of two pieces is a seam, not a boundary (collective).
- */
-std::vector<Rim> FindRims(vtkPolyData* surface, const Ranks& ranks);
-
-/**
- * Each end of the graph at the centre of the rim of its tube, when there is one:
- * a rim within one of its radii of the end, its smallest radius within 10% of the
+ * Each of `ends` (ends without a cap's rays, as PlaceOnRays found them) at the
+ * centre of the rim of its tube, when `surface` has one there. The rims are the loops of its
+ * boundary edges near the ends (one pass over the faces), kept when flat (within a tenth of their
+ * radius of a plane) and round (the largest distance from the centre at most 1.6 times the
+ * smallest: a tube cut at up to about 50 degrees); with several processes, of all the pieces
+ * together (an edge on the boundary of two pieces is a seam; collective). An end
+ * takes a rim within one of its radii, its smallest radius within 10% of the
  * end's (a cap with a hole in it is narrower there), its plane across the end's
  * direction (within 45 degrees). Where the walls end unevenly (a cut oblique to
  * the tube) the walls' rays hold an end off the rim's centre; the rim does not.
  */
-void PlaceEndsAtRims(Graph& graph, const std::vector<Rim>& rims);
+void PlaceEndsAtRims(
+  Graph& graph, const std::vector<int32_t>& ends, vtkPolyData* surface, const Ranks& ranks);
 
 } // namespace graph
 } // namespace centerlinevote
