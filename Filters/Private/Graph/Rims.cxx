@@ -6,12 +6,10 @@
 
 #include "vtkCellArray.h"
 #include "vtkIdList.h"
-#include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
-#include "vtkSmartPointer.h"
 
 #include <vtk_eigen.h>
 #include VTK_EIGEN(Eigenvalues)
@@ -19,7 +17,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numeric>
 #include <unordered_map>
 
 namespace centerlinevote
@@ -204,7 +201,6 @@ bool AsRim(const std::vector<Segment>& edges, Rim& rim)
   std::copy(centre.data(), centre.data() + 3, rim.Centre);
   std::copy(normal.data(), normal.data() + 3, rim.Normal);
   rim.Radius = smallest;
-  rim.Perimeter = perimeter;
   return true;
 }
 
@@ -238,8 +234,8 @@ std::vector<Rim> FindRims(vtkPolyData* surface, const std::vector<Ball>& balls, 
     {
       ++same;
     }
-    if (all[same - 1].second == all[e].second) // (sorted: one rank only)
-    {
+    if (all[same - 1].second == all[e].second && all[e].first[0] != all[e].first[1])
+    { // (sorted: one rank only; a zero-length edge, of coincident points, is none)
       edges.push_back(all[e].first);
     }
     e = same;
@@ -262,11 +258,8 @@ std::vector<Rim> FindRims(vtkPolyData* surface, const std::vector<Ball>& balls, 
   std::vector<std::vector<size_t>> edgesAt(points.size());
   for (size_t e = 0; e < edges.size(); ++e)
   {
-    if (edges[e][0] != edges[e][1])
-    {
-      edgesAt[id(edges[e][0])].push_back(e);
-      edgesAt[id(edges[e][1])].push_back(e);
-    }
+    edgesAt[id(edges[e][0])].push_back(e);
+    edgesAt[id(edges[e][1])].push_back(e);
   }
   std::vector<char> kept(edges.size(), 1);
   std::vector<int> degree(points.size());
@@ -297,23 +290,16 @@ std::vector<Rim> FindRims(vtkPolyData* surface, const std::vector<Ball>& balls, 
       }
     }
   }
-  std::vector<size_t> parent(points.size());
-  std::iota(parent.begin(), parent.end(), size_t(0));
-  const auto root = [&](size_t v)
-  {
-    while (parent[v] != v)
-    {
-      v = parent[v] = parent[parent[v]];
-    }
-    return v;
-  };
+  DisjointSets chains(points.size());
   for (size_t e = 0; e < edges.size(); ++e)
   {
-    if (kept[e] && edges[e][0] != edges[e][1])
+    if (kept[e])
     {
-      parent[root(id(edges[e][0]))] = root(id(edges[e][1]));
+      chains.Union(static_cast<int32_t>(id(edges[e][0])), static_cast<int32_t>(id(edges[e][1])));
     }
   }
+  const auto root = [&](size_t v)
+  { return static_cast<size_t>(chains.Find(static_cast<int32_t>(v))); };
   std::vector<std::vector<Segment>> loops(points.size());
   std::vector<char> closed(points.size(), 1);
   for (size_t v = 0; v < points.size(); ++v)
@@ -322,7 +308,7 @@ std::vector<Rim> FindRims(vtkPolyData* surface, const std::vector<Ball>& balls, 
   }
   for (size_t e = 0; e < edges.size(); ++e)
   {
-    if (kept[e] && edges[e][0] != edges[e][1])
+    if (kept[e])
     {
       loops[root(id(edges[e][0]))].push_back(edges[e]);
     }

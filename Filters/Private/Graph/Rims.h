@@ -29,7 +29,6 @@ struct Rim
   double Centre[3]; // the loop's centroid (of its edges, by length)
   double Normal[3]; // of its best plane
   double Radius;    // the smallest distance from the centre to the loop
-  double Perimeter; // the loop's length
 };
 
 /**
