@@ -34,6 +34,10 @@
  * on the inside and diverge on the outside, so it first accumulates both directions,
  * then keeps for each sample the direction whose ray meets the larger count. This
  * repairs flipped and inconsistent normals, for meshes and point clouds alike.
+ * Where both rays meet the same largest count, a mesh's ray goes against its
+ * normal (the convention of meshes: faces wound outward) and a point cloud's
+ * where it meets more counts in all, so that a cloud's rays do not depend on
+ * which way its normals point, or whether it has any.
  *
  * The work is multi-threaded with vtkSMPTools; the image does not depend on the
  * number of threads. It holds 4 bytes per voxel.

@@ -603,3 +603,39 @@ TEST(NormalAccumulation, ABareSparseCloudCastsTheRaysOfTheSameCloudWithItsNormal
   }
   EXPECT_LT(vtkMath::DegreesFromRadians(worst), 3.0);
 }
+
+TEST(NormalAccumulation, TheAutomaticOrientationDoesNotDependOnTheNormalsSigns)
+{
+  // A bare cloud's estimated normals point either way; where a sample's two rays
+  // meet the same largest count, the choice must not fall to its normal's sign,
+  // or the cloud with half its normals reversed casts other rays than with them
+  // all outward. A thin noisy Y scanned from one side, its rays long for its
+  // radius (as a thin tree's twigs are for the ray length of its trunk): ties.
+  auto cloud = PointCloud(Noisy(OneSided(TubeSurface(YAxis(1, 10), 0.2), { 0, 0, 1 }), 0.1, 5));
+  auto halfReversed = vtkSmartPointer<vtkPolyData>::New();
+  halfReversed->DeepCopy(cloud);
+  auto* normals = vtkFloatArray::SafeDownCast(halfReversed->GetPointData()->GetNormals());
+  ASSERT_NE(normals, nullptr);
+  for (vtkIdType s = 0; s < normals->GetNumberOfTuples(); s += 2)
+  {
+    float* n = normals->GetPointer(3 * s);
+    n[0] = -n[0];
+    n[1] = -n[1];
+    n[2] = -n[2];
+  }
+  for (double voxel : { 0.0, 0.3 })
+  {
+    auto a = Accumulate(cloud, 4.5, vtkNormalAccumulation::AUTOMATIC, voxel);
+    auto b = Accumulate(halfReversed, 4.5, vtkNormalAccumulation::AUTOMATIC, voxel);
+    vtkUnsignedIntArray* ca = Counts(a);
+    vtkUnsignedIntArray* cb = Counts(b);
+    ASSERT_TRUE(ca && cb);
+    ASSERT_EQ(ca->GetNumberOfTuples(), cb->GetNumberOfTuples());
+    vtkIdType differ = 0;
+    for (vtkIdType v = 0; v < ca->GetNumberOfTuples(); ++v)
+    {
+      differ += ca->GetValue(v) != cb->GetValue(v);
+    }
+    EXPECT_EQ(differ, 0) << "voxel " << voxel;
+  }
+}

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <memory>
+#include <utility>
 
 namespace centerlinevote
 {
@@ -70,6 +71,13 @@ struct AccumulateFunctor
 
 // For the automatic orientation: a tube's rays converge inside it and diverge
 // outside, so of a sample's two rays the inward one meets the larger count.
+// Where both meet the same largest count (a thin tube, its rays long for its
+// radius), a surface keeps the convention of meshes, its faces' winding outward;
+// a point cloud's normals have no such convention (estimated ones point either
+// way, and a scan's own often do: those of bench/accuracy's noisy clouds point
+// out of the tube for 58% of the points), so there the ray that meets more
+// counts in all goes in, a choice from the ray's line, not its normal's sign: a
+// bare cloud casts the rays of the same cloud with its normals.
 struct ChooseFunctor
 {
   const VoxelGrid& Grid;
@@ -79,29 +87,42 @@ struct ChooseFunctor
   const std::atomic<vtkTypeUInt32>* Counts;
   std::vector<char>& AlongNormal;
 
-  vtkTypeUInt32 MaximumOnRay(const double* o, const float* d, double length) const
+  /** The largest count on the ray, and the sum of its counts. */
+  std::pair<vtkTypeUInt32, vtkTypeUInt64> CountsOnRay(
+    const double* o, const float* d, double length) const
   {
     vtkTypeUInt32 best = 0;
+    vtkTypeUInt64 sum = 0;
     WalkRay(this->Grid, o, d, length,
       [&](vtkIdType v, int i, int j, int k)
       {
         const vtkIdType at = this->Layout.Index(v, i, j, k);
-        best = std::max(best, at < 0 ? 0u : this->Counts[at].load(std::memory_order_relaxed));
+        const vtkTypeUInt32 c = at < 0 ? 0u : this->Counts[at].load(std::memory_order_relaxed);
+        best = std::max(best, c);
+        sum += c;
         return true;
       });
-    return best;
+    return { best, sum };
   }
 
   void operator()(vtkIdType begin, vtkIdType end) const
   {
+    const bool winding = !this->Samples.FromPointCloud;
     for (vtkIdType s = begin; s < end; ++s)
     {
       const float* n = &this->Samples.Normals[3 * s];
       const float against[3] = { -n[0], -n[1], -n[2] };
       const double* o = &this->Samples.Origins[3 * s];
-      // A tie keeps the usual convention of meshes: normals point outward.
-      this->AlongNormal[s] = this->MaximumOnRay(o, n, this->Samples.Length(s, true, this->Length)) >
-        this->MaximumOnRay(o, against, this->Samples.Length(s, false, this->Length));
+      const auto along = this->CountsOnRay(o, n, this->Samples.Length(s, true, this->Length));
+      const auto back = this->CountsOnRay(o, against, this->Samples.Length(s, false, this->Length));
+      if (along.first != back.first)
+      {
+        this->AlongNormal[s] = along.first > back.first;
+      }
+      else
+      {
+        this->AlongNormal[s] = !winding && along.second > back.second;
+      }
     }
   }
 };
