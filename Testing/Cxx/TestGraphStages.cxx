@@ -210,6 +210,55 @@ TEST(GraphStages, JoinGapsTakesLoneVerticesButNotEndsThatPointAway)
   EXPECT_EQ(side.Edges.size(), 8u);
 }
 
+TEST(GraphStages, JoinGapsJoinsABranchWhoseEndLiesBesideItsParent)
+{
+  // A branch that lost its junction: it leaves its parent (a path along x) at 20
+  // degrees, its end 1.8 beside it, within the parent's tube (radius 1 each), its
+  // last edge along the parent, so that it faces no vertex of it within the gap
+  // length (navis' neurons: such twigs were pieces of their own).
+  Graph g;
+  AddPath(g, 11, 0, 1);
+  const double c = std::cos(vtkMath::RadiansFromDegrees(20.0));
+  const double s = std::sin(vtkMath::RadiansFromDegrees(20.0));
+  g.Vertices.push_back(At(5, 1.8, 0));
+  for (int k = 1; k < 6; ++k)
+  {
+    g.Vertices.push_back(At(5 - 1 - (k - 1) * c, 1.8 + (k - 1) * s, 0));
+    if (k > 0)
+    {
+      g.Edges.emplace_back(10 + k, 11 + k);
+    }
+  }
+  g.SortEdges();
+  JoinGaps(g, 2, 0.1);
+  EXPECT_EQ(g.Edges.size(), 16u);
+  EXPECT_EQ(CountDegree(g, 3), 1);
+}
+
+TEST(GraphStages, JoinGapsClosesNoLoopShorterThanTheTubeThroughAnEarlierGap)
+{
+  // A ring of radius 0.8 (length 5.0, shorter than its tube's circumference, 6.3)
+  // in two arcs, two gaps of 0.8 apart: the first joins the arcs, the second would
+  // close the ring, which no hole fits in.
+  Graph g;
+  for (int arc = 0; arc < 2; ++arc)
+  {
+    for (int k = 0; k < 5; ++k)
+    {
+      const double a = vtkMath::RadiansFromDegrees(30.0 * (6 * arc + k));
+      g.Vertices.push_back(At(0.8 * std::cos(a), 0.8 * std::sin(a), 0));
+      if (k > 0)
+      {
+        g.Edges.emplace_back(5 * arc + k - 1, 5 * arc + k);
+      }
+    }
+  }
+  g.SortEdges();
+  JoinGaps(g, 2, 0.1);
+  EXPECT_EQ(g.Edges.size(), 9u);
+  EXPECT_EQ(CountDegree(g, 1), 2);
+}
+
 TEST(GraphStages, MergeJunctionsMergesShortJunctionEdgesAndSmallLoops)
 {
   // Two junctions 0.5 apart, each with two branches of 3: an X cut in two.

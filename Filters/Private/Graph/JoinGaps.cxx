@@ -31,7 +31,7 @@ void JoinGaps(Graph& graph, double factor, double minimumScale)
   {
     pieces.Union(e.first, e.second);
   }
-  const WeightedAdjacency adjacency = graph.Adjacency(); // loops a gap would close
+  WeightedAdjacency adjacency = graph.Adjacency(); // loops a gap would close
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(n));
@@ -54,10 +54,46 @@ void JoinGaps(Graph& graph, double factor, double minimumScale)
     double Length;
     int32_t End;
     int32_t Other;
+    bool OnlyApart; // taken only while the two are on different pieces
+    double Loop;    // the shortest loop it may close: the tube's circumference
     bool operator<(const Gap& g) const
     {
       return std::tie(this->Length, this->End, this->Other) < std::tie(g.Length, g.End, g.Other);
     }
+  };
+  // A piece that leaves another from an end within the other's tube (their tubes
+  // overlap there: closer than their radii together) is a branch that lost its
+  // junction, its end beside its parent whichever way it faces; unless the piece
+  // runs alongside the other (a few vertices further in, still that close).
+  vtkNew<vtkIdList> beside;
+  auto attaches = [&](int32_t end, int32_t other)
+  {
+    const double touch = vertices[end].Radius() + vertices[other].Radius();
+    double x[3], y[3];
+    points->GetPoint(end, x);
+    points->GetPoint(other, y);
+    if (pieces.Find(end) == pieces.Find(other) ||
+      !(vtkMath::Distance2BetweenPoints(x, y) < touch * touch))
+    {
+      return false;
+    }
+    int32_t previous = end, at = end;
+    for (int step = 0; step < 3 && (step == 0 || neighbours[at].size() == 2); ++step)
+    {
+      const int32_t next = neighbours[at][0] != previous ? neighbours[at][0] : neighbours[at][1];
+      previous = at;
+      at = next;
+    }
+    points->GetPoint(at, x);
+    locator->FindPointsWithinRadius(touch, x, beside);
+    for (vtkIdType k = 0; k < beside->GetNumberOfIds(); ++k)
+    {
+      if (pieces.Find(static_cast<int32_t>(beside->GetId(k))) == pieces.Find(other))
+      {
+        return false;
+      }
+    }
+    return true;
   };
   std::vector<Gap> gaps;
   vtkNew<vtkIdList> near;
@@ -88,8 +124,12 @@ void JoinGaps(Graph& graph, double factor, double minimumScale)
       vtkMath::Subtract(y, x, y);
       const double length = vtkMath::Norm(y);
       const double reach = factor * std::max(scale, vertices[w].Radius());
-      if (w == static_cast<int32_t>(v) || length > reach ||
-        (neighbours[v].size() == 1 && vtkMath::Dot(out, y) < 0.5 * length))
+      if (w == static_cast<int32_t>(v) || length > reach)
+      {
+        continue;
+      }
+      const bool aimed = neighbours[v].size() != 1 || vtkMath::Dot(out, y) >= 0.5 * length;
+      if (!aimed && !attaches(static_cast<int32_t>(v), w))
       {
         continue;
       }
@@ -102,7 +142,7 @@ void JoinGaps(Graph& graph, double factor, double minimumScale)
       {
         continue;
       }
-      gaps.push_back({ length, static_cast<int32_t>(v), w });
+      gaps.push_back({ length, static_cast<int32_t>(v), w, !aimed, loop });
     }
   }
   std::sort(gaps.begin(), gaps.end());
@@ -117,9 +157,15 @@ void JoinGaps(Graph& graph, double factor, double minimumScale)
   for (const Gap& g : gaps)
   {
     const bool apart = pieces.Find(g.End) != pieces.Find(g.Other);
-    if (free[g.End] && (apart || free[g.Other]))
+    // (Two pieces joined by an earlier gap are one: the loop is measured again.)
+    if (free[g.End] &&
+      (apart ||
+        (free[g.Other] && !g.OnlyApart &&
+          !(g.Length + PathLength(adjacency, g.End, g.Other, g.Loop, false) < g.Loop))))
     {
       pieces.Union(g.End, g.Other);
+      adjacency[g.End].emplace_back(g.Other, g.Length);
+      adjacency[g.Other].emplace_back(g.End, g.Length);
       graph.Edges.emplace_back(std::min(g.End, g.Other), std::max(g.End, g.Other));
       free[g.End] = free[g.Other] = 0;
       joined = true;

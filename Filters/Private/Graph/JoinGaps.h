@@ -23,8 +23,13 @@ namespace graph
  * tube ends at least that tube's radius from its axis), or `minimumScale` (the band
  * step) where tubes are thinner than the graph resolves. The vertex is on another
  * piece, or on the same piece if the loop this closes is longer than the tube's
- * circumference (a ring broken by a hole). Gaps are taken shortest first; a vertex
- * without edges has no direction and joins the nearest piece in reach.
+ * circumference (a ring broken by a hole; measured again when it is taken, since
+ * an earlier gap can have made two pieces one). An end of a piece that lies within
+ * another piece's tube (closer than their radii together) joins it whichever way
+ * it faces, when the piece leaves the other there (three vertices further in, it
+ * is no longer that close): a branch that lost its junction, its last edge along
+ * its parent. Gaps are taken shortest first; a vertex without edges has no
+ * direction and joins the nearest piece in reach.
  */
 void JoinGaps(Graph& graph, double factor, double minimumScale);
 
