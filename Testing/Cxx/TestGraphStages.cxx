@@ -19,8 +19,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <initializer_list>
+#include <vector>
 
 using namespace centerlinevote::graph;
 
@@ -46,6 +48,20 @@ void AddPath(Graph& g, int count, double x0, double step, double y = 0, double r
     if (k > 0)
     {
       g.Edges.emplace_back(first + k - 1, first + k);
+    }
+  }
+}
+
+// A chain of vertices through `points` (radius 1), each joined to the one before.
+void AddChain(Graph& g, const std::vector<std::array<double, 3>>& points)
+{
+  const int32_t first = static_cast<int32_t>(g.Vertices.size());
+  for (size_t k = 0; k < points.size(); ++k)
+  {
+    g.Vertices.push_back(At(points[k][0], points[k][1], points[k][2]));
+    if (k > 0)
+    {
+      g.Edges.emplace_back(first + static_cast<int32_t>(k) - 1, first + static_cast<int32_t>(k));
     }
   }
 }
@@ -220,15 +236,12 @@ TEST(GraphStages, JoinGapsJoinsABranchWhoseEndLiesBesideItsParent)
   AddPath(g, 11, 0, 1);
   const double c = std::cos(vtkMath::RadiansFromDegrees(20.0));
   const double s = std::sin(vtkMath::RadiansFromDegrees(20.0));
-  g.Vertices.push_back(At(5, 1.8, 0));
-  for (int k = 1; k < 6; ++k)
+  std::vector<std::array<double, 3>> branch = { { 5, 1.8, 0 } };
+  for (int k = 0; k < 5; ++k)
   {
-    g.Vertices.push_back(At(5 - 1 - (k - 1) * c, 1.8 + (k - 1) * s, 0));
-    if (k > 0)
-    {
-      g.Edges.emplace_back(10 + k, 11 + k);
-    }
+    branch.push_back({ 4 - k * c, 1.8 + k * s, 0 });
   }
+  AddChain(g, branch);
   g.SortEdges();
   JoinGaps(g, 2, 0.1);
   EXPECT_EQ(g.Edges.size(), 16u);
@@ -243,15 +256,13 @@ TEST(GraphStages, JoinGapsClosesNoLoopShorterThanTheTubeThroughAnEarlierGap)
   Graph g;
   for (int arc = 0; arc < 2; ++arc)
   {
+    std::vector<std::array<double, 3>> points;
     for (int k = 0; k < 5; ++k)
     {
       const double a = vtkMath::RadiansFromDegrees(30.0 * (6 * arc + k));
-      g.Vertices.push_back(At(0.8 * std::cos(a), 0.8 * std::sin(a), 0));
-      if (k > 0)
-      {
-        g.Edges.emplace_back(5 * arc + k - 1, 5 * arc + k);
-      }
+      points.push_back({ 0.8 * std::cos(a), 0.8 * std::sin(a), 0 });
     }
+    AddChain(g, points);
   }
   g.SortEdges();
   JoinGaps(g, 2, 0.1);
