@@ -112,8 +112,9 @@ public:
    * the two, or the geodesic step where tubes are thinner than that) is joined to it, nearest
    * gaps first; so is a free end within the other piece's tube (closer than their
    * radii together), whichever way it faces, where its piece leaves the other (a
-   * branch that lost its junction). A gap within one piece closes a loop only if
-   * the loop is longer than the tube's circumference. In [0, 100]; default 2, 0
+   * branch that lost its junction). A gap within one piece closes a loop only
+   * between two free ends that face each other, and if the loop is longer than the
+   * tube's circumference. In [0, 100]; default 2, 0
    * joins nothing. Two separate tubes whose axes come that close would be touching.
    */
   vtkSetClampMacro(GapLength, double, 0.0, 100.0);

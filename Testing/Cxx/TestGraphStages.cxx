@@ -270,6 +270,48 @@ TEST(GraphStages, JoinGapsClosesNoLoopShorterThanTheTubeThroughAnEarlierGap)
   EXPECT_EQ(CountDegree(g, 1), 2);
 }
 
+TEST(GraphStages, JoinGapsClosesALoopOnlyBetweenEndsThatFaceEachOther)
+{
+  // One piece with two free ends 1.6 apart, 32 apart along it (a loop that long
+  // would be the shape's): an end at (10, 0) facing +x, at the other, and an end
+  // at (11.5, 0.5) that came up from below, facing away from it (two twigs of a
+  // neuron's tuft). A ring broken by a hole has its ends facing each other; these
+  // are not one: no loop.
+  std::vector<std::array<double, 3>> points;
+  for (int k = 10; k >= 0; --k)
+  {
+    points.push_back({ double(k), 0, 0 });
+  }
+  for (int k = 1; k <= 5; ++k)
+  {
+    points.push_back({ 0, -double(k), 0 });
+  }
+  for (int k = 1; k <= 11; ++k)
+  {
+    points.push_back({ double(k), -5, 0 });
+  }
+  for (int k = -4; k <= 0; ++k)
+  {
+    points.push_back({ 11.5, double(k), 0 });
+  }
+  points.push_back({ 11.5, 0.5, 0 });
+  Graph g;
+  AddChain(g, points);
+  g.SortEdges();
+  const size_t edges = g.Edges.size();
+  JoinGaps(g, 2, 0.1);
+  EXPECT_EQ(g.Edges.size(), edges);
+
+  // Facing each other across the same gap, they are joined.
+  Graph ring;
+  points.back() = { 11.5, 0.5, 0 };
+  points[points.size() - 2] = { 12.5, 0.5, 0 };
+  AddChain(ring, points);
+  ring.SortEdges();
+  JoinGaps(ring, 2, 0.1);
+  EXPECT_EQ(ring.Edges.size(), edges + 1);
+}
+
 TEST(GraphStages, MergeJunctionsMergesShortJunctionEdgesAndSmallLoops)
 {
   // Two junctions 0.5 apart, each with two branches of 3: an X cut in two.

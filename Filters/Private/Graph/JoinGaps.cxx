@@ -56,6 +56,7 @@ void JoinGaps(Graph& graph, double factor, double minimumScale)
     int32_t Other;
     bool OnlyApart; // taken only while the two are on different pieces
     double Loop;    // the shortest loop it may close: the tube's circumference
+    bool Facing;    // the other is an end that points back at this one
     bool operator<(const Gap& g) const
     {
       return std::tie(this->Length, this->End, this->Other) < std::tie(g.Length, g.End, g.Other);
@@ -142,7 +143,17 @@ void JoinGaps(Graph& graph, double factor, double minimumScale)
       {
         continue;
       }
-      gaps.push_back({ length, static_cast<int32_t>(v), w, !aimed, loop });
+      // Whether w is alone, or an end whose way out is towards v (within 90 degrees).
+      bool facing = neighbours[w].empty();
+      if (neighbours[w].size() == 1)
+      {
+        double at[3], inner[3];
+        points->GetPoint(w, at);
+        points->GetPoint(neighbours[w][0], inner);
+        vtkMath::Subtract(at, inner, inner);
+        facing = vtkMath::Dot(inner, y) < 0; // (y: from v to w)
+      }
+      gaps.push_back({ length, static_cast<int32_t>(v), w, !aimed, loop, facing });
     }
   }
   std::sort(gaps.begin(), gaps.end());
@@ -160,7 +171,7 @@ void JoinGaps(Graph& graph, double factor, double minimumScale)
     // (Two pieces joined by an earlier gap are one: the loop is measured again.)
     if (free[g.End] &&
       (apart ||
-        (free[g.Other] && !g.OnlyApart &&
+        (free[g.Other] && !g.OnlyApart && g.Facing &&
           !(g.Length + PathLength(adjacency, g.End, g.Other, g.Loop, false) < g.Loop))))
     {
       pieces.Union(g.End, g.Other);

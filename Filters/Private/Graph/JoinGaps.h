@@ -22,9 +22,11 @@ namespace graph
  * there: the larger radius of the two (a branch broken off where it leaves a wider
  * tube ends at least that tube's radius from its axis), or `minimumScale` (the band
  * step) where tubes are thinner than the graph resolves. The vertex is on another
- * piece, or on the same piece if the loop this closes is longer than the tube's
- * circumference (a ring broken by a hole; measured again when it is taken, since
- * an earlier gap can have made two pieces one). An end of a piece that lies within
+ * piece, or on the same piece if it is a free end that faces back (a ring broken by
+ * a hole has its ends facing each other; two twigs of a tuft that end side by side
+ * do not) and the loop this closes is longer than the tube's circumference
+ * (measured again when it is taken, since an earlier gap can have made two pieces
+ * one). An end of a piece that lies within
  * another piece's tube (closer than their radii together) joins it whichever way
  * it faces, when the piece leaves the other there (three vertices further in, it
  * is no longer that close): a branch that lost its junction, its last edge along
