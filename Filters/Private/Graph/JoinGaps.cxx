@@ -96,6 +96,16 @@ void JoinGaps(Graph& graph, double factor, double minimumScale)
     }
     return true;
   };
+  // An end's way out: from its one neighbour to it, of unit length (false when
+  // the two coincide).
+  auto wayOut = [&](size_t end, double out[3])
+  {
+    double x[3];
+    points->GetPoint(static_cast<vtkIdType>(end), x);
+    points->GetPoint(neighbours[end][0], out);
+    vtkMath::Subtract(x, out, out);
+    return vtkMath::Normalize(out) > 0;
+  };
   std::vector<Gap> gaps;
   vtkNew<vtkIdList> near;
   for (size_t v = 0; v < n; ++v)
@@ -106,14 +116,9 @@ void JoinGaps(Graph& graph, double factor, double minimumScale)
     }
     double x[3], out[3] = { 0, 0, 0 };
     points->GetPoint(static_cast<vtkIdType>(v), x);
-    if (neighbours[v].size() == 1)
+    if (neighbours[v].size() == 1 && !wayOut(v, out))
     {
-      points->GetPoint(neighbours[v][0], out);
-      vtkMath::Subtract(x, out, out);
-      if (vtkMath::Normalize(out) == 0)
-      {
-        continue;
-      }
+      continue;
     }
     const double scale = std::max(vertices[v].Radius(), minimumScale);
     locator->FindPointsWithinRadius(factor * std::max(scale, widest), x, near);
@@ -145,13 +150,10 @@ void JoinGaps(Graph& graph, double factor, double minimumScale)
       }
       // Whether w is alone, or an end whose way out is towards v (within 90 degrees).
       bool facing = neighbours[w].empty();
-      if (neighbours[w].size() == 1)
+      double back[3];
+      if (neighbours[w].size() == 1 && wayOut(w, back))
       {
-        double at[3], inner[3];
-        points->GetPoint(w, at);
-        points->GetPoint(neighbours[w][0], inner);
-        vtkMath::Subtract(at, inner, inner);
-        facing = vtkMath::Dot(inner, y) < 0; // (y: from v to w)
+        facing = vtkMath::Dot(back, y) < 0; // (y: from v to w)
       }
       gaps.push_back({ length, static_cast<int32_t>(v), w, !aimed, loop, facing });
     }

@@ -26,12 +26,12 @@ namespace graph
  * a hole has its ends facing each other; two twigs of a tuft that end side by side
  * do not) and the loop this closes is longer than the tube's circumference
  * (measured again when it is taken, since an earlier gap can have made two pieces
- * one). An end of a piece that lies within
- * another piece's tube (closer than their radii together) joins it whichever way
- * it faces, when the piece leaves the other there (three vertices further in, it
- * is no longer that close): a branch that lost its junction, its last edge along
- * its parent. Gaps are taken shortest first; a vertex without edges has no
- * direction and joins the nearest piece in reach.
+ * one). An end of a piece that lies within another piece's tube (closer than their
+ * radii together) joins it whichever way it faces, when the piece leaves the other
+ * there (three vertices further in, it is no longer that close): a branch that
+ * lost its junction, its last edge along its parent. Gaps are taken shortest
+ * first; a vertex without edges has no direction and joins the nearest piece in
+ * reach.
  */
 void JoinGaps(Graph& graph, double factor, double minimumScale);
 
