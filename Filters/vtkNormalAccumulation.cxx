@@ -506,6 +506,11 @@ int vtkNormalAccumulation::RequestData(
   {
     return 1;
   }
+  // The blocks the rays cross only the way they were not cast (the automatic
+  // orientation walks both) hold nothing: not held (a quarter of a neuron's
+  // maps). Each process drops the same of the blocks it shares: their sums agree.
+  counts->SetNumberOfTuples(layout.DropEmptyBlocks(grid, counts->GetPointer(0)));
+  counts->Squeeze();
   this->UpdateProgress(0.95);
 
   output->SetExtent(

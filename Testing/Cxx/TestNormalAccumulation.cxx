@@ -639,3 +639,36 @@ TEST(NormalAccumulation, TheAutomaticOrientationDoesNotDependOnTheNormalsSigns)
     EXPECT_EQ(differ, 0) << "voxel " << voxel;
   }
 }
+
+TEST(NormalAccumulation, AGridHeldInBlocksHoldsOnlyBlocksThatRaysCount)
+{
+  // A thin pipe along the diagonal of its box, over MaximumNumberOfVoxels: held in
+  // blocks where rays go. The automatic orientation walks every ray both ways
+  // before it chooses; the blocks only the rejected way crosses hold nothing after
+  // and must not be held (they were a quarter of a neuron's maps).
+  const std::vector<Segment> axis = { { { 0, 0, 0 }, { 80, 80, 80 }, 3, 3 } };
+  vtkNew<vtkNormalAccumulation> accumulate;
+  accumulate->SetInputData(OneSided(TubeSurface(axis, 0.6), { 1, -1, 0 }));
+  accumulate->SetAccumulationDistance(5);
+  accumulate->SetMaximumNumberOfVoxels(400000);
+  MessageLog log;
+  log.Watch(accumulate);
+  accumulate->Update();
+  ASSERT_TRUE(log.Errors().empty()) << log.Errors();
+  vtkFieldData* fields = accumulate->GetOutput()->GetFieldData();
+  vtkAbstractArray* blocks = fields->GetAbstractArray("AccumulationBlocks");
+  auto* counts = vtkUnsignedIntArray::SafeDownCast(fields->GetAbstractArray("Accumulation"));
+  ASSERT_NE(blocks, nullptr);
+  ASSERT_NE(counts, nullptr);
+  const vtkIdType slots = blocks->GetNumberOfTuples();
+  ASSERT_GT(slots, 10);
+  ASSERT_EQ(counts->GetNumberOfTuples() % slots, 0);
+  const vtkIdType perSlot = counts->GetNumberOfTuples() / slots;
+  vtkIdType empty = 0;
+  for (vtkIdType s = 0; s < slots; ++s)
+  {
+    const unsigned int* first = counts->GetPointer(s * perSlot);
+    empty += std::all_of(first, first + perSlot, [](unsigned int c) { return c == 0; }) ? 1 : 0;
+  }
+  EXPECT_EQ(empty, 0) << "of " << slots << " blocks held";
+}

@@ -2,6 +2,8 @@
 // Copyright (c) CenterlineVote developers
 #include "Private/Rays/VoxelGrid.h"
 
+#include "vtkSMPTools.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -93,6 +95,46 @@ bool VoxelLayout::Blocks(const VoxelGrid& grid, const vtkIdType* blockOfSlot, vt
   }
   this->NumberOfValues = slots * BlockVoxels;
   return true;
+}
+
+vtkIdType VoxelLayout::DropEmptyBlocks(const VoxelGrid& grid, vtkTypeUInt32* values)
+{
+  if (!this->InBlocks)
+  {
+    return this->NumberOfValues;
+  }
+  const vtkIdType slots = static_cast<vtkIdType>(this->BlockOfSlot.size());
+  std::vector<char> counted(slots, 0);
+  vtkSMPTools::For(0, slots,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType s = begin; s < end; ++s)
+      {
+        const vtkTypeUInt32* first = values + s * BlockVoxels;
+        counted[s] =
+          std::any_of(first, first + BlockVoxels, [](vtkTypeUInt32 c) { return c != 0; });
+      }
+    });
+  std::vector<vtkIdType> kept;
+  kept.reserve(slots);
+  for (vtkIdType s = 0; s < slots; ++s)
+  {
+    if (counted[s])
+    {
+      const vtkIdType to = static_cast<vtkIdType>(kept.size());
+      if (to != s) // (to < s: the ranges do not overlap)
+      {
+        std::copy(
+          values + s * BlockVoxels, values + (s + 1) * BlockVoxels, values + to * BlockVoxels);
+      }
+      kept.push_back(this->BlockOfSlot[s]);
+    }
+  }
+  if (static_cast<vtkIdType>(kept.size()) < slots)
+  {
+    this->Blocks(grid, kept.data(), static_cast<vtkIdType>(kept.size())); // (a subset: valid)
+  }
+  return this->NumberOfValues;
 }
 
 vtkIdType VoxelLayout::VoxelAt(vtkIdType index) const

@@ -108,6 +108,12 @@ struct VoxelLayout
    * or an image's field data stores them); false when the list is not that.
    */
   bool Blocks(const VoxelGrid& grid, const vtkIdType* blockOfSlot, vtkIdType slots);
+  /**
+   * Held in blocks: drop the blocks whose `values` (as held, NumberOfValues of them)
+   * are all 0, the others' moved down in place, in the same order. Returns the
+   * values now held (the first of `values`). A whole grid is left as it is.
+   */
+  vtkIdType DropEmptyBlocks(const VoxelGrid& grid, vtkTypeUInt32* values);
 
   vtkIdType BlockOf(int i, int j, int k) const
   {
