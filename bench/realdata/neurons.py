@@ -16,8 +16,13 @@ here). Scores per cell:
           radii: 1 where the trace runs on the axis of a tube of its radius (it
           is not 1 here: the meshes are coarse, their tubes thinner than the
           traced radii, and the traces leave them);
+  trace contacts  places where two branches of the trace come within one mesh edge
+          of each other, more than six mesh edges apart along it: closer than the
+          mesh can keep apart, so its surface may join them there;
   pieces  connected components of our graph (one cell: 1);
-  loops   independent cycles of our graph (E - V + pieces) against the skeleton's (0);
+  loops   independent cycles of our graph (E - V + pieces) against the skeleton's (0),
+          and how many of them (one per edge outside a breadth-first spanning
+          forest) pass within one mesh edge of both sides of a trace contact;
   time and peak memory of the command line tool, one thread.
 """
 import glob
@@ -78,9 +83,10 @@ def main():
     data = sys.argv[1]
     extra = sys.argv[2:]
     rows = [
-        "| cell | mesh vertices | trace to mesh | cover, one radius | cover, one edge"
-        " | pieces | loops | vertices | dacc | seconds | peak MB |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| cell | mesh vertices | trace to mesh | trace contacts | cover, one radius"
+        " | cover, one edge | pieces | loops | loops at a contact | vertices | dacc | seconds"
+        " | peak MB |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for obj in sorted(glob.glob(os.path.join(data, "obj", "*.obj"))):
         name = os.path.splitext(os.path.basename(obj))[0]
@@ -118,15 +124,17 @@ def main():
         s = swc.score(points, edges, xyz, radius, parent, edge)
         dacc = "%.0f" % used["accumulation_distance"]
         rows.append(
-            "| %s | %d | %.2f | %.2f | %.2f | %d | %d | %d | %s | %s | %.0f |"
+            "| %s | %d | %.2f | %d | %.2f | %.2f | %d | %d | %d | %d | %s | %s | %.0f |"
             % (
                 name,
                 vertices,
                 trace_to_mesh(obj, xyz, radius, parent, edge),
+                s["contacts"],
                 s["cover_radius"],
                 s["cover_edge"],
                 s["pieces"],
                 s["loops"],
+                s["loops_at_contacts"],
                 len(points),
                 dacc,
                 seconds,

@@ -8,7 +8,8 @@ scores CenterlineVote (the same lines: swc.py), for the README's side-by-side.
 
 skeletor's recipe for a mesh (its documentation's): fix_mesh, by_wavefront (one
 wave, step 1), clean_up. It needs no VTK, so it runs in navis' own environment.
-Time and peak memory are of the whole process (the imports included), one cell
+Time is skeletor's; peak memory is the whole process's before the scoring (the
+imports included), one cell
 per process. Appends to bench/results/neurons.md.
 """
 import glob
@@ -38,21 +39,23 @@ def one(data, name):
     skeleton = skeletor.skeletonize.by_wavefront(mesh, waves=1, step_size=1, progress=False)
     skeleton = skeletor.post.clean_up(skeleton, mesh)
     seconds = time.time() - start
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # (before the scoring)
     points = np.asarray(skeleton.vertices, float)
     edges = [(int(a), int(b)) for a, b in skeleton.edges]
     xyz, radius, parent = swc.read_swc(os.path.join(data, "swc", name + ".swc"))
     s = swc.score(points, edges, xyz, radius, parent, swc.median_edge(obj))
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     vertices = sum(1 for l in open(obj) if l.startswith("v "))
     print(
-        "| %s | %d | %.2f | %.2f | %d | %d | %d | %.1f | %.0f |"
+        "| %s | %d | %d | %.2f | %.2f | %d | %d | %d | %d | %.1f | %.0f |"
         % (
             name,
             vertices,
+            s["contacts"],
             s["cover_radius"],
             s["cover_edge"],
             s["pieces"],
             s["loops"],
+            s["loops_at_contacts"],
             len(points),
             seconds,
             peak,
@@ -63,9 +66,9 @@ def one(data, name):
 def main():
     data = sys.argv[1]
     rows = [
-        "| cell | mesh vertices | cover, one radius | cover, one edge | pieces | loops"
-        " | vertices | seconds | peak MB |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| cell | mesh vertices | trace contacts | cover, one radius | cover, one edge | pieces"
+        " | loops | loops at a contact | vertices | seconds | peak MB |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for obj in sorted(glob.glob(os.path.join(data, "obj", "*.obj"))):
         name = os.path.splitext(os.path.basename(obj))[0]
