@@ -2,6 +2,7 @@ set(classes
   vtkAccumulationConfidence
   vtkCenterlineExtraction
   vtkCenterlineGeometry
+  vtkExtractAccumulationMaps
   vtkGeodesicCenterlineGraph
   vtkImageSurface
   vtkNormalAccumulation

@@ -5,6 +5,7 @@ add_executable(CenterlineVoteTests
   TestShapes.cxx
   TestNormalAccumulation.cxx
   TestAccumulationConfidence.cxx
+  TestExtractAccumulationMaps.cxx
   TestGeodesicCenterlineGraph.cxx
   TestGraphStages.cxx
   TestRayStages.cxx

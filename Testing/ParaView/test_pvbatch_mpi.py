@@ -116,6 +116,32 @@ same_as_baseline(
     servermanager.Fetch(GeodesicCenterlineGraph(Input=confidence, Surface=pieces)),
     "three filters on the uneven pieces",
 )
+# The maps as pieces (on the parallel server the grid is held in blocks, in field
+# data): Extract Accumulation Maps gives each process its piece of the grid, with
+# the axes' confidence, whichever process holds their blocks.
+maps = ExtractAccumulationMaps(Input=confidence)
+maps.UpdatePipeline()
+info = maps.GetDataInformation()
+grid = confidence.GetDataInformation().GetExtent()
+grid_points = (grid[1] - grid[0] + 1) * (grid[3] - grid[2] + 1) * (grid[5] - grid[4] + 1)
+check(
+    grid_points <= info.GetNumberOfPoints() < 1.1 * grid_points,
+    "Extract Accumulation Maps: the pieces hold the grid's %d voxels (got %d, boundaries shared)"
+    % (grid_points, info.GetNumberOfPoints()),
+)
+check(
+    maps.PointData["Confidence"].GetRange()[1] > 0.9,
+    "Extract Accumulation Maps: the axes are confident (largest %.2f)"
+    % maps.PointData["Confidence"].GetRange()[1],
+)
+owners = ProcessIdScalars(Input=maps)
+owners.UpdatePipeline()
+check(
+    tuple(owners.PointData["ProcessId"].GetRange()) == (0.0, 1.0),
+    "Extract Accumulation Maps: each process gives a piece (process ids %s)"
+    % (owners.PointData["ProcessId"].GetRange(),),
+)
+
 same_as_baseline(
     servermanager.Fetch(CenterlineExtraction(Input=OpenDataFile(sample), AccumulationDistance=8.0)),
     "composite on the OFF reader (all on process 0)",

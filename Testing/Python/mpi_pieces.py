@@ -11,7 +11,8 @@ three filters chained, with the global controller. Process 0 compares with the
 whole surface run alone (controller None): same vertices (to rounding), same
 edges. The maps are distributed: each process holds the blocks its own rays
 cross, no more (on slabs, less than the whole), with the values one process
-alone finds there. A process with a NaN point must make every process fail
+alone finds there, and vtkExtractAccumulationMaps gives each process its piece of
+them as point data. A process with a NaN point must make every process fail
 with the same message, not hang. Exits non-zero on any difference.
 """
 import sys
@@ -163,8 +164,50 @@ def distributed(name, image, whole):
     distributed.counts = [len(b) for b in every], len(union)
 
 
+def pieces_of_maps(name, image, alone_image):
+    """vtkExtractAccumulationMaps under MPI: each process gives the piece of the grid
+    the pipeline asks of it (UpdatePiece), from the blocks every process holds; the
+    pieces cover the grid and hold the maps alone gives there."""
+    f = cv.vtkExtractAccumulationMaps()
+    f.SetController(controller)
+    f.SetInputData(image)
+    log = cv.ErrorLog(f)
+    f.UpdatePiece(rank, size, 0)
+    check(not log.messages, f"{name}, maps as pieces: errors {log.messages}")
+    out = f.GetOutput()
+    extent = out.GetExtent()
+    counts = MPI.COMM_WORLD.allgather(out.GetNumberOfPoints())
+    dims = alone_image.GetDimensions()
+    covered = np.zeros(dims[::-1], bool)
+    for e in MPI.COMM_WORLD.allgather(extent):
+        covered[e[4] : e[5] + 1, e[2] : e[3] + 1, e[0] : e[1] + 1] = True
+    # (Image pieces share the points on their boundaries, as VTK cuts them.)
+    check(
+        covered.all() and min(counts) > 0 and sum(counts) < 1.1 * covered.size,
+        f"{name}, maps as pieces: {counts} voxels, the grid {covered.size}, "
+        f"{int(covered.sum())} covered",
+    )
+    for array, tolerance in (("Accumulation", 0), ("Confidence", 0), ("Radius", 1e-5)):
+        got = out.GetPointData().GetArray(array)
+        check(got is not None, f"{name}, maps as pieces: no {array}")
+        if got is None:
+            continue
+        want = vtk_to_numpy(alone_image.GetPointData().GetArray(array)).reshape(
+            dims[2], dims[1], dims[0]
+        )[extent[4] : extent[5] + 1, extent[2] : extent[3] + 1, extent[0] : extent[1] + 1]
+        got = vtk_to_numpy(got).reshape(want.shape).astype(float)
+        worst = float(np.abs(got - want).max()) if got.size else 0.0
+        check(
+            worst <= tolerance * max(1.0, float(np.abs(want).max(initial=0))),
+            f"{name}, maps as pieces: {array} differs from alone's by {worst:.3g} on {rank}",
+        )
+    if rank == 0:
+        print(f"{name}: maps as pieces of {counts} voxels", flush=True)
+
+
 # The whole surface, on this process alone (held whole, and in blocks).
 alone, _ = composite(surface, None)
+alone_image = composite.image
 grid_voxels = composite.image.GetNumberOfPoints()
 check(alone.GetNumberOfPoints() > 20, "the whole surface gives a graph")
 _, _ = composite(surface, None, grid_voxels - 1)
@@ -192,6 +235,7 @@ for name, keep in cuts.items():
         same_graph(name, graph, alone, voxel)
     else:
         check(graph.GetNumberOfPoints() == 0, f"{name}: process {rank} hands out no graph")
+    pieces_of_maps(name, composite.image, alone_image)
     if whole is not None:
         distributed(name, composite.image, whole)
         if name.startswith("slabs"):

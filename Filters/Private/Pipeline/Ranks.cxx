@@ -54,6 +54,41 @@ void Reduce(vtkMultiProcessController* controller, T* values, vtkIdType n, int o
 }
 }
 
+namespace
+{
+// Element-wise `operation` over the processes onto `root`, in place there, in slices.
+template <typename T>
+void ReduceOnto(
+  vtkMultiProcessController* controller, T* values, vtkIdType n, int operation, int root)
+{
+  if (!controller)
+  {
+    return;
+  }
+  const bool mine = controller->GetLocalProcessId() == root;
+  std::vector<T> all(static_cast<size_t>(std::min(n, Slice))); // (read on `root` only)
+  for (vtkIdType begin = 0; begin < n; begin += Slice)
+  {
+    const vtkIdType length = std::min(Slice, n - begin);
+    controller->Reduce(values + begin, all.data(), length, operation, root);
+    if (mine)
+    {
+      std::copy(all.begin(), all.begin() + length, values + begin);
+    }
+  }
+}
+}
+
+void Ranks::MaxOnto(vtkTypeUInt32* values, vtkIdType n, int root) const
+{
+  ReduceOnto(this->Controller, values, n, vtkCommunicator::MAX_OP, root);
+}
+
+void Ranks::MaxOnto(float* values, vtkIdType n, int root) const
+{
+  ReduceOnto(this->Controller, values, n, vtkCommunicator::MAX_OP, root);
+}
+
 void Ranks::Sum(vtkTypeUInt32* values, vtkIdType n) const
 {
   Reduce(this->Controller, values, n, vtkCommunicator::SUM_OP);

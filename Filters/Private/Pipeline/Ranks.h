@@ -47,6 +47,9 @@ public:
   /** Element-wise maxima over the processes, in place. */
   void Max(vtkTypeUInt32* values, vtkIdType n) const;
   void Max(float* values, vtkIdType n) const;
+  /** Element-wise maxima over the processes, onto process `root` only (the others' are left). */
+  void MaxOnto(vtkTypeUInt32* values, vtkIdType n, int root) const;
+  void MaxOnto(float* values, vtkIdType n, int root) const;
   /**
    * The sums over the processes of maps held in blocks, each process holding its
    * own blocks: `blocks` (sorted) are this process's, block k's `perBlock` values

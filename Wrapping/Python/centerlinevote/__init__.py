@@ -25,6 +25,7 @@ _NAMES = {
     "vtkAccumulationConfidence": ".CenterlineVoteFilters",
     "vtkCenterlineExtraction": ".CenterlineVoteFilters",
     "vtkCenterlineGeometry": ".CenterlineVoteFilters",
+    "vtkExtractAccumulationMaps": ".CenterlineVoteFilters",
     "vtkGeodesicCenterlineGraph": ".CenterlineVoteFilters",
     "vtkImageSurface": ".CenterlineVoteFilters",
     "vtkNormalAccumulation": ".CenterlineVoteFilters",
