@@ -532,6 +532,33 @@ def test_an_interrupt_stops_the_run_and_changes_no_file(tmp_path, signal_name):
     assert sorted(os.listdir(tmp_path)) == ["g.vtp"]
 
 
+def test_maps_of_a_grid_held_in_blocks_are_written_as_an_image(tmp_path):
+    """Over --max-voxels the maps are held in blocks (field data): --maps writes
+    them as point data all the same, every few voxels so as to fit the guard, and
+    says so. A thin pipe along the diagonal of its box: few blocks, a large grid."""
+    import shapes
+
+    path = str(tmp_path / "diagonal.off")
+    shapes.write_off(
+        shapes.tube_surface([((0.0, 0.0, 0.0), (80.0, 80.0, 80.0), 3.0, 3.0)], 0.6), path
+    )
+    maps = str(tmp_path / "m.vti")
+    code, out, err = run(
+        path, "-o", str(tmp_path / "g.vtp"), "-R", "5", "--max-voxels", "1000000", "--maps", maps
+    )
+    assert code == 0, err
+    assert "every 2 voxels" in err, err
+    image = vtkXMLImageDataReader()
+    image.SetFileName(maps)
+    image.Update()
+    got = image.GetOutput()
+    assert 0 < got.GetNumberOfPoints() <= 1000000
+    for name in ("Accumulation", "Confidence", "Radius"):
+        assert got.GetPointData().GetArray(name) is not None, name
+    assert got.GetPointData().GetArray("Accumulation").GetRange()[1] > 10
+    assert got.GetFieldData().GetArray("AccumulationBlocks") is None
+
+
 def test_a_grid_too_large_gets_advice_that_works(tmp_path):
     """Two tubes 1e6 apart: held in blocks, both found; under a smaller guard, the
     errors name what to set, and the value suggested works."""

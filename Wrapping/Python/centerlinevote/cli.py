@@ -2,6 +2,7 @@
 """The centerlinevote command: the centerline graph of a tubular surface scan."""
 import argparse
 import json
+import math
 import os
 import sys
 import tempfile
@@ -318,6 +319,30 @@ def octave_lengths(extract):
     return [lengths.GetValue(k) for k in range(lengths.GetNumberOfTuples())]
 
 
+def maps_from_blocks(image, guard, path):
+    """The maps of a grid held in blocks (field data) as point data, every few voxels
+    along each axis so that they fit the voxel guard, as vtkExtractAccumulationMaps
+    gives them."""
+    from . import vtkExtractAccumulationMaps
+
+    dims = image.GetDimensions()
+    rate = 1
+    while math.prod((d - 1) // rate + 1 for d in dims) > guard:
+        rate += 1
+    extract = vtkExtractAccumulationMaps()
+    extract.SetInputData(image)
+    extract.SetSampleRate(rate, rate, rate)
+    extract.SetMaximumNumberOfVoxels(guard)
+    extract.Update()
+    if rate > 1:
+        sys.stderr.write(
+            "centerlinevote: note: the maps are held in blocks (the grid, %d x %d x %d, is over "
+            "--max-voxels %d): %s has them every %d voxels along each axis\n"
+            % (*dims, guard, path, rate)
+        )
+    return extract.GetOutput()
+
+
 def write_outputs(args, outputs, surface, extract):
     """The graph and the other outputs asked for, into their temporary files."""
     from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataWriter
@@ -330,12 +355,8 @@ def write_outputs(args, outputs, surface, extract):
     outputs.write(args.output, vtk_writer(vtkXMLPolyDataWriter, centerline, args.output))
     if args.maps:
         image = extract.GetConfidenceImage()
-        if image.GetPointData().GetNumberOfArrays() == 0:
-            sys.stderr.write(
-                "centerlinevote: warning: %s has the grid but not the maps: they are held in blocks "
-                "(the grid is over --max-voxels %d); raise --max-voxels to hold them whole\n"
-                % (args.maps, extract.GetMaximumNumberOfVoxels())
-            )
+        if image.GetNumberOfPoints() and image.GetPointData().GetNumberOfArrays() == 0:
+            image = maps_from_blocks(image, extract.GetMaximumNumberOfVoxels(), args.maps)
         outputs.write(args.maps, vtk_writer(vtkXMLImageDataWriter, image, args.maps))
     if args.json:
         document = graph_to_dict(graph)
