@@ -159,12 +159,12 @@ public:
   /**
    * Memory guard: the most voxels the maps hold (default 268435456, i.e. 1 GiB of
    * counts). A grid within it is held whole: the images have point-data arrays.
-   * A larger grid is held in blocks of 16^3 voxels, only those some ray crosses
+   * A larger grid is held in blocks of 8^3 voxels, only those some ray counts
    * (a tube network touches a small share of its bounding box): the images then
    * keep their grid but no point-data arrays, and carry the maps in field data
    * (with names::Blocks, the list of blocks), which the next filters read. A
    * grid whose blocks hold more than this, or that has more than 64 times this
-   * many pages of 8^3 blocks (at the default, grids of up to about 8e12 voxels
+   * many pages of 16^3 blocks (at the default, grids of up to about 8e12 voxels
    * are accepted), is refused with an error naming its size; raise VoxelSize or
    * this limit.
    */

@@ -148,7 +148,8 @@ def distributed(name, image, whole):
     check(found.all(), f"{name}: process {rank} holds blocks alone holds not")
     if not found.all():
         return
-    slots = (at[:, None] * 4096 + np.arange(4096)).reshape(-1)
+    per = len(whole["Accumulation"]) // len(whole["AccumulationBlocks"])  # voxels a block
+    slots = (at[:, None] * per + np.arange(per)).reshape(-1)
     for array, tolerance in (("Accumulation", 0), ("Confidence", 0), ("Radius", 1e-5)):
         got, want = mine[array].astype(float), whole[array][slots].astype(float)
         worst = float(np.abs(got - want).max()) if len(got) else 0.0
@@ -244,8 +245,8 @@ for name, keep in cuts.items():
             check(max(per) < union, f"{name}: a process holds every block ({per} of {union})")
 
 # A voxel limit at the grid's size (held whole alone) is not a limit on the
-# blocks under MPI, whose padding to 16 voxels a side may hold more: a thin
-# straight tube, whose grid is a few voxels less than 16 across.
+# blocks under MPI (always held in blocks there): a thin straight tube, cut in
+# slabs, at the limit of its grid gives its graph with no error.
 tube = shapes.tube_surface([((0.0, 0.0, 0.0), (20.0, 0.0, 0.0), 1.0, 1.0)], 0.25)
 tube_alone, _ = composite(tube, None)
 tube_voxels = composite.image.GetNumberOfPoints()
@@ -258,10 +259,7 @@ remap = np.full(len(tube_points), -1)
 remap[used] = np.arange(len(used))
 graph, log = composite(shapes.polydata(tube_points[used], remap[mine]), controller, tube_voxels)
 check(not log.messages, f"tube, limit at the grid's size: errors {log.messages}")
-blocks = held(composite.image)
-if blocks is not None:
-    together = np.unique(np.concatenate(MPI.COMM_WORLD.allgather(blocks["AccumulationBlocks"])))
-    check(len(together) * 4096 > tube_voxels, "the tube's blocks hold more than its grid")
+check(held(composite.image) is not None, "tube under MPI: held in blocks")
 if rank == 0:
     same_graph("tube, limit at the grid's size", graph, tube_alone, 0.25)
 

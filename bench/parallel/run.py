@@ -96,6 +96,10 @@ def worker(folder, threads, dacc, voxel):
     image = accumulate.GetOutput()
     dims = image.GetDimensions()
     blocks = image.GetFieldData().GetAbstractArray("AccumulationBlocks")
+    held = (
+        image.GetFieldData().GetAbstractArray("Accumulation").GetNumberOfTuples() if blocks else 0
+    )
+    per_block = held // blocks.GetNumberOfTuples() if blocks and blocks.GetNumberOfTuples() else 0
 
     def held_kib(*images):
         """KiB of the images' arrays, each once (the confidence passes the accumulation's on)."""
@@ -112,7 +116,7 @@ def worker(folder, threads, dacc, voxel):
         "faces": surface.GetNumberOfPolys(),
         "rays": image.GetFieldData().GetAbstractArray("RayAlongNormal").GetNumberOfTuples(),
         "voxels": dims[0] * dims[1] * dims[2],
-        "voxels_held": blocks.GetNumberOfTuples() * 4096 if blocks else dims[0] * dims[1] * dims[2],
+        "voxels_held": held if blocks else dims[0] * dims[1] * dims[2],
         "peak_mib_above_input": (peak - base) / 1024.0,
         "peak_mib": peak / 1024.0,
         "graph_vertices": graph.GetOutput().GetNumberOfPoints(),
@@ -129,7 +133,7 @@ def worker(folder, threads, dacc, voxel):
     rows = comm.gather(row, root=0)
     if rank == 0:
         if all(b is not None for b in every):
-            rows[0]["distinct_voxels"] = int(len(np.unique(np.concatenate(every)))) * 4096
+            rows[0]["distinct_voxels"] = int(len(np.unique(np.concatenate(every)))) * per_block
         print(json.dumps(rows))
 
 

@@ -92,13 +92,14 @@ def worker(path, threads, dacc=DACC, voxel=0.0):
     fd = accumulate.GetOutput().GetFieldData()
     rays = fd.GetAbstractArray("RayAlongNormal").GetNumberOfTuples()
     blocks = fd.GetAbstractArray("AccumulationBlocks")  # a grid too large to hold whole
+    held = fd.GetAbstractArray("Accumulation").GetNumberOfTuples() if blocks else 0
     result = {
         "faces": surface.GetNumberOfPolys(),
         "threads": vtkSMPTools.GetEstimatedNumberOfThreads(),
         "backend": vtkSMPTools.GetBackend(),
         "read": read,
         "voxels": dims[0] * dims[1] * dims[2],
-        "held_voxels": blocks.GetNumberOfTuples() * 4096 if blocks else dims[0] * dims[1] * dims[2],
+        "held_voxels": held if blocks else dims[0] * dims[1] * dims[2],
         "peak_mib": peak / 1024.0,
         "rays": rays,
         "graph_vertices": graph.GetOutput().GetNumberOfPoints(),

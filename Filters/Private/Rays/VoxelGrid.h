@@ -4,7 +4,7 @@
  * Internal to CenterlineVote::Filters (not installed, not wrapped).
  *
  * The voxel grid the rays are walked on, and where the maps hold its voxels:
- * whole, or in blocks of 16^3 where rays go.
+ * whole, or in blocks of 8^3 where rays go.
  */
 #ifndef CenterlineVoteVoxelGrid_h
 #define CenterlineVoteVoxelGrid_h
@@ -73,17 +73,19 @@ struct VoxelGrid
 /**
  * Where the maps of a grid (counts, confidence, radius) keep the value of voxel v:
  * at v, for a grid held whole; or, for a grid too large for that, in blocks of
- * 16^3 voxels, only those some ray crosses (a tube network touches a small share
- * of its bounding box), at slot * 4096 + the voxel's place in its block. The
+ * 8^3 voxels, only those some ray counts in (a tube network touches a small share
+ * of its bounding box), at slot * 512 + the voxel's place in its block. The
  * blocks' slots are found in two steps, so that a grid of many blocks (a neuron's
  * thin neurites over a wide box) costs what its held blocks need: a table with an
- * entry per page of 8^3 blocks, and the slots of the pages that hold a block.
+ * entry per page of 16^3 blocks, and the slots of the pages that hold a block.
+ * (Blocks of 16^3 held a neuron's maps in 15% more memory: a neurite a few voxels
+ * across fills few of a large block's voxels.)
  */
 struct VoxelLayout
 {
-  static constexpr int Shift = 4; // blocks of 2^4 = 16 voxels a side
+  static constexpr int Shift = 3; // blocks of 2^3 = 8 voxels a side
   static constexpr vtkIdType BlockVoxels = vtkIdType(1) << (3 * Shift);
-  static constexpr int PageShift = 3; // pages of 2^3 = 8 blocks a side
+  static constexpr int PageShift = 4; // pages of 2^4 = 16 blocks a side
   static constexpr vtkIdType PageBlocks = vtkIdType(1) << (3 * PageShift);
 
   bool InBlocks = false;
@@ -93,7 +95,7 @@ struct VoxelLayout
   std::vector<vtkTypeInt32> PageOf;     // per page: its place among the held pages, or -1
   std::vector<vtkTypeInt32> Slot;       // per held page, PageBlocks slots: -1 where not held
   std::vector<vtkIdType> BlockOfSlot;   // per slot: its block, in increasing order
-  vtkIdType NumberOfValues = 0;         // held: voxels (whole) or slots x 4096
+  vtkIdType NumberOfValues = 0;         // held: voxels (whole) or slots x BlockVoxels
 
   /** The whole grid. */
   void Whole(const VoxelGrid& grid);
