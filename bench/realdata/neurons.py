@@ -83,9 +83,8 @@ def main():
     data = sys.argv[1]
     extra = sys.argv[2:]
     rows = [
-        "| cell | mesh vertices | trace to mesh | trace contacts | cover, one radius"
-        " | cover, one edge | pieces | loops | loops at a contact | vertices | dacc | seconds"
-        " | peak MB |",
+        "| cell | mesh vertices | trace to mesh | %s | vertices | dacc | seconds | peak MB |"
+        % swc.COLUMNS,
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for obj in sorted(glob.glob(os.path.join(data, "obj", "*.obj"))):
@@ -124,17 +123,12 @@ def main():
         s = swc.score(points, edges, xyz, radius, parent, edge)
         dacc = "%.0f" % used["accumulation_distance"]
         rows.append(
-            "| %s | %d | %.2f | %d | %.2f | %.2f | %d | %d | %d | %d | %s | %s | %.0f |"
+            "| %s | %d | %.2f | %s | %d | %s | %s | %.0f |"
             % (
                 name,
                 vertices,
                 trace_to_mesh(obj, xyz, radius, parent, edge),
-                s["contacts"],
-                s["cover_radius"],
-                s["cover_edge"],
-                s["pieces"],
-                s["loops"],
-                s["loops_at_contacts"],
+                swc.cells(s),
                 len(points),
                 dacc,
                 seconds,

@@ -21,6 +21,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, HERE)
+import swc  # noqa: E402  (the scores, shared with neurons.py)
 
 
 def one(data, name):
@@ -28,9 +30,6 @@ def one(data, name):
     import numpy as np
     import skeletor
     import trimesh
-
-    sys.path.insert(0, HERE)
-    import swc
 
     start = time.time()
     obj = os.path.join(data, "obj", name + ".obj")
@@ -46,16 +45,11 @@ def one(data, name):
     s = swc.score(points, edges, xyz, radius, parent, swc.median_edge(obj))
     vertices = sum(1 for l in open(obj) if l.startswith("v "))
     print(
-        "| %s | %d | %d | %.2f | %.2f | %d | %d | %d | %d | %.1f | %.0f |"
+        "| %s | %d | %s | %d | %.1f | %.0f |"
         % (
             name,
             vertices,
-            s["contacts"],
-            s["cover_radius"],
-            s["cover_edge"],
-            s["pieces"],
-            s["loops"],
-            s["loops_at_contacts"],
+            swc.cells(s),
             len(points),
             seconds,
             peak,
@@ -66,8 +60,7 @@ def one(data, name):
 def main():
     data = sys.argv[1]
     rows = [
-        "| cell | mesh vertices | trace contacts | cover, one radius | cover, one edge | pieces"
-        " | loops | loops at a contact | vertices | seconds | peak MB |",
+        "| cell | mesh vertices | %s | vertices | seconds | peak MB |" % swc.COLUMNS,
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for obj in sorted(glob.glob(os.path.join(data, "obj", "*.obj"))):

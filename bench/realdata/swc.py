@@ -78,6 +78,24 @@ def cover(points, edges, xyz, reach):
     return hit / len(xyz)
 
 
+#: The columns of score(), as both tables print them.
+COLUMNS = (
+    "trace contacts | cover, one radius | cover, one edge | pieces | loops | loops at a contact"
+)
+
+
+def cells(s):
+    """score()'s values for a table row, in the order of COLUMNS."""
+    return "%d | %.2f | %.2f | %d | %d | %d" % (
+        s["contacts"],
+        s["cover_radius"],
+        s["cover_edge"],
+        s["pieces"],
+        s["loops"],
+        s["loops_at_contacts"],
+    )
+
+
 def score(points, edges, xyz, radius, parent, edge):
     """The graph (`points`, `edges`) against the skeleton (`xyz`, `radius`,
     `parent`) of a mesh whose median edge is `edge`: the shares of the resolvable
