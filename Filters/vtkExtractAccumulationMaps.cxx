@@ -32,6 +32,15 @@ namespace
 using centerlinevote::VoxelGrid;
 using centerlinevote::VoxelLayout;
 
+// SampleRate as used: at least 1 on each axis.
+void Rates(const int sampleRate[3], int rate[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    rate[a] = std::max(1, sampleRate[a]);
+  }
+}
+
 // The output's whole extent: the voxels of `voi` within `whole` (the input's
 // extent) every `rate` voxels, in steps of `rate`. False when none is left.
 bool SampledBox(const int whole[6], const int voi[6], const int rate[3], int box[6])
@@ -40,9 +49,8 @@ bool SampledBox(const int whole[6], const int voi[6], const int rate[3], int box
   {
     const int lo = std::max(voi[2 * a], whole[2 * a]);
     const int hi = std::min(voi[2 * a + 1], whole[2 * a + 1]);
-    const int r = std::max(1, rate[a]);
-    box[2 * a] = static_cast<int>(std::ceil(static_cast<double>(lo) / r));
-    box[2 * a + 1] = static_cast<int>(std::floor(static_cast<double>(hi) / r));
+    box[2 * a] = static_cast<int>(std::ceil(static_cast<double>(lo) / rate[a]));
+    box[2 * a + 1] = static_cast<int>(std::floor(static_cast<double>(hi) / rate[a]));
     if (lo > hi || box[2 * a] > box[2 * a + 1])
     {
       return false;
@@ -152,11 +160,12 @@ int vtkExtractAccumulationMaps::RequestInformation(
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
   inInfo->Get(vtkDataObject::ORIGIN(), origin);
   inInfo->Get(vtkDataObject::SPACING(), spacing);
-  int box[6] = { 0, -1, 0, -1, 0, -1 };
-  SampledBox(whole, this->VOI, this->SampleRate, box);
+  int rate[3], box[6] = { 0, -1, 0, -1, 0, -1 };
+  Rates(this->SampleRate, rate);
+  SampledBox(whole, this->VOI, rate, box);
   for (int a = 0; a < 3; ++a)
   {
-    spacing[a] *= std::max(1, this->SampleRate[a]);
+    spacing[a] *= rate[a];
   }
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), box, 6);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
@@ -189,7 +198,8 @@ int vtkExtractAccumulationMaps::RequestData(
   VoxelGrid grid;
   VoxelLayout layout;
   std::vector<vtkDataArray*> maps;
-  int whole[6] = { 0, -1, 0, -1, 0, -1 }, box[6] = { 0, -1, 0, -1, 0, -1 };
+  int whole[6] = { 0, -1, 0, -1, 0, -1 }, box[6] = { 0, -1, 0, -1, 0, -1 }, rate[3];
+  Rates(this->SampleRate, rate);
   if (!image || image->GetNumberOfPoints() == 0)
   {
     error = "The input image is empty";
@@ -214,7 +224,7 @@ int vtkExtractAccumulationMaps::RequestData(
       error = "The input image has no maps (Accumulation, Confidence, Radius): connect the "
               "output of Normal Accumulation or Accumulation Confidence";
     }
-    else if (!SampledBox(whole, this->VOI, this->SampleRate, box))
+    else if (!SampledBox(whole, this->VOI, rate, box))
     {
       std::ostringstream msg;
       msg << "The VOI (" << this->VOI[0] << ", " << this->VOI[1] << ", " << this->VOI[2] << ", "
@@ -230,7 +240,7 @@ int vtkExtractAccumulationMaps::RequestData(
       msg << "The box would have " << static_cast<vtkIdType>(CountOf(box))
           << " voxels, more than MaximumNumberOfVoxels (" << this->MaximumNumberOfVoxels
           << "): raise SampleRate to at least "
-          << static_cast<int>(std::ceil(std::cbrt(over) * std::max(1, this->SampleRate[0])))
+          << static_cast<int>(std::ceil(std::cbrt(over) * rate[0]))
           << " on each axis, set a smaller VOI, or raise MaximumNumberOfVoxels";
       error = msg.str();
     }
@@ -251,17 +261,8 @@ int vtkExtractAccumulationMaps::RequestData(
     piece[2 * a + 1] = std::min(piece[2 * a + 1], box[2 * a + 1]);
   }
   const int first[3] = { whole[0], whole[2], whole[4] };
-  const int rate[3] = { std::max(1, this->SampleRate[0]), std::max(1, this->SampleRate[1]),
-    std::max(1, this->SampleRate[2]) };
-  double origin[3], spacing[3];
-  image->GetOrigin(origin);
-  image->GetSpacing(spacing);
-  for (int a = 0; a < 3; ++a)
-  {
-    spacing[a] *= rate[a];
-  }
-  output->SetOrigin(origin);
-  output->SetSpacing(spacing);
+  output->SetOrigin(outInfo->Get(vtkDataObject::ORIGIN())); // (as RequestInformation said)
+  output->SetSpacing(outInfo->Get(vtkDataObject::SPACING()));
   output->SetExtent(piece);
   const vtkIdType nMine = static_cast<vtkIdType>(CountOf(piece));
 

@@ -36,41 +36,29 @@ Ranks::Ranks(vtkMultiProcessController* controller)
 
 namespace
 {
-// Element-wise `operation` over the processes, in place, in slices.
+// Element-wise `operation` over the processes, in place, in slices: on every
+// process, or onto `root` only (the others' values are left as they were).
 template <typename T>
-void Reduce(vtkMultiProcessController* controller, T* values, vtkIdType n, int operation)
+void Reduce(
+  vtkMultiProcessController* controller, T* values, vtkIdType n, int operation, int root = -1)
 {
   if (!controller)
   {
     return;
   }
-  std::vector<T> all(static_cast<size_t>(std::min(n, Slice)));
+  const bool mine = root < 0 || controller->GetLocalProcessId() == root;
+  std::vector<T> all(static_cast<size_t>(std::min(n, Slice))); // (read where `mine`)
   for (vtkIdType begin = 0; begin < n; begin += Slice)
   {
     const vtkIdType length = std::min(Slice, n - begin);
-    controller->AllReduce(values + begin, all.data(), length, operation);
-    std::copy(all.begin(), all.begin() + length, values + begin);
-  }
-}
-}
-
-namespace
-{
-// Element-wise `operation` over the processes onto `root`, in place there, in slices.
-template <typename T>
-void ReduceOnto(
-  vtkMultiProcessController* controller, T* values, vtkIdType n, int operation, int root)
-{
-  if (!controller)
-  {
-    return;
-  }
-  const bool mine = controller->GetLocalProcessId() == root;
-  std::vector<T> all(static_cast<size_t>(std::min(n, Slice))); // (read on `root` only)
-  for (vtkIdType begin = 0; begin < n; begin += Slice)
-  {
-    const vtkIdType length = std::min(Slice, n - begin);
-    controller->Reduce(values + begin, all.data(), length, operation, root);
+    if (root < 0)
+    {
+      controller->AllReduce(values + begin, all.data(), length, operation);
+    }
+    else
+    {
+      controller->Reduce(values + begin, all.data(), length, operation, root);
+    }
     if (mine)
     {
       std::copy(all.begin(), all.begin() + length, values + begin);
@@ -81,12 +69,12 @@ void ReduceOnto(
 
 void Ranks::MaxOnto(vtkTypeUInt32* values, vtkIdType n, int root) const
 {
-  ReduceOnto(this->Controller, values, n, vtkCommunicator::MAX_OP, root);
+  Reduce(this->Controller, values, n, vtkCommunicator::MAX_OP, root);
 }
 
 void Ranks::MaxOnto(float* values, vtkIdType n, int root) const
 {
-  ReduceOnto(this->Controller, values, n, vtkCommunicator::MAX_OP, root);
+  Reduce(this->Controller, values, n, vtkCommunicator::MAX_OP, root);
 }
 
 void Ranks::Sum(vtkTypeUInt32* values, vtkIdType n) const
