@@ -11,13 +11,15 @@ level-set image they came from (given to the composite as an image). Scores, in 
 VMTK's centerline (its MaximumInscribedSphereRadius at the nearest point):
   p95 / max   distance from our vertices to VMTK's centerline;
   p95 within  the same over the vertices alongside VMTK's lines, not beyond their
-              ends (VMTK stops about a radius short of a cap or rim, where its
-              inscribed sphere touches it; the rims score the ends there);
+              ends (the rims score the ends there);
   rims        on a surface with open ends: the distance from each rim's centre (its
               boundary loop's centroid) to the nearest end vertex, in units of the
               rim's mean radius; the largest over the rims (issue 14: within 0.1);
   cover       share of VMTK's centerline points within one radius of our graph;
   ends, junc  degree-1 and degree-3+ vertices (the aorta: 3 ends, 1 junction).
+Under the table, for a surface with open ends: how far VMTK's centerline passes from
+each rim's centre, in its local radius (VMTK's line ends near the rims but beside
+their centres: a graph whose end vertices are at the centres is that far from it).
 Extra arguments after DATA are passed to extract_centerline as name=value. With
 --vmtk (the Python of a venv with `pip install vmtk`, see ../shared/TOOLCHAIN.md),
 VMTK's seedless network centerlines (bench/realdata/vmtk_centerlines.py) are scored
@@ -79,9 +81,9 @@ def segments(poly, ends=None):
     return points, np.array(a, int), np.array(b, int)
 
 
-def rim_error(surface, ends):
-    """The largest, over the surface's open rims, of the distance from the rim's centre to
-    the nearest of the graph's `ends` (their points), in rim radii; None for a closed surface."""
+def rims_of(surface):
+    """The surface's open rims (loops of its boundary edges): their centres (the loops'
+    centroids) and mean radii; empty for a closed surface."""
     from vtkmodules.vtkFiltersCore import vtkFeatureEdges, vtkPolyDataConnectivityFilter
 
     edges = vtkFeatureEdges()
@@ -95,18 +97,39 @@ def rim_error(surface, ends):
     loops.SetExtractionModeToAllRegions()
     loops.ColorRegionsOn()
     loops.Update()
-    rims = loops.GetOutput()
-    if rims.GetNumberOfPoints() == 0:
-        return None
-    points = vtk_to_numpy(rims.GetPoints().GetData()).astype(float)
-    region = vtk_to_numpy(rims.GetPointData().GetArray("RegionId"))
-    worst = 0.0
+    found = loops.GetOutput()
+    if found.GetNumberOfPoints() == 0:
+        return []
+    points = vtk_to_numpy(found.GetPoints().GetData()).astype(float)
+    region = vtk_to_numpy(found.GetPointData().GetArray("RegionId"))
+    rims = []
     for r in np.unique(region):
         loop = points[region == r]
         centre = loop.mean(axis=0)
-        radius = np.linalg.norm(loop - centre, axis=1).mean()
-        worst = max(worst, np.linalg.norm(ends - centre, axis=1).min() / radius)
-    return worst
+        rims.append((centre, np.linalg.norm(loop - centre, axis=1).mean()))
+    return rims
+
+
+def rim_error(surface, ends):
+    """The largest, over the surface's open rims, of the distance from the rim's centre to
+    the nearest of the graph's `ends` (their points), in rim radii; None for a closed surface."""
+    rims = rims_of(surface)
+    if not rims:
+        return None
+    return max(np.linalg.norm(ends - centre, axis=1).min() / radius for centre, radius in rims)
+
+
+def reference_at_rims(surface, reference):
+    """The distances from the surface's rim centres to VMTK's centerline, in units of
+    its local radius (sorted; empty for a closed surface): how far a graph whose ends
+    are at the rims' centres must be from VMTK's line there."""
+    rp, ra, rb = segments(reference)
+    radius = vtk_to_numpy(reference.GetPointData().GetArray("MaximumInscribedSphereRadius"))
+    found = []
+    for centre, _ in rims_of(surface):
+        d, k, t = nearest_on(rp, ra, rb, centre)
+        found.append(d / ((1 - t) * radius[ra[k]] + t * radius[rb[k]]))
+    return sorted(found)
 
 
 def nearest_on(points, a, b, q):
@@ -247,6 +270,7 @@ def main():
         "| surface | tool | p95 | max | p95 within | rims | cover | ends | junctions | vertices | seconds |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
+    notes = []
     for name in ("aorta-surface.vtp", "aorta-surface-open-ends.stl", "aorta-final-levelset.mha"):
         path = os.path.join(data, name)
         surface = read(path)
@@ -270,11 +294,22 @@ def main():
             s = score(lines, reference, surface)
             rows.append(row(name, "VMTK vmtkCenterlinesNetwork", s, seconds))
             print(rows[-1], flush=True)
+        offsets = reference_at_rims(surface, reference) if not name.endswith(".mha") else []
+        if offsets:
+            notes.append(
+                "%s: VMTK's centerline passes %s local radius from the rims' centres"
+                % (name, ", ".join("%.2f" % d for d in offsets))
+            )
+            print(notes[-1], flush=True)
     results = os.path.join(HERE, "..", "results", "aorta.md")
     with open(results, "a") as f:
         f.write(
-            "\n## %s\n\n%s\n"
-            % (" ".join("%s=%s" % kv for kv in extra.items()) or "defaults", "\n".join(rows))
+            "\n## %s\n\n%s\n%s"
+            % (
+                " ".join("%s=%s" % kv for kv in extra.items()) or "defaults",
+                "\n".join(rows),
+                "".join("\n%s\n" % n for n in notes),
+            )
         )
 
 
