@@ -459,7 +459,7 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
   else
   {
     std::vector<double> xyz(samples.Origins.begin(), samples.Origins.end());
-    std::vector<float> normals(samples.Normals);
+    std::vector<float> normals(samples.Normals.begin(), samples.Normals.end());
     for (vtkIdType g = 0; g < nGhosts; ++g)
     {
       xyz.insert(xyz.end(), &ghosts[6 * g], &ghosts[6 * g] + 3);
@@ -478,6 +478,7 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
   // Each sample's normal is written in place, once read: a sample is in one cell,
   // and the fits read the cells' normals, not the samples' (a copy of the normals
   // was 12 bytes a point of a dense cloud).
+  std::vector<float>& normals = samples.Normals.Own();
   vtkSMPThreadLocalObject<vtkIdList> neighbours;
   const bool done = ForInBatches(
     cells.GetNumberOfCells(),
@@ -578,7 +579,7 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
           }
           for (int a = 0; a < 3; ++a)
           {
-            samples.Normals[3 * *s + a] = static_cast<float>(sum[a]);
+            normals[3 * *s + a] = static_cast<float>(sum[a]);
           }
         }
       }

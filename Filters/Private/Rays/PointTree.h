@@ -3,7 +3,7 @@
 /**
  * Internal to CenterlineVote::Filters (not installed, not wrapped).
  *
- * A k-d tree over a copy of points, for the neighbour queries of the normal
+ * A k-d tree over points, for the neighbour queries of the normal
  * fitting (NormalFitting, over cells) and of a bare cloud's normals (RaySamples).
  * A k-d tree, not vtkStaticPointLocator: uniform bins over the bounding box hold
  * thousands of points each where thin tubes cross a wide box (a neuron).
@@ -11,27 +11,30 @@
 #ifndef CenterlineVotePointTree_h
 #define CenterlineVotePointTree_h
 
+#include "vtkDoubleArray.h"
 #include "vtkKdTreePointLocator.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
-#include <algorithm>
-
 namespace centerlinevote
 {
 
 /**
- * The tree of `n` points (3 coordinates each, copied), built on this thread: its
- * queries are then thread safe.
+ * The tree of `n` points (3 coordinates each), built on this thread: its queries
+ * are then thread safe. The points are read where they are, not copied (a copy was
+ * 24 bytes a ray of a neuron, a seventh of the memory while the normals were
+ * fitted): they must outlive the tree, unchanged.
  */
 inline vtkSmartPointer<vtkKdTreePointLocator> PointTree(const double* xyz, vtkIdType n)
 {
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  // (Only read: the array does not own them, and nothing writes through it.)
+  coordinates->SetArray(const_cast<double*>(xyz), 3 * n, /*save=*/1);
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  std::copy(xyz, xyz + 3 * n, static_cast<double*>(points->GetVoidPointer(0)));
+  points->SetData(coordinates);
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(points);
   auto locator = vtkSmartPointer<vtkKdTreePointLocator>::New();

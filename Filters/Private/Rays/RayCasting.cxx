@@ -70,11 +70,9 @@ bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& ca
         std::to_string(rays.SurfaceCells) + ": connect the same surface that was accumulated";
       return false;
     }
-    const vtkIdType nBits = rays.AlongNormal->GetNumberOfTuples();
     casting.Samples = RaySamples();
     casting.Samples.Origins.Lend(rays.Origins); // (the image's own: no copy)
-    casting.Samples.Normals.assign(
-      rays.Normals->GetPointer(0), rays.Normals->GetPointer(0) + 3 * nBits);
+    casting.Samples.Normals.Lend(rays.Normals);
   }
   else if (ranks.Parallel())
   {

@@ -40,26 +40,6 @@
 namespace centerlinevote
 {
 
-void SampleOrigins::Lend(vtkDoubleArray* array)
-{
-  this->Owned = std::vector<double>();
-  this->Lent = array;
-  this->LentValues = array->GetPointer(0);
-  this->LentSize = static_cast<std::size_t>(3 * array->GetNumberOfTuples());
-}
-
-std::vector<double>& SampleOrigins::Own()
-{
-  if (this->Lent)
-  {
-    this->Owned.assign(this->LentValues, this->LentValues + this->LentSize);
-    this->Lent = nullptr;
-    this->LentValues = nullptr;
-    this->LentSize = 0;
-  }
-  return this->Owned;
-}
-
 namespace
 {
 
@@ -141,6 +121,7 @@ bool EstimateNormals(
 {
   const vtkIdType n = samples.GetNumberOfSamples();
   const vtkSmartPointer<vtkKdTreePointLocator> locator = PointTree(samples.Origins.data(), n);
+  std::vector<float>& normals = samples.Normals.Own();
   vtkSMPThreadLocalObject<vtkIdList> nearest;
   return ForInBatches(
     n,
@@ -172,7 +153,7 @@ bool EstimateNormals(
           Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
         for (int a = 0; a < 3; ++a)
         {
-          samples.Normals[3 * s + a] = static_cast<float>(normal[a]);
+          normals[3 * s + a] = static_cast<float>(normal[a]);
         }
       }
     },
@@ -205,7 +186,7 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
     samples.FromPointCloud = true;
     samples.NormalsEstimated = true;
     TakePoints(input->GetPoints(), samples.Origins);
-    samples.Normals.assign(3 * n, 0.0f);
+    samples.Normals.Own().assign(3 * n, 0.0f);
     return true;
   }
   std::vector<char> valid(n);
@@ -240,7 +221,8 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
     own.resize(3 * count);
     xyz = own.data();
   }
-  samples.Normals.resize(3 * count);
+  std::vector<float>& unit = samples.Normals.Own();
+  unit.resize(3 * count);
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -260,7 +242,7 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
         Normalize(v);
         for (int a = 0; a < 3; ++a)
         {
-          samples.Normals[3 * s + a] = static_cast<float>(v[a]);
+          unit[3 * s + a] = static_cast<float>(v[a]);
         }
       }
     });
@@ -431,7 +413,8 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   std::vector<double>& own = samples.Origins.Own();
   own.resize(3 * total);
   double* const xyz = own.data();
-  samples.Normals.resize(3 * total);
+  std::vector<float>& normals = samples.Normals.Own();
+  normals.resize(3 * total);
   constexpr double alpha1 = 0.7548776662466927;
   constexpr double alpha2 = 0.5698402909980532;
   return ForInBatches(
@@ -458,7 +441,7 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
             PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), xyz + 3 * s);
             for (int q = 0; q < 3; ++q)
             {
-              samples.Normals[3 * s + q] = static_cast<float>(n[q]);
+              normals[3 * s + q] = static_cast<float>(n[q]);
             }
           }
         }
@@ -502,6 +485,7 @@ bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   if (!keep.empty())
   {
     // (The kept origins in a vector of their own: the cloud's points may be lent.)
+    std::vector<float>& normals = samples.Normals.Own();
     std::vector<double> origins;
     origins.reserve(3 * std::count(keep.begin(), keep.end(), 1));
     vtkIdType kept = 0;
@@ -510,13 +494,13 @@ bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
       if (keep[s])
       {
         origins.insert(origins.end(), &samples.Origins[3 * s], &samples.Origins[3 * s] + 3);
-        std::copy_n(&samples.Normals[3 * s], 3, &samples.Normals[3 * kept]);
+        std::copy_n(&normals[3 * s], 3, &normals[3 * kept]);
         ++kept;
       }
     }
     samples.Thinned = samples.GetNumberOfSamples() - kept;
     samples.Origins.Own().swap(origins);
-    samples.Normals.resize(3 * kept);
+    normals.resize(3 * kept);
   }
   return true;
 }

@@ -12,12 +12,13 @@
 #include "Private/Pipeline/Requests.h"
 #include "Private/Rays/VoxelGrid.h"
 
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkSmartPointer.h"
 
 #include <string>
 #include <vector>
 
-class vtkDoubleArray;
 class vtkPolyData;
 
 namespace centerlinevote
@@ -25,36 +26,58 @@ namespace centerlinevote
 class Ranks;
 
 /**
- * The samples' positions, 3 doubles a sample: held here, or lent by a point cloud
- * whose points are doubles (its own array, held alive here: a dense cloud's points
- * are most of the memory, so they are not copied). Read like a vector; written only
- * through Own, which copies what was lent first.
+ * Values of the samples (3 a sample), of type T: held here, or lent by a VTK array
+ * of T (ArrayT, held alive here), not copied: a dense cloud's points are most of the
+ * memory, and an image's rays are read by the next filters where they are. Read
+ * like a vector; written only through Own, which copies what was lent first.
  */
-class SampleOrigins
+template <typename T, typename ArrayT>
+class SampleValues
 {
 public:
-  const double& operator[](std::size_t i) const { return this->data()[i]; }
-  const double* data() const { return this->LentValues ? this->LentValues : this->Owned.data(); }
+  const T& operator[](std::size_t i) const { return this->data()[i]; }
+  const T* data() const { return this->LentValues ? this->LentValues : this->Owned.data(); }
   std::size_t size() const { return this->LentValues ? this->LentSize : this->Owned.size(); }
-  const double* begin() const { return this->data(); }
-  const double* end() const { return this->data() + this->size(); }
-  /** Read `array`'s values (3 components) from now on, without a copy. */
-  void Lend(vtkDoubleArray* array);
+  const T* begin() const { return this->data(); }
+  const T* end() const { return this->data() + this->size(); }
+  /** Read `array`'s values from now on, without a copy. */
+  void Lend(ArrayT* array)
+  {
+    this->Owned = std::vector<T>();
+    this->Lent = array;
+    this->LentValues = array->GetPointer(0);
+    this->LentSize = static_cast<std::size_t>(array->GetNumberOfValues());
+  }
   /** The values to write: those held here (a lent array is copied here first). */
-  std::vector<double>& Own();
+  std::vector<T>& Own()
+  {
+    if (this->Lent)
+    {
+      this->Owned.assign(this->LentValues, this->LentValues + this->LentSize);
+      this->Lent = nullptr;
+      this->LentValues = nullptr;
+      this->LentSize = 0;
+    }
+    return this->Owned;
+  }
 
 private:
-  std::vector<double> Owned;
-  vtkSmartPointer<vtkDoubleArray> Lent;
-  const double* LentValues = nullptr;
+  std::vector<T> Owned;
+  vtkSmartPointer<ArrayT> Lent;
+  const T* LentValues = nullptr;
   std::size_t LentSize = 0;
 };
+
+/** The samples' positions, 3 doubles a sample (a cloud's own points, when doubles). */
+using SampleOrigins = SampleValues<double, vtkDoubleArray>;
+/** The samples' normals, 3 floats a sample, unit length. */
+using SampleNormals = SampleValues<float, vtkFloatArray>;
 
 /** Where rays start and the normal they were given there (unit, not yet oriented). */
 struct RaySamples
 {
-  SampleOrigins Origins;      // 3 per sample
-  std::vector<float> Normals; // 3 per sample, unit length
+  SampleOrigins Origins; // 3 per sample
+  SampleNormals Normals; // 3 per sample, unit length
   /** The area of the surface sampled (0 for a point cloud). */
   double SurfaceArea = 0;
   /** True when the samples are the points of a point cloud. */
