@@ -19,9 +19,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <initializer_list>
+#include <random>
 #include <vector>
 
 using namespace centerlinevote::graph;
@@ -607,6 +609,67 @@ TEST(GraphStages, TraceBranchesSplitsAtJunctionsAndKeepsRingsWhole)
   EXPECT_EQ(loops[0].front(), loops[0].back());
 }
 
+TEST(GraphStages, ASetFindsTheNeighboursOfItsVoxelsInTheGrid)
+{
+  // A random half of the voxels of a 13 x 9 x 7 grid (rows cut by its faces):
+  // every voxel's 26 neighbours, found through the rows, are those a search of the
+  // whole set finds at its offsets, and none across the grid's faces; and all
+  // of them at once.
+  centerlinevote::VoxelGrid grid;
+  grid.Dimensions[0] = 13;
+  grid.Dimensions[1] = 9;
+  grid.Dimensions[2] = 7;
+  VoxelSet set;
+  std::mt19937 random(5);
+  for (vtkIdType v = 0; v < 13 * 9 * 7; ++v)
+  {
+    if (random() % 2 == 0)
+    {
+      set.Voxels.push_back(v);
+    }
+  }
+  set.IndexRows(grid);
+  vtkIdType found = 0;
+  for (size_t i = 0; i < set.GetNumberOfVoxels(); ++i)
+  {
+    const vtkIdType v = set.Voxels[i];
+    const int c[3] = { static_cast<int>(v % 13), static_cast<int>((v / 13) % 9),
+      static_cast<int>(v / (13 * 9)) };
+    std::vector<int32_t> expectedAll;
+    for (int k = 0; k < 26; ++k)
+    {
+      const int* o = Neighbours26.Offset[k];
+      const int x = c[0] + o[0], y = c[1] + o[1], z = c[2] + o[2];
+      const bool inside = x >= 0 && y >= 0 && z >= 0 && x < 13 && y < 9 && z < 7;
+      const int32_t expected = inside ? set.Find(x + 13 * (y + 9 * z)) : -1;
+      ASSERT_EQ(set.Neighbour(static_cast<int32_t>(i), k), expected)
+        << "voxel " << v << " offset " << o[0] << " " << o[1] << " " << o[2];
+      found += expected >= 0;
+      if (expected >= 0)
+      {
+        expectedAll.push_back(expected);
+      }
+    }
+    // All of them at once, each once (in another order).
+    std::vector<int32_t> visited;
+    set.ForEachNeighbour(static_cast<int32_t>(i), [&](int32_t j) { visited.push_back(j); });
+    std::sort(visited.begin(), visited.end());
+    std::sort(expectedAll.begin(), expectedAll.end());
+    ASSERT_EQ(visited, expectedAll) << "voxel " << v;
+  }
+  EXPECT_GT(found, 1000);
+  // The first six share a face, 2 a + side.
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      const int* o = Neighbours26.Offset[2 * a + side];
+      EXPECT_EQ(std::abs(o[0]) + std::abs(o[1]) + std::abs(o[2]), 1);
+      EXPECT_EQ(o[a], side == 0 ? -1 : 1);
+    }
+  }
+}
+
 TEST(GraphStages, FastMarchingOnAStraightRowIsTheDistanceInVoxels)
 {
   Maps maps;
@@ -619,12 +682,7 @@ TEST(GraphStages, FastMarchingOnAStraightRowIsTheDistanceInVoxels)
   {
     set.Voxels.push_back(i);
   }
-  set.Neighbours.assign(26 * 20, -1);
-  for (int i = 0; i < 20; ++i)
-  {
-    set.Neighbours[26 * i + 0] = i > 0 ? i - 1 : -1;
-    set.Neighbours[26 * i + 1] = i < 19 ? i + 1 : -1;
-  }
+  set.IndexRows(maps.Grid);
   const std::vector<double> t = FastMarching(set, { 3 });
   for (int i = 0; i < 20; ++i)
   {

@@ -31,14 +31,14 @@ Graph BandGraph(const VoxelSet& set, const VoxelGrid& grid, const std::vector<do
     {
       continue;
     }
-    for (int k = 0; k < 26; ++k)
-    {
-      const int32_t j = set.Neighbours[26 * i + k];
-      if (j > static_cast<int32_t>(i) && band[j] == band[i])
+    set.ForEachNeighbour(static_cast<int32_t>(i),
+      [&](int32_t j)
       {
-        pieces.Union(static_cast<int32_t>(i), j);
-      }
-    }
+        if (j > static_cast<int32_t>(i) && band[j] == band[i])
+        {
+          pieces.Union(static_cast<int32_t>(i), j);
+        }
+      });
   }
   Graph graph;
   vertexOfVoxel.assign(n, -1);
@@ -79,15 +79,15 @@ Graph BandGraph(const VoxelSet& set, const VoxelGrid& grid, const std::vector<do
     {
       continue;
     }
-    for (int k = 0; k < 26; ++k)
-    {
-      const int32_t j = set.Neighbours[26 * i + k];
-      if (j >= 0 && band[j] == band[i] + 1)
+    set.ForEachNeighbour(static_cast<int32_t>(i),
+      [&](int32_t j)
       {
-        const int32_t a = vertexOfVoxel[i], b = vertexOfVoxel[j];
-        graph.Edges.emplace_back(std::min(a, b), std::max(a, b));
-      }
-    }
+        if (band[j] == band[i] + 1)
+        {
+          const int32_t a = vertexOfVoxel[i], b = vertexOfVoxel[j];
+          graph.Edges.emplace_back(std::min(a, b), std::max(a, b));
+        }
+      });
   }
   graph.SortEdges();
   return graph;

@@ -18,35 +18,55 @@ namespace centerlinevote
 namespace graph
 {
 
-namespace
+void VoxelSet::IndexRows(const VoxelGrid& grid)
 {
-struct Offsets
-{
-  int Offset[26][3];
-  Offsets()
+  const vtkIdType nx = grid.Dimensions[0];
+  const vtkIdType ny = grid.Dimensions[1];
+  const vtkIdType nz = grid.Dimensions[2];
+  this->Nx = nx;
+  this->Nxy = nx * ny;
+  const size_t n = this->Voxels.size();
+  this->RowOf.resize(n);
+  this->RowStarts.clear();
+  std::vector<vtkIdType> keys; // per row: y + ny z
+  for (size_t i = 0; i < n; ++i)
   {
-    int n = 0;
-    const int faces[6][3] = { { -1, 0, 0 }, { 1, 0, 0 }, { 0, -1, 0 }, { 0, 1, 0 }, { 0, 0, -1 },
-      { 0, 0, 1 } };
-    for (const auto& f : faces)
+    const vtkIdType key = this->Voxels[i] / nx;
+    if (keys.empty() || keys.back() != key)
     {
-      std::copy(f, f + 3, this->Offset[n++]);
+      keys.push_back(key);
+      this->RowStarts.push_back(static_cast<int32_t>(i));
     }
-    for (int z = -1; z <= 1; ++z)
-      for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x)
+    this->RowOf[i] = static_cast<int32_t>(keys.size() - 1);
+  }
+  this->RowStarts.push_back(static_cast<int32_t>(n));
+  const size_t rows = keys.size();
+  this->RowNeighbours.assign(8 * rows, -1);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(rows),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType r = b; r < e; ++r)
+      {
+        const vtkIdType y = keys[r] % ny, z = keys[r] / ny;
+        for (int dz = -1; dz <= 1; ++dz)
         {
-          if (std::abs(x) + std::abs(y) + std::abs(z) > 1)
+          for (int dy = -1; dy <= 1; ++dy)
           {
-            this->Offset[n][0] = x;
-            this->Offset[n][1] = y;
-            this->Offset[n][2] = z;
-            ++n;
+            if ((dy == 0 && dz == 0) || y + dy < 0 || y + dy >= ny || z + dz < 0 || z + dz >= nz)
+            {
+              continue;
+            }
+            const vtkIdType key = (y + dy) + ny * (z + dz);
+            const auto it = std::lower_bound(keys.begin(), keys.end(), key);
+            if (it != keys.end() && *it == key)
+            {
+              this->RowNeighbours[8 * r + RowSlot(dy, dz)] =
+                static_cast<int32_t>(it - keys.begin());
+            }
           }
         }
-  }
-};
-const Offsets offsets;
+      }
+    });
 }
 
 double Maps::Value(vtkDataArray* map, vtkIdType v) const
@@ -121,37 +141,7 @@ bool Dilate(const std::vector<vtkIdType>& confident, const Maps& maps, double ra
     set = VoxelSet();
     return false;
   }
-  // The neighbours: for each of the 26 offsets, the voxels' neighbour ids grow
-  // with theirs, so one sweep along the sorted voxels finds them all.
-  set.Neighbours.assign(26 * n, -1);
-  vtkSMPTools::For(0, 26,
-    [&](vtkIdType first, vtkIdType last)
-    {
-      for (vtkIdType k = first; k < last; ++k)
-      {
-        const int* o = offsets.Offset[k];
-        size_t at = 0;
-        for (size_t i = 0; i < n; ++i)
-        {
-          int c[3];
-          grid.Coordinates(set.Voxels[i], c);
-          const int x = c[0] + o[0], y = c[1] + o[1], z = c[2] + o[2];
-          if (!grid.Contains(x, y, z))
-          {
-            continue;
-          }
-          const vtkIdType w = grid.Id(x, y, z);
-          while (at < n && set.Voxels[at] < w)
-          {
-            ++at;
-          }
-          if (at < n && set.Voxels[at] == w)
-          {
-            set.Neighbours[26 * i + k] = static_cast<int32_t>(at);
-          }
-        }
-      }
-    });
+  set.IndexRows(grid);
   set.Accumulation.resize(n);
   set.Confidence.resize(n);
   set.Radius.resize(n);

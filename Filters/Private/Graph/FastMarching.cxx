@@ -38,7 +38,7 @@ std::vector<double> FastMarching(const VoxelSet& set, const std::vector<int32_t>
     known[i] = 1;
     for (int k = 0; k < 6; ++k)
     {
-      const int32_t j = set.Neighbours[26 * i + k];
+      const int32_t j = set.Neighbour(static_cast<int32_t>(i), k);
       if (j < 0 || known[j])
       {
         continue;
@@ -50,7 +50,7 @@ std::vector<double> FastMarching(const VoxelSet& set, const std::vector<int32_t>
         m[a] = inf;
         for (int side = 0; side < 2; ++side)
         {
-          const int32_t q = set.Neighbours[26 * j + 2 * a + side];
+          const int32_t q = set.Neighbour(j, 2 * a + side);
           if (q >= 0 && known[q])
           {
             m[a] = std::min(m[a], t[q]);

@@ -17,7 +17,7 @@ std::vector<int32_t> Seeds(const VoxelSet& set, vtkIdType minimumConfident)
   {
     for (int k = 0; k < 6; ++k)
     {
-      const int32_t j = set.Neighbours[26 * i + k];
+      const int32_t j = set.Neighbour(static_cast<int32_t>(i), k);
       if (j > static_cast<int32_t>(i))
       {
         parts.Union(static_cast<int32_t>(i), j);
