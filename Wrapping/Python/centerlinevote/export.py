@@ -4,9 +4,9 @@
 
 def graph_to_dict(graph):
     """The graph as plain Python: nodes (position, radius, confidence, degree),
-    edges (pairs of node ids) and branches (node ids along each polyline, length)."""
-    from vtkmodules.util import numpy_support
-
+    edges (pairs of node ids) and branches (node ids along each polyline, length).
+    Read through VTK's arrays, not numpy: importing numpy alone took 21 MB, a tenth of
+    the command line tool's peak on a neuron."""
     points = graph.GetPoints()
     pd = graph.GetPointData()
     radius = pd.GetArray("Radius")
@@ -29,11 +29,14 @@ def graph_to_dict(graph):
     branches, edges = [], set()
     lines = graph.GetLines()
     if lines is not None and lines.GetNumberOfCells() > 0:
-        offsets = numpy_support.vtk_to_numpy(lines.GetOffsetsArray())
-        connectivity = numpy_support.vtk_to_numpy(lines.GetConnectivityArray())
+        offsets = lines.GetOffsetsArray()
+        connectivity = lines.GetConnectivityArray()
         first_line = graph.GetNumberOfVerts()
         for c in range(lines.GetNumberOfCells()):
-            chain = [int(v) for v in connectivity[offsets[c] : offsets[c + 1]]]
+            chain = [
+                int(connectivity.GetValue(k))
+                for k in range(offsets.GetValue(c), offsets.GetValue(c + 1))
+            ]
             for a, b in zip(chain, chain[1:]):
                 edges.add((min(a, b), max(a, b)))
             branches.append(
