@@ -84,8 +84,15 @@ Graph BandGraph(const VoxelSet& set, const VoxelGrid& grid, const std::vector<do
       {
         if (band[j] == band[i] + 1)
         {
+          // (Neighbouring voxels join the same two pieces: an edge already the
+          // last one found is not listed again, a neuron's 1.5 million voxel
+          // pairs were 12 MB at the graph stage's peak.)
           const int32_t a = vertexOfVoxel[i], b = vertexOfVoxel[j];
-          graph.Edges.emplace_back(std::min(a, b), std::max(a, b));
+          const std::pair<int32_t, int32_t> edge(std::min(a, b), std::max(a, b));
+          if (graph.Edges.empty() || graph.Edges.back() != edge)
+          {
+            graph.Edges.push_back(edge);
+          }
         }
       });
   }
