@@ -190,7 +190,10 @@ int vtkGeodesicCenterlineGraph::RequestData(
     graph::PlaceEndsAtRims(g, withoutCaps, surface, ranks);
   }
   this->UpdateProgress(0.7);
-  graph::JoinGaps(g, this->GapLength, scales.SmallestRepair);
+  // (The surface's resolution: pieces whose tubes come closer are one, see JoinGaps.)
+  const double resolution =
+    surface ? centerlinevote::MedianEdgeLength(surface, maps.Grid.Spacing, ranks) : 0.0;
+  graph::JoinGaps(g, this->GapLength, scales.SmallestRepair, resolution);
   graph::MergeJunctions(g);
   const std::vector<int32_t> formerJunctions =
     graph::PruneSpurs(g, this->SpurLength, scales.SmallestRepair);

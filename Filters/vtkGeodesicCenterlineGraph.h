@@ -114,8 +114,13 @@ public:
    * radii together), whichever way it faces, where its piece leaves the other (a
    * branch that lost its junction). A gap within one piece closes a loop only
    * between two free ends that face each other, and if the loop is longer than the
-   * tube's circumference. In [0, 100]; default 2, 0 joins nothing. Two separate
-   * tubes whose axes come that close would be touching.
+   * tube's circumference. With the surface connected, pieces whose tubes come
+   * closer than its median edge length (their axes closer than their radii and
+   * that) are joined too, at their closest vertices: the surface cannot show a
+   * narrower gap (a neuron's mesh of 30 to 90 pieces); not a piece that runs
+   * alongside the other (every vertex that close to it, over more than its tube's
+   * width). In [0, 100]; default 2, 0 joins nothing. Two separate tubes whose axes
+   * come that close would be touching.
    */
   vtkSetClampMacro(GapLength, double, 0.0, 100.0);
   vtkGetMacro(GapLength, double);

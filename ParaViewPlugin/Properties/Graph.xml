@@ -27,7 +27,7 @@
       <DoubleVectorProperty name="GapLength" command="SetGapLength" number_of_elements="1"
                             default_values="2" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100" />
-        <Documentation>Pieces of one axis broken by a gap (holes in the scan) are joined where a free end points at another piece closer than this many radii (or geodesic steps, for tubes thinner than a step), or lies within another piece's tube where its piece leaves that one (default 2; 0 joins nothing).</Documentation>
+        <Documentation>Pieces of one axis broken by a gap (holes in the scan) are joined where a free end points at another piece closer than this many radii (or geodesic steps, for tubes thinner than a step), or lies within another piece's tube where its piece leaves that one; with the Surface connected, pieces whose tubes come closer than the surface's median edge length, unless one runs alongside the other (default 2; 0 joins nothing).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="BranchSmoothing" command="SetBranchSmoothing" number_of_elements="1"
                          default_values="3" panel_visibility="advanced">

@@ -228,6 +228,48 @@ TEST(GraphStages, JoinGapsTakesLoneVerticesButNotEndsThatPointAway)
   EXPECT_EQ(side.Edges.size(), 8u);
 }
 
+TEST(GraphStages, JoinGapsJoinsPiecesWhoseTubesComeWithinTheSurfacesResolution)
+{
+  // A piece leaving a path (radius 1 each) from 2.5 beside it: their tubes are
+  // 0.5 apart, beyond the gap length (2 radii). A surface whose edges are 0.6
+  // long cannot show that gap: one piece; with edges of 0.4 it shows it: two.
+  // Two paths side by side (1.5 apart: their tubes overlap) stay two, whatever
+  // the resolution: one runs alongside the other (for longer than its tube is
+  // wide), it does not leave it.
+  const auto leaving = []()
+  {
+    Graph g;
+    AddPath(g, 11, 0, 1); // 0..10 along x
+    AddChain(g, { { 5, 2.5, 0 }, { 5, 3.5, 0 }, { 5, 4.5, 0 }, { 5, 5.5, 0 } });
+    g.SortEdges();
+    return g;
+  };
+  Graph coarse = leaving(), fine = leaving(), none = leaving();
+  JoinGaps(coarse, 2, 0.1, 0.6);
+  EXPECT_EQ(coarse.Edges.size(), 14u);
+  EXPECT_EQ(CountDegree(coarse, 3), 1);
+  JoinGaps(fine, 2, 0.1, 0.4);
+  EXPECT_EQ(fine.Edges.size(), 13u);
+  JoinGaps(none, 2, 0.1);
+  EXPECT_EQ(none.Edges.size(), 13u);
+
+  Graph side;
+  AddPath(side, 5, 0, 1);
+  AddPath(side, 5, 0, 1, 1.5);
+  side.SortEdges();
+  JoinGaps(side, 1.9, 0.1, 1.0);
+  EXPECT_EQ(side.Edges.size(), 8u);
+
+  // A piece shorter than its tube is wide (0.5 long, radius 1) cannot run
+  // alongside anything: a fragment beside the path, one piece with it.
+  Graph blob;
+  AddPath(blob, 5, 0, 1);
+  AddPath(blob, 2, 2, 0.5, 1.5);
+  blob.SortEdges();
+  JoinGaps(blob, 1.6, 0.1, 1.0); // (no end points at the path within 1.6)
+  EXPECT_EQ(blob.Edges.size(), 6u);
+}
+
 TEST(GraphStages, JoinGapsJoinsABranchWhoseEndLiesBesideItsParent)
 {
   // A branch that lost its junction: it leaves its parent (a path along x) at 20

@@ -8,7 +8,9 @@
 #include "Private/Rays/Walls.h"
 #include "TestShapes.h"
 
+#include "vtkCellArray.h"
 #include "vtkFloatArray.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -82,6 +84,45 @@ TEST(RayStages, RaysAlongATubeKeepTheirLength)
     ASSERT_GE(samples.Length(s, false, 0), 2.0) << s;
     ASSERT_LT(samples.Length(s, false, 0), 4.0) << s;
   }
+}
+
+TEST(RayStages, TheMedianEdgeOfASurfaceIsItsFacesMostCommonEdge)
+{
+  // A plane of 40 x 30 squares of side 0.7, two triangles each: of each
+  // triangle's three edges two are sides and one a diagonal, so the median is the
+  // side (to the histogram's 1.1%), whatever the unit it is counted around. A
+  // cloud, and nothing, have none.
+  vtkNew<vtkPoints> points;
+  for (int j = 0; j <= 30; ++j)
+  {
+    for (int i = 0; i <= 40; ++i)
+    {
+      points->InsertNextPoint(0.7 * i, 0.7 * j, 0);
+    }
+  }
+  vtkNew<vtkCellArray> triangles;
+  for (int j = 0; j < 30; ++j)
+  {
+    for (int i = 0; i < 40; ++i)
+    {
+      const vtkIdType a = i + 41 * j, b = a + 1, c = a + 41, d = c + 1;
+      const vtkIdType first[3] = { a, b, d }, second[3] = { a, d, c };
+      triangles->InsertNextCell(3, first);
+      triangles->InsertNextCell(3, second);
+    }
+  }
+  vtkNew<vtkPolyData> plane;
+  plane->SetPoints(points);
+  plane->SetPolys(triangles);
+  const centerlinevote::Ranks alone(nullptr);
+  for (double unit : { 0.7, 0.1, 30.0 })
+  {
+    EXPECT_NEAR(centerlinevote::MedianEdgeLength(plane, unit, alone), 0.7, 0.7 * 0.011) << unit;
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  EXPECT_EQ(centerlinevote::MedianEdgeLength(cloud, 1.0, alone), 0.0);
+  EXPECT_EQ(centerlinevote::MedianEdgeLength(nullptr, 1.0, alone), 0.0);
 }
 
 TEST(RayStages, SortIntoCellsOrdersByCellThenByPointForAnyThreads)

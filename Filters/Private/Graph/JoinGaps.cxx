@@ -10,6 +10,7 @@
 #include "vtkStaticPointLocator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 namespace centerlinevote
@@ -17,7 +18,7 @@ namespace centerlinevote
 namespace graph
 {
 
-void JoinGaps(Graph& graph, double factor, double minimumScale)
+void JoinGaps(Graph& graph, double factor, double minimumScale, double resolution)
 {
   const std::vector<Vertex>& vertices = graph.Vertices;
   const size_t n = vertices.size();
@@ -181,6 +182,110 @@ void JoinGaps(Graph& graph, double factor, double minimumScale)
       adjacency[g.Other].emplace_back(g.End, g.Length);
       graph.Edges.emplace_back(std::min(g.End, g.Other), std::max(g.End, g.Other));
       free[g.End] = free[g.Other] = 0;
+      joined = true;
+    }
+  }
+  // Pieces whose tubes come within `resolution` of each other (the surface's own
+  // edge length: it cannot show a narrower gap), at their closest vertices,
+  // closest first; unless the smaller runs alongside the other (all its vertices
+  // that close to it: two tubes side by side, not one leaving the other).
+  if (resolution > 0)
+  {
+    std::vector<std::vector<int32_t>> members(n);
+    for (size_t v = 0; v < n; ++v)
+    {
+      members[pieces.Find(static_cast<int32_t>(v))].push_back(static_cast<int32_t>(v));
+    }
+    std::vector<std::tuple<double, int32_t, int32_t>> touching;
+    for (size_t v = 0; v < n; ++v)
+    {
+      double x[3];
+      points->GetPoint(static_cast<vtkIdType>(v), x);
+      locator->FindPointsWithinRadius(vertices[v].Radius() + widest + resolution, x, near);
+      for (vtkIdType k = 0; k < near->GetNumberOfIds(); ++k)
+      {
+        const int32_t w = static_cast<int32_t>(near->GetId(k));
+        double y[3];
+        points->GetPoint(w, y);
+        const double length = std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
+        if (w > static_cast<int32_t>(v) && pieces.Find(w) != pieces.Find(static_cast<int32_t>(v)) &&
+          length <= vertices[v].Radius() + vertices[w].Radius() + resolution)
+        {
+          touching.emplace_back(length, static_cast<int32_t>(v), w);
+        }
+      }
+    }
+    std::sort(touching.begin(), touching.end());
+    // Each piece's length (its edges') and widest radius.
+    std::vector<double> length(n, 0), width(n, 0);
+    for (const auto& e : graph.Edges)
+    {
+      double x[3], y[3];
+      points->GetPoint(e.first, x);
+      points->GetPoint(e.second, y);
+      length[pieces.Find(e.first)] += std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
+    }
+    for (size_t v = 0; v < n; ++v)
+    {
+      double& w = width[pieces.Find(static_cast<int32_t>(v))];
+      w = std::max(w, 2 * vertices[v].Radius());
+    }
+    // Whether `piece` leaves `other`: some vertex of it farther from every vertex
+    // of the other than their tubes and the resolution; or it is shorter than its
+    // tube is wide (a fragment, which runs alongside nothing).
+    auto leaves = [&](int32_t piece, int32_t other)
+    {
+      if (length[piece] < width[piece])
+      {
+        return true;
+      }
+      for (int32_t a : members[piece])
+      {
+        double x[3];
+        points->GetPoint(a, x);
+        locator->FindPointsWithinRadius(vertices[a].Radius() + widest + resolution, x, near);
+        bool close = false;
+        for (vtkIdType k = 0; k < near->GetNumberOfIds() && !close; ++k)
+        {
+          const int32_t b = static_cast<int32_t>(near->GetId(k));
+          double y[3];
+          points->GetPoint(b, y);
+          close = pieces.Find(b) == other &&
+            std::sqrt(vtkMath::Distance2BetweenPoints(x, y)) <=
+              vertices[a].Radius() + vertices[b].Radius() + resolution;
+        }
+        if (!close)
+        {
+          return true;
+        }
+      }
+      return false;
+    };
+    for (const auto& t : touching)
+    {
+      const int32_t v = std::get<1>(t), w = std::get<2>(t);
+      int32_t a = pieces.Find(v), b = pieces.Find(w);
+      if (a == b)
+      {
+        continue;
+      }
+      if (members[a].size() > members[b].size() ||
+        (members[a].size() == members[b].size() && a > b))
+      {
+        std::swap(a, b);
+      }
+      if (!leaves(a, b))
+      {
+        continue;
+      }
+      pieces.Union(a, b);
+      const int32_t root = pieces.Find(a);
+      const int32_t gone = root == a ? b : a;
+      members[root].insert(members[root].end(), members[gone].begin(), members[gone].end());
+      members[gone] = std::vector<int32_t>();
+      length[root] = length[a] + length[b] + std::get<0>(t);
+      width[root] = std::max(width[a], width[b]);
+      graph.Edges.emplace_back(v, w);
       joined = true;
     }
   }

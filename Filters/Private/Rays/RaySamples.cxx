@@ -15,6 +15,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -560,6 +561,63 @@ vtkSmartPointer<vtkPolyData> DrawPoints(vtkPolyData* cloud, double share)
   }
   drawn->SetPoints(points);
   return drawn;
+}
+
+double MedianEdgeLength(vtkPolyData* input, double unit, const Ranks& ranks)
+{
+  constexpr int perOctave = 32, octaves = 16; // bins from unit / 2^16 to unit x 2^16
+  constexpr int bins = 2 * octaves * perOctave;
+  std::vector<vtkTypeUInt32> counts(bins, 0);
+  if (input && input->GetPoints() && input->GetNumberOfPolys() > 0 && unit > 0)
+  {
+    const Triangles tri(input);
+    const PointReader points(input->GetPoints());
+    vtkSMPThreadLocal<std::vector<vtkTypeUInt32>> local;
+    vtkSMPTools::For(0, tri.Count,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        std::vector<vtkTypeUInt32>& mine = local.Local();
+        mine.resize(bins, 0);
+        double x[3][3];
+        for (vtkIdType t = begin; t < end; ++t)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            points.Get(tri.Ids[3 * t + k], x[k]);
+          }
+          for (int k = 0; k < 3; ++k)
+          {
+            const double length =
+              std::sqrt(vtkMath::Distance2BetweenPoints(x[k], x[(k + 1) % 3])) / unit;
+            if (length > 0 && std::isfinite(length))
+            {
+              const double bin = std::floor(perOctave * (std::log2(length) + octaves));
+              ++mine[static_cast<size_t>(std::min<double>(bins - 1, std::max(0.0, bin)))];
+            }
+          }
+        }
+      });
+    for (const std::vector<vtkTypeUInt32>& mine : local)
+    {
+      for (size_t b = 0; b < mine.size(); ++b)
+      {
+        counts[b] += mine[b];
+      }
+    }
+  }
+  ranks.Sum(counts.data(), bins);
+  const uint64_t total = std::accumulate(counts.begin(), counts.end(), uint64_t(0));
+  if (total == 0)
+  {
+    return 0;
+  }
+  uint64_t below = 0;
+  int b = 0;
+  while (2 * (below + counts[b]) < total)
+  {
+    below += counts[b++];
+  }
+  return unit * std::exp2((b + 0.5) / perOctave - octaves);
 }
 
 } // namespace centerlinevote

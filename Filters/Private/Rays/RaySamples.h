@@ -134,6 +134,15 @@ bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
 bool HasOwnNormals(vtkPolyData* input);
 
 /**
+ * The median length of the edges of `input`'s triangles (polygons fanned; strips
+ * are not read), 0 without any: the surface's resolution, the narrowest gap it can
+ * show. Counted in 32 bins an octave (to within 1.1%) from `unit` / 65536 to
+ * `unit` x 65536, summed over `ranks` (collective), so that it is the same however
+ * the surface is split.
+ */
+double MedianEdgeLength(vtkPolyData* input, double unit, const Ranks& ranks);
+
+/**
  * False, with `error` set, when some points of `input` have non-finite coordinates
  * (NaN or infinity): no bounds, grid or ray can be made from them.
  */
