@@ -190,10 +190,12 @@ int vtkGeodesicCenterlineGraph::RequestData(
     graph::PlaceEndsAtRims(g, withoutCaps, surface, ranks);
   }
   this->UpdateProgress(0.7);
-  // (The surface's resolution: pieces whose tubes come closer are one, see JoinGaps.)
-  const double resolution =
-    surface ? centerlinevote::MedianEdgeLength(surface, maps.Grid.Spacing, ranks) : 0.0;
-  graph::JoinGaps(g, this->GapLength, scales.SmallestRepair, resolution);
+  // (The surface's resolution: pieces whose tubes come closer are one, see
+  // JoinGaps. Every process has the same graph: all ask for it, or none.)
+  graph::JoinGaps(g, this->GapLength, scales.SmallestRepair,
+    [&]() {
+      return surface ? centerlinevote::MedianEdgeLength(surface, maps.Grid.Spacing, ranks) : 0.0;
+    });
   graph::MergeJunctions(g);
   const std::vector<int32_t> formerJunctions =
     graph::PruneSpurs(g, this->SpurLength, scales.SmallestRepair);

@@ -245,10 +245,10 @@ TEST(GraphStages, JoinGapsJoinsPiecesWhoseTubesComeWithinTheSurfacesResolution)
     return g;
   };
   Graph coarse = leaving(), fine = leaving(), none = leaving();
-  JoinGaps(coarse, 2, 0.1, 0.6);
+  JoinGaps(coarse, 2, 0.1, []() { return 0.6; });
   EXPECT_EQ(coarse.Edges.size(), 14u);
   EXPECT_EQ(CountDegree(coarse, 3), 1);
-  JoinGaps(fine, 2, 0.1, 0.4);
+  JoinGaps(fine, 2, 0.1, []() { return 0.4; });
   EXPECT_EQ(fine.Edges.size(), 13u);
   JoinGaps(none, 2, 0.1);
   EXPECT_EQ(none.Edges.size(), 13u);
@@ -257,7 +257,7 @@ TEST(GraphStages, JoinGapsJoinsPiecesWhoseTubesComeWithinTheSurfacesResolution)
   AddPath(side, 5, 0, 1);
   AddPath(side, 5, 0, 1, 1.5);
   side.SortEdges();
-  JoinGaps(side, 1.9, 0.1, 1.0);
+  JoinGaps(side, 1.9, 0.1, []() { return 1.0; });
   EXPECT_EQ(side.Edges.size(), 8u);
 
   // A piece shorter than its tube is wide (0.5 long, radius 1) cannot run
@@ -266,8 +266,21 @@ TEST(GraphStages, JoinGapsJoinsPiecesWhoseTubesComeWithinTheSurfacesResolution)
   AddPath(blob, 5, 0, 1);
   AddPath(blob, 2, 2, 0.5, 1.5);
   blob.SortEdges();
-  JoinGaps(blob, 1.6, 0.1, 1.0); // (no end points at the path within 1.6)
+  JoinGaps(blob, 1.6, 0.1, []() { return 1.0; }); // (no end points at the path within 1.6)
   EXPECT_EQ(blob.Edges.size(), 6u);
+
+  // One piece: the resolution (which reads every face) is not asked for.
+  Graph one;
+  AddPath(one, 5, 0, 1);
+  one.SortEdges();
+  int asked = 0;
+  JoinGaps(one, 2, 0.1,
+    [&]()
+    {
+      ++asked;
+      return 1.0;
+    });
+  EXPECT_EQ(asked, 0);
 }
 
 TEST(GraphStages, JoinGapsJoinsABranchWhoseEndLiesBesideItsParent)

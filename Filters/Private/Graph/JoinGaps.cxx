@@ -18,7 +18,8 @@ namespace centerlinevote
 namespace graph
 {
 
-void JoinGaps(Graph& graph, double factor, double minimumScale, double resolution)
+void JoinGaps(
+  Graph& graph, double factor, double minimumScale, const std::function<double()>& resolutionOf)
 {
   const std::vector<Vertex>& vertices = graph.Vertices;
   const size_t n = vertices.size();
@@ -189,6 +190,14 @@ void JoinGaps(Graph& graph, double factor, double minimumScale, double resolutio
   // edge length: it cannot show a narrower gap), at their closest vertices,
   // closest first; unless the smaller runs alongside the other (all its vertices
   // that close to it: two tubes side by side, not one leaving the other).
+  // (The resolution asked for only when there are pieces to join: measuring it
+  // reads every face.)
+  size_t roots = 0;
+  for (size_t v = 0; v < n && roots < 2; ++v)
+  {
+    roots += pieces.Find(static_cast<int32_t>(v)) == static_cast<int32_t>(v);
+  }
+  const double resolution = roots > 1 && resolutionOf ? resolutionOf() : 0.0;
   if (resolution > 0)
   {
     std::vector<std::vector<int32_t>> members(n);

@@ -10,6 +10,8 @@
 
 #include "Private/Graph/Graph.h"
 
+#include <functional>
+
 namespace centerlinevote
 {
 namespace graph
@@ -32,15 +34,15 @@ namespace graph
  * lost its junction, its last edge along its parent. Gaps are taken shortest
  * first; a vertex without edges has no direction and joins the nearest piece in
  * reach. Then, with a `resolution` (the surface's median edge length, 0 for
- * none), pieces whose tubes come closer than it (axes closer than their radii and
- * the resolution) are joined at their closest vertices, closest first: the surface
- * cannot show a gap narrower than its own edges (navis' neurons: meshes of 30 to
- * 90 pieces whose neurites' surfaces part by less than an edge, a cell in 3 to 7
- * pieces of graph); unless the smaller piece runs alongside the other, every
- * vertex of it that close to it (two tubes side by side), and is longer than its
- * tube is wide (shorter, it is a fragment).
+ * none; asked for only when the graph is in more than one piece), pieces whose tubes come closer
+ * than it (axes closer than their radii and the resolution) are joined at their closest vertices,
+ * closest first: the surface cannot show a gap narrower than its own edges (navis' neurons: meshes
+ * of 30 to 90 pieces whose neurites' surfaces part by less than an edge, a cell in 3 to 7 pieces of
+ * graph); unless the smaller piece runs alongside the other, every vertex of it that close to it
+ * (two tubes side by side), and is longer than its tube is wide (shorter, it is a fragment).
  */
-void JoinGaps(Graph& graph, double factor, double minimumScale, double resolution = 0);
+void JoinGaps(
+  Graph& graph, double factor, double minimumScale, const std::function<double()>& resolution = {});
 
 } // namespace graph
 } // namespace centerlinevote
