@@ -75,9 +75,9 @@ struct NeighbourOffsets
 inline constexpr NeighbourOffsets Neighbours26;
 
 /**
- * A sparse set of voxels of a grid. Its neighbours are found through its rows (the
- * runs of its voxels of one y and z, consecutive in the sorted ids): a voxel's row,
- * a row's 8 neighbouring rows, and a search in the short row there; about 10 bytes
+ * A sparse set of voxels of a grid. Its neighbours are found through its rows (its
+ * voxels of one y and z, consecutive in the sorted ids): a voxel's row, a row's 8
+ * neighbouring rows, and a search in the row there (a few voxels); about 10 bytes
  * a voxel, where a table of the 26 neighbours' places was 104 (the set's largest
  * part, and the graph stage's peak on a neuron).
  */
@@ -142,15 +142,15 @@ struct VoxelSet
     const int32_t own = this->RowOf[i];
     for (int slot = 0; slot < 9; ++slot) // (dy, dz): slot = (dy + 1) + 3 (dz + 1)
     {
-      const int32_t row = slot == 4
-        ? own
-        : this->RowNeighbours[8 * static_cast<size_t>(own) + (slot < 4 ? slot : slot - 1)];
+      const int dy = slot % 3 - 1, dz = slot / 3 - 1;
+      const int32_t row =
+        slot == 4 ? own : this->RowNeighbours[8 * static_cast<size_t>(own) + RowSlot(dy, dz)];
       if (row < 0)
       {
         continue;
       }
       // The row's voxels from x - 1 to x + 1, those in the grid.
-      const vtkIdType at = v + this->Nx * (slot % 3 - 1) + this->Nxy * (slot / 3 - 1);
+      const vtkIdType at = v + this->Nx * dy + this->Nxy * dz;
       const vtkIdType lo = x > 0 ? at - 1 : at, hi = x + 1 < this->Nx ? at + 1 : at;
       const auto last = this->Voxels.begin() + this->RowStarts[row + 1];
       for (auto it = std::lower_bound(this->Voxels.begin() + this->RowStarts[row], last, lo);

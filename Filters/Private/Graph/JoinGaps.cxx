@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <tuple>
+#include <utility>
 
 namespace centerlinevote
 {
@@ -270,6 +272,10 @@ void JoinGaps(
       }
       return false;
     };
+    // (The pairs of pieces found alongside, so that the many close vertex pairs of
+    // two tubes side by side are not each tested again; forgotten at each join,
+    // which changes a piece under its root's id.)
+    std::set<std::pair<int32_t, int32_t>> alongside;
     for (const auto& t : touching)
     {
       const int32_t v = std::get<1>(t), w = std::get<2>(t);
@@ -283,11 +289,13 @@ void JoinGaps(
       {
         std::swap(a, b);
       }
-      if (!leaves(a, b))
+      if (alongside.count({ a, b }) || !leaves(a, b))
       {
+        alongside.insert({ a, b });
         continue;
       }
       pieces.Union(a, b);
+      alongside.clear();
       const int32_t root = pieces.Find(a);
       const int32_t gone = root == a ? b : a;
       members[root].insert(members[root].end(), members[gone].begin(), members[gone].end());
