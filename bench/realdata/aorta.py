@@ -127,8 +127,8 @@ def reference_at_rims(surface, reference):
     radius = vtk_to_numpy(reference.GetPointData().GetArray("MaximumInscribedSphereRadius"))
     found = []
     for centre, _ in rims_of(surface):
-        d, k, t = nearest_on(rp, ra, rb, centre)
-        found.append(d / ((1 - t) * radius[ra[k]] + t * radius[rb[k]]))
+        d, _, _, r = nearest_on_reference(rp, ra, rb, radius, centre)
+        found.append(d / r)
     return sorted(found)
 
 
@@ -143,6 +143,12 @@ def nearest_on(points, a, b, q):
     return dist[k], k, t[k]
 
 
+def nearest_on_reference(points, a, b, radius, q):
+    """nearest_on, and the reference's local radius there (interpolated along the segment)."""
+    d, k, t = nearest_on(points, a, b, q)
+    return d, k, t, (1 - t) * radius[a[k]] + t * radius[b[k]]
+
+
 def score(graph, reference, surface=None):
     terminal = {}
     rp, ra, rb = segments(reference, terminal)
@@ -150,8 +156,7 @@ def score(graph, reference, surface=None):
     gp, ga, gb = segments(graph)
     errors, within = [], []
     for q in gp:
-        d, k, t = nearest_on(rp, ra, rb, q)
-        r = (1 - t) * radius[ra[k]] + t * radius[rb[k]]
+        d, k, t, r = nearest_on_reference(rp, ra, rb, radius, q)
         errors.append(d / r)
         end = ra[k] if t == 0 else rb[k] if t == 1 else -1
         u = terminal.get(int(end))
