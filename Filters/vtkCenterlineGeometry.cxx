@@ -304,6 +304,7 @@ int vtkCenterlineGeometry::RequestData(
     auto maxSize = NewArray("CenterlineSectionMaxSize", 1, nPoints);
     auto shape = NewArray("CenterlineSectionShape", 1, nPoints);
     auto arc = NewArray("CenterlineSectionArc", 1, nPoints);
+    auto offset = NewArray("CenterlineSectionOffset", 1, nPoints);
     vtkNew<vtkUnsignedCharArray> closed;
     closed->SetName("CenterlineSectionClosed");
     closed->SetNumberOfTuples(nPoints);
@@ -341,6 +342,7 @@ int vtkCenterlineGeometry::RequestData(
           maxSize->SetValue(q, c.MaxSize);
           shape->SetValue(q, c.MaxSize > 0 ? c.MinSize / c.MaxSize : 0.0);
           arc->SetValue(q, c.Arc);
+          offset->SetValue(q, c.Offset);
           closed->SetValue(q, c.Closed ? 1 : 0);
         }
       }
@@ -350,10 +352,11 @@ int vtkCenterlineGeometry::RequestData(
     {
       return 1;
     }
-    for (vtkDataArray* a : { static_cast<vtkDataArray*>(area),
-           static_cast<vtkDataArray*>(sectionRadius), static_cast<vtkDataArray*>(minSize),
-           static_cast<vtkDataArray*>(maxSize), static_cast<vtkDataArray*>(shape),
-           static_cast<vtkDataArray*>(closed), static_cast<vtkDataArray*>(arc) })
+    for (vtkDataArray* a :
+      { static_cast<vtkDataArray*>(area), static_cast<vtkDataArray*>(sectionRadius),
+        static_cast<vtkDataArray*>(minSize), static_cast<vtkDataArray*>(maxSize),
+        static_cast<vtkDataArray*>(shape), static_cast<vtkDataArray*>(closed),
+        static_cast<vtkDataArray*>(arc), static_cast<vtkDataArray*>(offset) })
     {
       pd->AddArray(a);
     }

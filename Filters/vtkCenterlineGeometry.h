@@ -28,8 +28,10 @@
  *   (the smallest and largest caliper diameters), `CenterlineSectionShape` (their
  *   ratio, 1 for a circle), `CenterlineSectionClosed` (1 when the section is a closed
  *   curve around the point; 0 for the arc of an open scan, whose area and smallest
- *   size are then 0) and `CenterlineSectionArc` (degrees the section spans around
- *   its circle: 360 closed, 180 for a half-cylinder).
+ *   size are then 0), `CenterlineSectionArc` (degrees the section spans around
+ *   its circle: 360 closed, 180 for a half-cylinder) and `CenterlineSectionOffset`
+ *   (the distance from the point to the section's centre: the centroid of the
+ *   enclosed area, or the centre of the arc's circle; 0 on a round tube's axis).
  *
  * Cell data added, per line: `Length`, `Chord` (distance between its ends),
  * `Tortuosity` (Length / Chord - 1, VMTK's convention; 0 for a straight line),

@@ -312,6 +312,43 @@ TEST(CenterlineGeometry, HalfCylinderScanGivesAnArcAndItsCircle)
   }
 }
 
+TEST(CenterlineGeometry, SectionOffsetIsTheDistanceFromThePointToTheSectionsCentre)
+{
+  // A line 0.3 beside the unit tube's axis: its sections' centre (the disc's centroid) is
+  // 0.3 away; on the axis, 0. For the half cylinder's arcs, the fitted circle's centre.
+  const double r = 1;
+  vtkSmartPointer<vtkPolyData> tube = TubeSurface(StraightAxis(r, 10), 0.1);
+  for (double d : { 0.0, 0.3 })
+  {
+    auto line = Lines({ Sampled([d](double t) { return Vec3{ d, 0, t }; }, 2, 8, 6) });
+    Measured run(line, tube);
+    vtkPolyData* out = run.Update();
+    ASSERT_TRUE(run.Log.Errors().empty()) << run.Log.Errors();
+    ASSERT_NE(run.Point("CenterlineSectionOffset"), nullptr);
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      EXPECT_EQ(run.Point("CenterlineSectionClosed")->GetComponent(i, 0), 1) << d << " " << i;
+      EXPECT_NEAR(run.Point("CenterlineSectionOffset")->GetComponent(i, 0), d, 0.005)
+        << d << " " << i;
+    }
+  }
+  vtkSmartPointer<vtkPolyData> half =
+    OneSided(TubeSurface(StraightAxis(2 * r, 12), 0.1), { 1, 0, 0 });
+  for (double d : { 0.0, 0.5 })
+  {
+    auto line = Lines({ Sampled([d](double t) { return Vec3{ 0, d, t }; }, 3, 9, 6) });
+    Measured run(line, half);
+    vtkPolyData* out = run.Update();
+    ASSERT_TRUE(run.Log.Errors().empty()) << run.Log.Errors();
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      EXPECT_EQ(run.Point("CenterlineSectionClosed")->GetComponent(i, 0), 0) << d << " " << i;
+      EXPECT_NEAR(run.Point("CenterlineSectionOffset")->GetComponent(i, 0), d, 0.02)
+        << d << " " << i;
+    }
+  }
+}
+
 TEST(CenterlineGeometry, AnglesBetweenTheBranchesOfAJunction)
 {
   // Three straight arms from a shared point at 0, 90 and 225 degrees: 90, 135 and 135.

@@ -15,6 +15,11 @@ VMTK's centerline (its MaximumInscribedSphereRadius at the nearest point):
   rims        on a surface with open ends: the distance from each rim's centre (its
               boundary loop's centroid) to the nearest end vertex, in units of the
               rim's mean radius; the largest over the rims (issue 14: within 0.1);
+  off centre  the median distance from the line to the centre of its cross-section
+              (vtkCenterlineGeometry's CenterlineSectionOffset over the section's radius,
+              the line resampled every 0.5 mm, closed sections only), and the largest at
+              the lines' free ends: a score that needs no reference, given for VMTK's line
+              too (under the table);
   cover       share of VMTK's centerline points within one radius of our graph;
   ends, junc  degree-1 and degree-3+ vertices (the aorta: 3 ends, 1 junction).
 Under the table, for a surface with open ends: how far VMTK's centerline passes from
@@ -132,6 +137,37 @@ def reference_at_rims(surface, reference):
     return sorted(found)
 
 
+def off_centre(lines, surface):
+    """How far the lines run from the centres of the surface's sections by their normal
+    planes, in section radii (resampled every 0.5 mm, closed sections only): the median over
+    the lines (a plane through a junction cuts two tubes at once, a section off its centre
+    for any line: a tenth of the sections), and the largest at their free ends (where fewer than three line ends meet),
+    each end at its first closed section."""
+    measure = cv.vtkCenterlineGeometry()
+    measure.SetInputData(lines)
+    measure.SetSurfaceData(surface)
+    measure.SetSpacing(0.5)
+    measure.Update()
+    out = measure.GetOutput()
+    points = vtk_to_numpy(out.GetPoints().GetData()).astype(float)
+    pd = out.GetPointData()
+    share = vtk_to_numpy(pd.GetArray("CenterlineSectionOffset")) / np.maximum(
+        vtk_to_numpy(pd.GetArray("CenterlineSectionRadius")), 1e-300
+    )
+    closed = vtk_to_numpy(pd.GetArray("CenterlineSectionClosed")) == 1
+    off = vtk_to_numpy(out.GetLines().GetOffsetsArray())
+    con = vtk_to_numpy(out.GetLines().GetConnectivityArray())
+    chains = [con[off[c] : off[c + 1]] for c in range(len(off) - 1)]
+    ends = [chain for c in chains for chain in (c, c[::-1])]
+    meeting = lambda e: sum(np.array_equal(points[e], points[c[0]]) for c in ends)
+    at_ends = []
+    for chain in ends:
+        first = [q for q in chain if closed[q]]
+        if first and meeting(chain[0]) < 3:
+            at_ends.append(share[first[0]])
+    return float(np.median(share[closed])), float(max(at_ends))
+
+
 def nearest_on(points, a, b, q):
     """Distance from q to the segments (points[a], points[b]) and the parameter on the nearest."""
     pa, pb = points[a], points[b]
@@ -167,7 +203,9 @@ def score(graph, reference, surface=None):
     )
     _, degree, _ = accuracy.graph_topology(graph)
     rims = rim_error(surface, gp[degree == 1]) if surface is not None and len(gp) else None
+    centred = off_centre(graph, surface) if surface is not None and len(gp) else (None, None)
     return {
+        "off_centre": centred,
         "p95": float(np.percentile(errors, 95)),
         "p95_within": float(np.percentile(within, 95)),
         "rims": rims,
@@ -181,13 +219,14 @@ def score(graph, reference, surface=None):
 
 def row(surface, tool, s, seconds):
     """A line of the results table."""
-    return "| %s | %s | %.3f | %.3f | %.3f | %s | %.3f | %d | %d | %d | %.1f |" % (
+    return "| %s | %s | %.3f | %.3f | %.3f | %s | %s | %.3f | %d | %d | %d | %.1f |" % (
         surface,
         tool,
         s["p95"],
         s["max"],
         s["p95_within"],
         "-" if s["rims"] is None else "%.3f" % s["rims"],
+        "-" if s["off_centre"][0] is None else "%.3f / %.3f" % s["off_centre"],
         s["cover"],
         s["ends"],
         s["junc"],
@@ -272,8 +311,8 @@ def main():
         extra[name] = float(value)
     reference = read(os.path.join(data, "aorta-centerline.vtp"))
     rows = [
-        "| surface | tool | p95 | max | p95 within | rims | cover | ends | junctions | vertices | seconds |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| surface | tool | p95 | max | p95 within | rims | off centre (median / ends) | cover | ends | junctions | vertices | seconds |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     notes = []
     for name in ("aorta-surface.vtp", "aorta-surface-open-ends.stl", "aorta-final-levelset.mha"):
@@ -299,6 +338,13 @@ def main():
             s = score(lines, reference, surface)
             rows.append(row(name, "VMTK vmtkCenterlinesNetwork", s, seconds))
             print(rows[-1], flush=True)
+        if not name.endswith(".mha"):
+            median, ends = off_centre(reference, surface)
+            notes.append(
+                "%s: VMTK's centerline runs off its sections' centres by a median %.3f of"
+                " their radius, its free ends by up to %.3f" % (name, median, ends)
+            )
+            print(notes[-1], flush=True)
         offsets = reference_at_rims(surface, reference) if not name.endswith(".mha") else []
         if offsets:
             notes.append(

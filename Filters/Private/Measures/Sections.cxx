@@ -47,6 +47,21 @@ double TwiceArea(const std::vector<P2>& p)
   return a;
 }
 
+// The centroid of the area of a closed polygon (its points once; signed area twiceArea).
+P2 AreaCentroid(const std::vector<P2>& p, double twiceArea)
+{
+  P2 c{ 0, 0 };
+  for (size_t i = 0, n = p.size(); i < n; ++i)
+  {
+    const P2& x = p[i];
+    const P2& y = p[(i + 1) % n];
+    const double w = x[0] * y[1] - x[1] * y[0];
+    c[0] += (x[0] + y[0]) * w;
+    c[1] += (x[1] + y[1]) * w;
+  }
+  return P2{ c[0] / (3 * twiceArea), c[1] / (3 * twiceArea) };
+}
+
 // Whether the closed polygon p winds around the origin.
 bool Encloses(const std::vector<P2>& p)
 {
@@ -486,10 +501,16 @@ Section SectionCutter::Measure(const Chain& chain, bool encloses)
   if (encloses)
   {
     result.Closed = true;
-    result.Area = 0.5 * std::abs(TwiceArea(p));
+    const double twiceArea = TwiceArea(p);
+    result.Area = 0.5 * std::abs(twiceArea);
     result.Radius = std::sqrt(result.Area / vtkMath::Pi());
     result.MinSize = width;
     result.Arc = 360;
+    if (twiceArea != 0)
+    {
+      const P2 c = AreaCentroid(p, twiceArea);
+      result.Offset = std::hypot(c[0], c[1]);
+    }
   }
   else
   {
@@ -499,6 +520,7 @@ Section SectionCutter::Measure(const Chain& chain, bool encloses)
     {
       result.Radius = r;
       result.Arc = Span(p, c);
+      result.Offset = std::hypot(c[0], c[1]);
     }
   }
   return result;

@@ -45,6 +45,9 @@ struct Section
   /** The angle the curve spans around its fitted circle's centre (degrees): 360 when
    * closed, 180 for a half-cylinder scan. */
   double Arc = 0;
+  /** The distance from the centerline point to the section's centre: the centroid of the
+   * enclosed area, or the centre of the arc's fitted circle (0 when there is none). */
+  double Offset = 0;
 };
 
 /**
