@@ -159,14 +159,14 @@ public:
   /**
    * Memory guard: the most voxels the maps hold (default 268435456, i.e. 1 GiB of
    * counts). A grid within it is held whole: the images have point-data arrays.
-   * A larger grid is held in blocks of 8^3 voxels, only those some ray counts
+   * A larger grid is held in blocks of 4^3 voxels, only those some ray counts
    * (a tube network touches a small share of its bounding box): the images then
    * keep their grid but no point-data arrays, and carry the maps in field data
-   * (with names::Blocks, the list of blocks), which the next filters read. A
-   * grid whose blocks hold more than this, or that has more than 64 times this
-   * many pages of 16^3 blocks (at the default, grids of up to about 8e12 voxels
-   * are accepted), is refused with an error naming its size; raise VoxelSize or
-   * this limit.
+   * (with `AccumulationBlocks`, the list of blocks, and `AccumulationBlockSize`, 4),
+   * which the next filters read. A grid whose blocks hold more than this, or that
+   * has more than a 64th of this many pages of 16^3 blocks (at the default, grids
+   * of up to about 1.1e12 voxels are accepted), is refused with an error naming its
+   * size; raise VoxelSize or this limit.
    */
   vtkSetClampMacro(MaximumNumberOfVoxels, vtkIdType, 1, VTK_ID_MAX);
   vtkGetMacro(MaximumNumberOfVoxels, vtkIdType);

@@ -208,3 +208,42 @@ TEST(ExtractAccumulationMaps, BadInputGivesAnErrorAndAnEmptyImage)
   EXPECT_NE(over.find("MaximumNumberOfVoxels"), std::string::npos) << over;
   EXPECT_NE(over.find("SampleRate"), std::string::npos) << over;
 }
+
+TEST(ExtractAccumulationMaps, MapsHeldInBlocksOfAnotherSizeAreRefused)
+{
+  // The image says how large its blocks are (AccumulationBlockSize, voxels a side): an
+  // image whose blocks are not this build's (one written before the field, in blocks of
+  // 8^3, has none) would be read voxel for voxel in the wrong places.
+  Pipeline pipeline(DiagonalPipe(), 5);
+  pipeline.Accumulate->SetMaximumNumberOfVoxels(400000);
+  pipeline.Vote->Update();
+  vtkNew<vtkImageData> image;
+  image->DeepCopy(pipeline.Vote->GetOutput());
+  vtkFieldData* fields = image->GetFieldData();
+  vtkDataArray* size = fields->GetArray("AccumulationBlockSize");
+  ASSERT_NE(size, nullptr);
+  const double edge = size->GetComponent(0, 0);
+  const vtkIdType slots = fields->GetAbstractArray("AccumulationBlocks")->GetNumberOfTuples();
+  EXPECT_EQ(fields->GetAbstractArray("Accumulation")->GetNumberOfTuples(),
+    slots * static_cast<vtkIdType>(edge * edge * edge));
+
+  const auto errorsOf = [&](bool refused)
+  {
+    vtkNew<vtkExtractAccumulationMaps> extract;
+    extract->SetInputData(image);
+    MessageLog log;
+    log.Watch(extract);
+    extract->Update();
+    EXPECT_EQ(extract->GetOutput()->GetNumberOfPoints() == 0, refused);
+    return log.Errors();
+  };
+  EXPECT_TRUE(errorsOf(false).empty());
+  size->SetComponent(0, 0, 2 * edge);
+  const std::string other = errorsOf(true);
+  EXPECT_NE(
+    other.find("blocks of " + std::to_string(static_cast<int>(2 * edge)) + "^3"), std::string::npos)
+    << other;
+  fields->RemoveArray("AccumulationBlockSize");
+  const std::string older = errorsOf(true);
+  EXPECT_NE(older.find("blocks of 8^3"), std::string::npos) << older;
+}

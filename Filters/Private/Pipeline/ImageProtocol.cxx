@@ -81,6 +81,16 @@ bool ReadLayout(vtkImageData* image, VoxelGrid& grid, VoxelLayout& layout, std::
     layout.Whole(grid);
     return true;
   }
+  // (Images written before the blocks' size was recorded held blocks of 8^3.)
+  const double edge = FieldValue(image->GetFieldData(), names::BlockSize, 8);
+  if (edge != VoxelLayout::BlockEdge)
+  {
+    error = "the image's maps are held in blocks of " + std::to_string(static_cast<int>(edge)) +
+      "^3 voxels (its '" + names::BlockSize + "'; 8 when it has none, as CenterlineVote " +
+      "wrote them before it recorded it), not in the blocks of " +
+      std::to_string(VoxelLayout::BlockEdge) + "^3 this build reads: run the accumulation again";
+    return false;
+  }
   if (VoxelLayout::CountPages(grid) >= 2147483648.0)
   {
     error = "the image's grid has too many blocks to be held in blocks";
@@ -121,6 +131,7 @@ void WriteAccumulation(vtkImageData* image, const VoxelLayout& layout, vtkDataAr
     blocks->SetNumberOfTuples(static_cast<vtkIdType>(layout.BlockOfSlot.size()));
     std::copy(layout.BlockOfSlot.begin(), layout.BlockOfSlot.end(), blocks->GetPointer(0));
     fd->AddArray(blocks);
+    AddFieldValue(fd, names::BlockSize, VoxelLayout::BlockEdge);
   }
   AddMap(image, counts, layout, true);
 

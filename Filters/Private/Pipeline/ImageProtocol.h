@@ -64,6 +64,7 @@ constexpr const char* RayNormals = "RayNormals";
 constexpr const char* RayLengths = "RayLengths";                 // per ray, when rays stop at walls
 constexpr const char* AccumulatedSurface = "AccumulatedSurface"; // its points and cells
 constexpr const char* Blocks = "AccumulationBlocks"; // per slot its block, when held in blocks
+constexpr const char* BlockSize = "AccumulationBlockSize"; // the blocks' voxels a side (8: absent)
 }
 
 /**

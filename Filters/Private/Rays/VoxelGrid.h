@@ -4,7 +4,7 @@
  * Internal to CenterlineVote::Filters (not installed, not wrapped).
  *
  * The voxel grid the rays are walked on, and where the maps hold its voxels:
- * whole, or in blocks of 8^3 where rays go.
+ * whole, or in blocks of 4^3 where rays go.
  */
 #ifndef CenterlineVoteVoxelGrid_h
 #define CenterlineVoteVoxelGrid_h
@@ -73,17 +73,21 @@ struct VoxelGrid
 /**
  * Where the maps of a grid (counts, confidence, radius) keep the value of voxel v:
  * at v, for a grid held whole; or, for a grid too large for that, in blocks of
- * 8^3 voxels, only those some ray counts in (a tube network touches a small share
- * of its bounding box), at slot * 512 + the voxel's place in its block. The
+ * 4^3 voxels, only those some ray counts in (a tube network touches a small share
+ * of its bounding box), at slot * 64 + the voxel's place in its block. The
  * blocks' slots are found in two steps, so that a grid of many blocks (a neuron's
  * thin neurites over a wide box) costs what its held blocks need: a table with an
  * entry per page of 16^3 blocks, and the slots of the pages that hold a block.
- * (Blocks of 16^3 held a neuron's maps in 15% more memory: a neurite a few voxels
- * across fills few of a large block's voxels.)
+ * (A neurite a few voxels across fills few of a large block's voxels: blocks of 8^3
+ * held a neuron's maps in 7.5 million voxels, 5.5 million in blocks of 4^3, the
+ * process 8% smaller at its peak in the same time; blocks of 16^3, 15% more than 8^3.
+ * Pages of 16^3 blocks, 64^3 voxels: that neuron's grid of 2.6e9 voxels has a table
+ * of 10 773 pages and 187 pages held, 3 MB of slots; pages of 32^3 blocks, 8.8 MB.)
  */
 struct VoxelLayout
 {
-  static constexpr int Shift = 3; // blocks of 2^3 = 8 voxels a side
+  static constexpr int Shift = 2; // blocks of 2^2 = 4 voxels a side
+  static constexpr int BlockEdge = 1 << Shift;
   static constexpr vtkIdType BlockVoxels = vtkIdType(1) << (3 * Shift);
   static constexpr int PageShift = 4; // pages of 2^4 = 16 blocks a side
   static constexpr vtkIdType PageBlocks = vtkIdType(1) << (3 * PageShift);
