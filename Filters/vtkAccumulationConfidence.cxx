@@ -61,7 +61,7 @@ double VoteRise(const centerlinevote::RayCasting& casting, const std::vector<vtk
   for (vtkIdType r = 0; r < nRays; ++r)
   {
     int c[3];
-    const vtkIdType at = grid.VoxelOf(&casting.Samples.Origins[3 * r], c)
+    const vtkIdType at = grid.VoxelOf(casting.Samples.Origins.Point(r).data(), c)
       ? casting.Layout.Index(grid.Id(c[0], c[1], c[2]))
       : -1;
     sums[2] += 1;

@@ -25,9 +25,10 @@
  * vtkAccumulationConfidence and vtkGeodesicCenterlineGraph need to walk the same
  * rays again without sampling the surface again: `AccumulationDistance`,
  * `SamplingDensity`, `NormalSmoothingRadius`, `RayOrigins` and `RayNormals` (3
- * components per ray), `RayAlongNormal` (one bit per ray: 1 when the ray went
- * along its normal, 0 against it) and `AccumulatedSurface` (the numbers of points
- * and cells of the input, to check that the next filters get the same surface).
+ * components per ray; the origins are floats when the input's points are, the rays
+ * then cast from their positions rounded to floats, doubles otherwise), `RayAlongNormal` (one bit
+ * per ray: 1 when the ray went along its normal, 0 against it) and `AccumulatedSurface` (the
+ * numbers of points and cells of the input, to check that the next filters get the same surface).
  *
  * OrientationMode says which way the normals point. INWARD and OUTWARD trust them;
  * AUTOMATIC (the default) decides for every ray on its own: rays of a tube converge

@@ -4,11 +4,14 @@
 
 #include "vtkAccumulationConfidence.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkNormalAccumulation.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
 #include <gtest/gtest.h>
@@ -144,6 +147,72 @@ TEST(AccumulationConfidence, SameMapsOnOneAndManyThreads)
     for (vtkIdType v = 0; v < a->GetNumberOfTuples(); ++v)
     {
       ASSERT_EQ(a->GetTuple1(v), b->GetTuple1(v)) << name << " at voxel " << v;
+    }
+  }
+}
+
+TEST(AccumulationConfidence, RaysCarriedAtThePrecisionOfTheSurfacesPointsVoteAsIfSampledAgain)
+{
+  // The image carries its rays' origins as floats when the surface's points are floats
+  // (half the memory), as doubles when they are doubles; the votes walked from them
+  // must be those of the rays sampled again from the surface (an image without
+  // them), voxel for voxel: the accumulation counted the same rays.
+  auto floats = Reversed(TubeSurface(YAxis(5, 25), 0.5), 0.2);
+  ASSERT_EQ(floats->GetPoints()->GetDataType(), VTK_FLOAT);
+  vtkNew<vtkPolyData> doubles;
+  doubles->DeepCopy(floats);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->DeepCopy(floats->GetPoints());
+  doubles->SetPoints(points);
+  for (vtkPolyData* surface : { static_cast<vtkPolyData*>(floats), doubles.Get() })
+  {
+    const bool isFloat = surface->GetPoints()->GetDataType() == VTK_FLOAT;
+    vtkNew<vtkNormalAccumulation> accumulate;
+    accumulate->SetInputData(surface);
+    accumulate->SetAccumulationDistance(8);
+    accumulate->Update();
+    vtkAbstractArray* origins =
+      accumulate->GetOutput()->GetFieldData()->GetAbstractArray("RayOrigins");
+    ASSERT_NE(origins, nullptr);
+    EXPECT_EQ(origins->GetDataType(), isFloat ? VTK_FLOAT : VTK_DOUBLE);
+    vtkNew<vtkImageData> bare; // the same counts, without the rays
+    bare->DeepCopy(accumulate->GetOutput());
+    bare->GetFieldData()->RemoveArray("RayOrigins");
+    bare->GetFieldData()->RemoveArray("RayNormals");
+    vtkSmartPointer<vtkImageData> maps[2];
+    for (int k = 0; k < 2; ++k)
+    {
+      vtkNew<vtkAccumulationConfidence> vote;
+      if (k == 0)
+      {
+        vote->SetInputConnection(accumulate->GetOutputPort());
+      }
+      else
+      {
+        vote->SetInputData(bare);
+      }
+      vote->SetSurfaceData(surface);
+      MessageLog log;
+      log.Watch(vote);
+      vote->Update();
+      ASSERT_TRUE(log.Errors().empty()) << log.Errors();
+      maps[k] = vote->GetOutput();
+    }
+    for (const char* name : { "Confidence", "Radius" })
+    {
+      vtkDataArray* a = maps[0]->GetPointData()->GetArray(name);
+      vtkDataArray* b = maps[1]->GetPointData()->GetArray(name);
+      ASSERT_TRUE(a && b) << name;
+      ASSERT_EQ(a->GetNumberOfTuples(), b->GetNumberOfTuples());
+      vtkIdType differ = 0, nonzero = 0;
+      for (vtkIdType v = 0; v < a->GetNumberOfTuples(); ++v)
+      {
+        differ += a->GetTuple1(v) != b->GetTuple1(v) ? 1 : 0;
+        nonzero += a->GetTuple1(v) != 0 ? 1 : 0;
+      }
+      EXPECT_GT(nonzero, 50) << name; // (the Y's axes)
+      EXPECT_EQ(differ, 0) << name << (isFloat ? " (floats)" : " (doubles)");
     }
   }
 }

@@ -473,8 +473,7 @@ vtkSmartPointer<vtkPolyData> Piece(vtkPolyData* mesh, const std::function<bool(v
 // The rays of an accumulation as sorted (origin, normal) tuples.
 std::vector<std::array<double, 6>> SortedRays(vtkImageData* image)
 {
-  auto* origins =
-    vtkDoubleArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayOrigins"));
+  auto* origins = vtkDataArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayOrigins"));
   auto* normals =
     vtkFloatArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayNormals"));
   std::vector<std::array<double, 6>> rays;
@@ -529,8 +528,7 @@ TEST(NormalAccumulation, RaysFromTheEdgeOfAPartialScanPassThroughTheAxis)
   constexpr double radius = 5, dacc = 8;
   auto half = OneSided(TubeSurface(StraightAxis(radius, 60), 0.5), { 0, 1, 0 });
   auto image = Accumulate(half, dacc);
-  auto* origins =
-    vtkDoubleArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayOrigins"));
+  auto* origins = vtkDataArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayOrigins"));
   auto* normals =
     vtkFloatArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("RayNormals"));
   ASSERT_TRUE(origins && normals);

@@ -60,8 +60,8 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
   }
   const auto origin = [&](vtkIdType s)
   {
-    return Vector(casting.Samples.Origins[3 * s], casting.Samples.Origins[3 * s + 1],
-      casting.Samples.Origins[3 * s + 2]);
+    const std::array<double, 3> o = casting.Samples.Origins.Point(s);
+    return Vector(o[0], o[1], o[2]);
   };
   const auto direction = [&](vtkIdType s)
   {

@@ -149,11 +149,25 @@ void WriteAccumulation(vtkImageData* image, const VoxelLayout& layout, vtkDataAr
   fd->AddArray(bits);
   // The rays themselves, so that the next filters need not sample the surface
   // again, and the size of the surface, to check they are given the same one.
-  vtkNew<vtkDoubleArray> origins;
+  // (Floats when the samples are, as the surface's points: half the memory.)
+  vtkSmartPointer<vtkDataArray> origins;
+  if (samples.FloatOrigins)
+  {
+    auto floats = vtkSmartPointer<vtkFloatArray>::New();
+    floats->SetNumberOfComponents(3);
+    floats->SetNumberOfTuples(nRays);
+    std::copy(samples.Origins.begin(), samples.Origins.end(), floats->GetPointer(0));
+    origins = floats;
+  }
+  else
+  {
+    auto doubles = vtkSmartPointer<vtkDoubleArray>::New();
+    doubles->SetNumberOfComponents(3);
+    doubles->SetNumberOfTuples(nRays);
+    std::copy(samples.Origins.begin(), samples.Origins.end(), doubles->GetPointer(0));
+    origins = doubles;
+  }
   origins->SetName(names::RayOrigins);
-  origins->SetNumberOfComponents(3);
-  origins->SetNumberOfTuples(nRays);
-  std::copy(samples.Origins.begin(), samples.Origins.end(), origins->GetPointer(0));
   fd->AddArray(origins);
   vtkNew<vtkFloatArray> normals;
   normals->SetName(names::RayNormals);
@@ -199,7 +213,11 @@ bool ReadRays(vtkImageData* image, RayRecord& rays)
   {
     return false;
   }
-  auto* origins = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(names::RayOrigins));
+  vtkDataArray* origins = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(names::RayOrigins));
+  if (!origins)
+  {
+    origins = vtkFloatArray::SafeDownCast(fd->GetAbstractArray(names::RayOrigins));
+  }
   auto* normals = vtkFloatArray::SafeDownCast(fd->GetAbstractArray(names::RayNormals));
   auto* size = vtkIdTypeArray::SafeDownCast(fd->GetAbstractArray(names::AccumulatedSurface));
   const vtkIdType nBits = rays.AlongNormal->GetNumberOfTuples();

@@ -78,7 +78,8 @@ struct RayRecord
   double Smoothing = 0;               // names::NormalSmoothingRadius
   double MinimumCount = 1;            // names::MinimumAccumulation (vtkAccumulationConfidence)
   vtkBitArray* AlongNormal = nullptr; // names::RayAlongNormal
-  vtkDoubleArray* Origins = nullptr;  // names::RayOrigins: null (with Normals) when not carried
+  vtkDataArray* Origins = nullptr;    // names::RayOrigins (doubles, or floats when the surface's
+                                      // points are): null (with Normals) when not carried
   vtkFloatArray* Normals = nullptr;   // names::RayNormals
   vtkFloatArray* Lengths = nullptr;   // names::RayLengths: null when all rays have Length
   vtkIdType SurfacePoints = -1;       // names::AccumulatedSurface: the accumulated surface's size

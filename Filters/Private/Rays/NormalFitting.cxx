@@ -232,7 +232,15 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
 std::vector<vtkIdType> CellStarts(const std::vector<std::pair<uint64_t, vtkIdType>>& keys)
 {
   const vtkIdType n = static_cast<vtkIdType>(keys.size());
+  // (Counted first: grown by doubling, the list took up to twice its size, 7 MB of
+  // a neuron's peak.)
+  vtkIdType cells = 0;
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    cells += k == 0 || keys[k].first != keys[k - 1].first ? 1 : 0;
+  }
   std::vector<vtkIdType> starts;
+  starts.reserve(cells + 1);
   for (vtkIdType k = 0; k < n; ++k)
   {
     if (k == 0 || keys[k].first != keys[k - 1].first)
@@ -252,8 +260,9 @@ namespace
 struct SampleCells
 {
   std::vector<double> Centroids;  // 3 per cell
-  std::vector<double> Weights;    // the samples in the cell
-  std::vector<double> Normals;    // 3 per cell, summed, not normalised
+  std::vector<float> Weights;     // the samples in the cell (exact below 2^24)
+  std::vector<float> Normals;     // 3 per cell, summed, not normalised (read where a fit has
+                                  // too few cells: floats, as the samples' normals)
   std::vector<vtkIdType> Members; // the samples, cell by cell, each cell's in increasing order
   std::vector<vtkIdType> Starts;  // where each cell's members start, and the end
   vtkIdType GetNumberOfCells() const { return static_cast<vtkIdType>(this->Weights.size()); }
@@ -309,9 +318,9 @@ bool GatherCells(const double* xyz, const float* normals, vtkIdType n, double si
         for (int a = 0; a < 3; ++a)
         {
           cells.Centroids[3 * c + a] = centroid[a] / weight;
-          cells.Normals[3 * c + a] = normal[a];
+          cells.Normals[3 * c + a] = static_cast<float>(normal[a]);
         }
-        cells.Weights[c] = weight;
+        cells.Weights[c] = static_cast<float>(weight);
       }
     },
     progress.Part(0.7, 1));
@@ -374,7 +383,8 @@ Jet FitJet(const SampleCells& cells, vtkIdList* ids, const Eigen::Vector3d& cent
   for (vtkIdType k = 0; k < m; ++k)
   {
     const vtkIdType c = ids->GetId(k);
-    mean += cells.Weights[c] * Eigen::Map<const Eigen::Vector3d>(&cells.Centroids[3 * c]);
+    mean += static_cast<double>(cells.Weights[c]) *
+      Eigen::Map<const Eigen::Vector3d>(&cells.Centroids[3 * c]);
     weight += cells.Weights[c];
   }
   mean /= weight;
@@ -383,7 +393,7 @@ Jet FitJet(const SampleCells& cells, vtkIdList* ids, const Eigen::Vector3d& cent
   {
     const vtkIdType c = ids->GetId(k);
     const Eigen::Vector3d d = Eigen::Map<const Eigen::Vector3d>(&cells.Centroids[3 * c]) - mean;
-    cov += cells.Weights[c] * d * d.transpose();
+    cov += static_cast<double>(cells.Weights[c]) * d * d.transpose();
   }
   jet.Frame = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors();
   Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
@@ -564,7 +574,7 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
           {
             for (vtkIdType k = 0; k < m; ++k)
             {
-              const double* other = &cells.Normals[3 * ids->GetId(k)];
+              const float* other = &cells.Normals[3 * ids->GetId(k)];
               const double sign =
                 own[0] * other[0] + own[1] * other[1] + own[2] * other[2] < 0 ? -1 : 1;
               for (int a = 0; a < 3; ++a)

@@ -72,6 +72,7 @@ bool PrepareRayCasting(vtkImageData* image, vtkPolyData* surface, RayCasting& ca
     }
     casting.Samples = RaySamples();
     casting.Samples.Origins.Lend(rays.Origins); // (the image's own: no copy)
+    casting.Samples.FloatOrigins = vtkFloatArray::SafeDownCast(rays.Origins) != nullptr;
     casting.Samples.Normals.Lend(rays.Normals);
   }
   else if (ranks.Parallel())

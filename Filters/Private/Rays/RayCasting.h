@@ -48,8 +48,9 @@ struct RayCasting
   {
     float d[3];
     this->Direction(s, d);
-    return FindVote(this->Grid, this->Layout, this->Counts, this->MinimumCount,
-      &this->Samples.Origins[3 * s], d, this->Lengths ? this->Lengths[s] : this->Length, visited);
+    const std::array<double, 3> o = this->Samples.Origins.Point(s);
+    return FindVote(this->Grid, this->Layout, this->Counts, this->MinimumCount, o.data(), d,
+      this->Lengths ? this->Lengths[s] : this->Length, visited);
   }
 };
 

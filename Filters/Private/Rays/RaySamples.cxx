@@ -418,6 +418,7 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   normals.resize(3 * total);
   constexpr double alpha1 = 0.7548776662466927;
   constexpr double alpha2 = 0.5698402909980532;
+  const bool rounded = samples.FloatOrigins;
   return ForInBatches(
     nBlocks,
     [&](vtkIdType b0, vtkIdType b1)
@@ -440,6 +441,13 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
             const double u = offset[0] + alpha1 * j;
             const double v = offset[1] + alpha2 * j;
             PointInTriangle(a, b, c, u - std::floor(u), v - std::floor(v), xyz + 3 * s);
+            if (rounded)
+            {
+              for (int q = 0; q < 3; ++q)
+              {
+                xyz[3 * s + q] = static_cast<float>(xyz[3 * s + q]);
+              }
+            }
             for (int q = 0; q < 3; ++q)
             {
               normals[3 * s + q] = static_cast<float>(n[q]);
@@ -461,6 +469,9 @@ bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
   bool built = true;
   if (input && input->GetPoints() && input->GetNumberOfPoints() > 0)
   {
+    // (Samples of float points are floats: the image holds them in 12 bytes, and
+    // every stage walks them as the accumulation did.)
+    samples.FloatOrigins = input->GetPoints()->GetDataType() == VTK_FLOAT;
     built = input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0
       ? BuildSurfaceSamples(
           input, grid, density, maximumNumberOfSamples, samples, error, progress.Part(0, 0.3))

@@ -16,6 +16,7 @@
 #include "vtkFloatArray.h"
 #include "vtkSmartPointer.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -68,8 +69,88 @@ private:
   std::size_t LentSize = 0;
 };
 
-/** The samples' positions, 3 doubles a sample (a cloud's own points, when doubles). */
-using SampleOrigins = SampleValues<double, vtkDoubleArray>;
+/**
+ * The samples' positions, 3 a sample, read as doubles: held here or lent as doubles
+ * (a cloud's own points, when doubles), or lent as floats (an image's rays, when the
+ * surface's points are floats: its samples are then rounded to floats as they are
+ * made, see RaySamples::FloatOrigins, so that every stage walks the same rays from
+ * the image's 12 bytes a ray instead of 24). Point reads either; the vector-like
+ * reads (data, [], begin, end) are of doubles, for the accumulation, which makes them
+ * and never lends floats.
+ */
+class SampleOrigins
+{
+public:
+  const double& operator[](std::size_t i) const { return this->Doubles[i]; }
+  const double* data() const { return this->Doubles.data(); }
+  const double* begin() const { return this->Doubles.begin(); }
+  const double* end() const { return this->Doubles.end(); }
+  std::size_t size() const { return this->FloatValues ? this->FloatSize : this->Doubles.size(); }
+  /** Read `array`'s doubles from now on, without a copy. */
+  void Lend(vtkDoubleArray* array)
+  {
+    this->DropFloats();
+    this->Doubles.Lend(array);
+  }
+  /** Read `array`'s floats from now on, without a copy. */
+  void Lend(vtkFloatArray* array)
+  {
+    this->Doubles = SampleValues<double, vtkDoubleArray>();
+    this->Floats = array;
+    this->FloatValues = array->GetPointer(0);
+    this->FloatSize = static_cast<std::size_t>(array->GetNumberOfValues());
+  }
+  /** Lend `array`, of doubles or floats; false for another type. */
+  bool Lend(vtkDataArray* array)
+  {
+    if (auto* d = vtkDoubleArray::FastDownCast(array))
+    {
+      this->Lend(d);
+      return true;
+    }
+    if (auto* f = vtkFloatArray::FastDownCast(array))
+    {
+      this->Lend(f);
+      return true;
+    }
+    return false;
+  }
+  /** The doubles to write: those held here (what was lent is copied here first). */
+  std::vector<double>& Own()
+  {
+    if (this->FloatValues)
+    {
+      std::vector<double> copy(this->FloatValues, this->FloatValues + this->FloatSize);
+      this->DropFloats();
+      this->Doubles.Own().swap(copy);
+    }
+    return this->Doubles.Own();
+  }
+  /** Sample s's position. */
+  std::array<double, 3> Point(vtkIdType s) const
+  {
+    if (this->FloatValues)
+    {
+      const float* x = this->FloatValues + 3 * s;
+      return { x[0], x[1], x[2] };
+    }
+    const double* x = this->Doubles.data() + 3 * s;
+    return { x[0], x[1], x[2] };
+  }
+
+private:
+  SampleValues<double, vtkDoubleArray> Doubles;
+  vtkSmartPointer<vtkFloatArray> Floats;
+  const float* FloatValues = nullptr;
+  std::size_t FloatSize = 0;
+  void DropFloats()
+  {
+    this->Floats = nullptr;
+    this->FloatValues = nullptr;
+    this->FloatSize = 0;
+  }
+};
+
 /** The samples' normals, 3 floats a sample, unit length. */
 using SampleNormals = SampleValues<float, vtkFloatArray>;
 
@@ -78,6 +159,9 @@ struct RaySamples
 {
   SampleOrigins Origins; // 3 per sample
   SampleNormals Normals; // 3 per sample, unit length
+  /** True when the samples' positions are floats (held as doubles): the surface's or
+   * the cloud's points are floats. */
+  bool FloatOrigins = false;
   /** The area of the surface sampled (0 for a point cloud). */
   double SurfaceArea = 0;
   /** True when the samples are the points of a point cloud. */

@@ -65,7 +65,8 @@ std::vector<Tally> TallyKeys(const VoxelGrid& grid, const VoxelLayout& layout,
         double sum = 0;
         for (vtkIdType j = starts[r]; j < starts[r + 1]; ++j)
         {
-          const double* o = &samples.Origins[3 * (keys[j] & 0xffffffffu)];
+          const std::array<double, 3> o =
+            samples.Origins.Point(static_cast<vtkIdType>(keys[j] & 0xffffffffu));
           sum += std::sqrt((c[0] - o[0]) * (c[0] - o[0]) + (c[1] - o[1]) * (c[1] - o[1]) +
             (c[2] - o[2]) * (c[2] - o[2]));
         }
