@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """navis' example neurons against their traced skeletons, at CenterlineVote's defaults.
 
-    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/realdata/neurons.py NAVIS_DATA
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/realdata/neurons.py \
+        NAVIS_DATA [--jitter SEED] [CLI options ...]
 
 NAVIS_DATA is navis' data folder (`pip install navis` in a virtual environment, then
 <venv>/lib/python3.x/site-packages/navis/data): meshes obj/*.obj and traced skeletons
@@ -24,6 +25,10 @@ here). Scores per cell:
           and how many of them (one per edge outside a breadth-first spanning
           forest) pass within one mesh edge of both sides of a trace contact;
   time and peak memory of the command line tool, one thread.
+With --jitter SEED, each mesh vertex's coordinates are moved by -1, 0 or +1 unit in
+the last place of their float32 (drawn from SEED), the smallest change the OBJ's
+float points can take: how much of a score is the method's, and how much the
+mesh's last digit (the scores are still against the original mesh and trace).
 """
 import glob
 import json
@@ -79,9 +84,32 @@ def trace_to_mesh(obj, xyz, radius, parent, edge):
     return float(np.median(ratios))
 
 
+def jittered(obj, folder, seed):
+    """A copy of the OBJ mesh in `folder`, each vertex coordinate moved by -1, 0 or +1
+    unit in the last place of its float32 (a draw from `seed`)."""
+    rng = np.random.default_rng(seed)
+    lines = []
+    for line in open(obj):
+        if line.startswith("v "):
+            x = np.array(line.split()[1:4], dtype=np.float32)
+            step = rng.integers(-1, 2, 3)
+            towards = np.where(step > 0, np.float32(np.inf), np.float32(-np.inf))
+            x = np.where(step != 0, np.nextafter(x, towards), x)
+            line = "v %.9g %.9g %.9g\n" % tuple(float(v) for v in x)
+        lines.append(line)
+    path = os.path.join(folder, os.path.basename(obj))
+    with open(path, "w") as f:
+        f.writelines(lines)
+    return path
+
+
 def main():
     data = sys.argv[1]
     extra = sys.argv[2:]
+    seed = None
+    if extra[:1] == ["--jitter"]:
+        seed = int(extra[1])
+        extra = extra[2:]
     rows = [
         "| cell | mesh vertices | trace to mesh | %s | vertices | dacc | seconds | peak MB |"
         % swc.COLUMNS,
@@ -93,13 +121,14 @@ def main():
         edge = swc.median_edge(obj)
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "g.vtp")
+            mesh = obj if seed is None else jittered(obj, tmp, seed + len(rows))
             run = subprocess.run(
                 [
                     "/usr/bin/time",
                     "-f",
                     "%e %M",
                     os.path.join(ROOT, "build", "bin", "centerlinevote"),
-                    obj,
+                    mesh,
                     "-o",
                     out,
                     "-q",
