@@ -35,7 +35,7 @@
       </DoubleVectorProperty>
       <IdTypeVectorProperty name="MaximumNumberOfVoxels" command="SetMaximumNumberOfVoxels"
                             number_of_elements="1" default_values="268435456" panel_visibility="advanced">
-        <Documentation>Memory guard: the most voxels the maps hold, at least 1 (default 268435456, 1 GiB of counts). A grid within it is held whole; a larger one in blocks of 8^3 voxels where rays go (the image then has its grid but no point arrays: its maps are in field data, for the next filters). A grid whose blocks hold more is refused with an error naming its size.</Documentation>
+        <Documentation>Memory guard: the most voxels the maps hold, at least 1 (default 268435456, 1 GiB of counts). A grid within it is held whole; a larger one in blocks of 4^3 voxels where rays go (the image then has its grid but no point arrays: its maps are in field data, for the next filters). A grid whose blocks hold more is refused with an error naming its size.</Documentation>
       </IdTypeVectorProperty>
       <PropertyGroup label="Rays">
         <Property name="AccumulationDistance" />
