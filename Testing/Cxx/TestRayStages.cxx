@@ -119,6 +119,22 @@ TEST(RayStages, TheMedianEdgeOfASurfaceIsItsFacesMostCommonEdge)
   {
     EXPECT_NEAR(centerlinevote::MedianEdgeLength(plane, unit, alone), 0.7, 0.7 * 0.011) << unit;
   }
+  // The same plane as triangle strips, a strip a row: the same edges.
+  vtkNew<vtkCellArray> strips;
+  for (int j = 0; j < 30; ++j)
+  {
+    std::vector<vtkIdType> strip;
+    for (int i = 0; i <= 40; ++i)
+    {
+      strip.push_back(i + 41 * j);
+      strip.push_back(i + 41 * (j + 1));
+    }
+    strips->InsertNextCell(static_cast<vtkIdType>(strip.size()), strip.data());
+  }
+  vtkNew<vtkPolyData> stripped;
+  stripped->SetPoints(points);
+  stripped->SetStrips(strips);
+  EXPECT_NEAR(centerlinevote::MedianEdgeLength(stripped, 1.0, alone), 0.7, 0.7 * 0.011);
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(points);
   EXPECT_EQ(centerlinevote::MedianEdgeLength(cloud, 1.0, alone), 0.0);

@@ -19,7 +19,6 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
-#include "vtkTriangleFilter.h"
 
 #include <algorithm>
 #include <array>
@@ -124,17 +123,9 @@ double FromTheWalls(vtkPolyData* surface, const double bounds[6], double diagona
 {
   faceSize = 0;
   // The faces as the sampling reads them (Faces.h): strips triangulated, polygons fanned.
-  vtkSmartPointer<vtkPolyData> mesh = surface;
   const bool faces = surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
-  if (faces && surface->GetNumberOfStrips() > 0)
-  {
-    vtkNew<vtkTriangleFilter> triangulate;
-    triangulate->SetInputData(surface);
-    triangulate->PassVertsOff();
-    triangulate->PassLinesOff();
-    triangulate->Update();
-    mesh = triangulate->GetOutput();
-  }
+  const vtkSmartPointer<vtkPolyData> mesh =
+    faces ? WithoutStrips(surface) : vtkSmartPointer<vtkPolyData>(surface);
   std::unique_ptr<Triangles> tri(faces ? new Triangles(mesh) : nullptr);
   const double total = static_cast<double>(ranks.Sum(tri ? tri->Count : 0));
   if (ranks.Any(!faces) || !(total > 0))

@@ -4,9 +4,10 @@
  * Internal to CenterlineVote::Filters (not installed, not wrapped).
  *
  * The faces of a surface as the rays' stages read them: its points, its triangles
- * (polygons fanned), each triangle's area and normal, and a face's numbers from
- * where it is only (FaceHash). Used by the sampling (RaySamples) and the ray-length
- * estimate (Estimate), so that both read a surface the same way.
+ * (strips triangulated, polygons fanned), each triangle's area and normal, and a
+ * face's numbers from where it is only (FaceHash). Used by the sampling and the
+ * surface's resolution (RaySamples) and the ray-length estimate (Estimate), so that
+ * they read a surface the same way.
  */
 #ifndef CenterlineVoteFaces_h
 #define CenterlineVoteFaces_h
@@ -18,9 +19,11 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -65,6 +68,22 @@ struct PointReader
     }
   }
 };
+
+// The surface whose polygons Triangles reads: `surface` itself, or when it has triangle
+// strips a copy with them triangulated (vtkTriangleFilter; vertices and lines dropped).
+inline vtkSmartPointer<vtkPolyData> WithoutStrips(vtkPolyData* surface)
+{
+  if (surface->GetNumberOfStrips() == 0)
+  {
+    return surface;
+  }
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(surface);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  triangulate->Update();
+  return triangulate->GetOutput();
+}
 
 // The triangles of a surface: the cell array itself when it holds only triangles
 // (no copy), else a fan triangulation that remembers each triangle's cell.

@@ -26,7 +26,6 @@
 #include "vtk_eigen.h"
 #include VTK_EIGEN(Eigenvalues)
 #include "vtkSmartPointer.h"
-#include "vtkTriangleFilter.h"
 
 #include <algorithm>
 #include <atomic>
@@ -319,16 +318,7 @@ bool BuildSurfaceSamples(vtkPolyData* input, const VoxelGrid& grid, double densi
   vtkIdType maximumNumberOfSamples, RaySamples& samples, std::string& error,
   const StageProgress& progress)
 {
-  vtkSmartPointer<vtkPolyData> surface = input;
-  if (input->GetNumberOfStrips() > 0)
-  {
-    vtkNew<vtkTriangleFilter> triangulate;
-    triangulate->SetInputData(input);
-    triangulate->PassVertsOff();
-    triangulate->PassLinesOff();
-    triangulate->Update();
-    surface = triangulate->GetOutput();
-  }
+  const vtkSmartPointer<vtkPolyData> surface = WithoutStrips(input);
   const Triangles tri(surface);
   const vtkIdType nTri = tri.Count;
   const PointReader points(surface->GetPoints());
@@ -579,10 +569,12 @@ double MedianEdgeLength(vtkPolyData* input, double unit, const Ranks& ranks)
   constexpr int perOctave = 32, octaves = 16; // bins from unit / 2^16 to unit x 2^16
   constexpr int bins = 2 * octaves * perOctave;
   std::vector<vtkTypeUInt32> counts(bins, 0);
-  if (input && input->GetPoints() && input->GetNumberOfPolys() > 0 && unit > 0)
+  if (input && input->GetPoints() && input->GetNumberOfPolys() + input->GetNumberOfStrips() > 0 &&
+    unit > 0)
   {
-    const Triangles tri(input);
-    const PointReader points(input->GetPoints());
+    const vtkSmartPointer<vtkPolyData> surface = WithoutStrips(input);
+    const Triangles tri(surface);
+    const PointReader points(surface->GetPoints());
     vtkSMPThreadLocal<std::vector<vtkTypeUInt32>> local;
     vtkSMPTools::For(0, tri.Count,
       [&](vtkIdType begin, vtkIdType end)
