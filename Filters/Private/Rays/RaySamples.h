@@ -218,8 +218,8 @@ bool BuildRaySamples(vtkPolyData* input, const VoxelGrid& grid, double density,
 bool HasOwnNormals(vtkPolyData* input);
 
 /**
- * The median length of the edges of `input`'s triangles (polygons fanned; strips
- * are not read), 0 without any: the surface's resolution, the narrowest gap it can
+ * The median length of the edges of `input`'s triangles (strips triangulated,
+ * polygons fanned), 0 without any: the surface's resolution, the narrowest gap it can
  * show. Counted in 32 bins an octave (to within 1.1%) from `unit` / 65536 to
  * `unit` x 65536, summed over `ranks` (collective), so that it is the same however
  * the surface is split.
