@@ -47,6 +47,7 @@ import centerlinevote as cv
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "accuracy"))
 import run as accuracy  # noqa: E402  (graph_topology)
+import geometry  # noqa: E402  (measure, array, lines_of: vtkCenterlineGeometry's output)
 
 
 def read(path):
@@ -143,21 +144,13 @@ def off_centre(lines, surface):
     the lines (a plane through a junction cuts two tubes at once, a section off its centre
     for any line: a tenth of the sections), and the largest at their free ends (where fewer than three line ends meet),
     each end at its first closed section."""
-    measure = cv.vtkCenterlineGeometry()
-    measure.SetInputData(lines)
-    measure.SetSurfaceData(surface)
-    measure.SetSpacing(0.5)
-    measure.Update()
-    out = measure.GetOutput()
+    out = geometry.measure(lines, surface, Spacing=0.5)
     points = vtk_to_numpy(out.GetPoints().GetData()).astype(float)
-    pd = out.GetPointData()
-    share = vtk_to_numpy(pd.GetArray("CenterlineSectionOffset")) / np.maximum(
-        vtk_to_numpy(pd.GetArray("CenterlineSectionRadius")), 1e-300
+    share = geometry.array(out, "CenterlineSectionOffset") / np.maximum(
+        geometry.array(out, "CenterlineSectionRadius"), 1e-300
     )
-    closed = vtk_to_numpy(pd.GetArray("CenterlineSectionClosed")) == 1
-    off = vtk_to_numpy(out.GetLines().GetOffsetsArray())
-    con = vtk_to_numpy(out.GetLines().GetConnectivityArray())
-    chains = [con[off[c] : off[c + 1]] for c in range(len(off) - 1)]
+    closed = geometry.array(out, "CenterlineSectionClosed") == 1
+    chains = geometry.lines_of(out)
     ends = [chain for c in chains for chain in (c, c[::-1])]
     meeting = lambda e: sum(np.array_equal(points[e], points[c[0]]) for c in ends)
     at_ends = []
