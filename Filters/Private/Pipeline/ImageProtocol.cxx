@@ -150,25 +150,22 @@ void WriteAccumulation(vtkImageData* image, const VoxelLayout& layout, vtkDataAr
   // The rays themselves, so that the next filters need not sample the surface
   // again, and the size of the surface, to check they are given the same one.
   // (Floats when the samples are, as the surface's points: half the memory.)
-  vtkSmartPointer<vtkDataArray> origins;
+  const auto addOrigins = [&](auto origins)
+  {
+    origins->SetName(names::RayOrigins);
+    origins->SetNumberOfComponents(3);
+    origins->SetNumberOfTuples(nRays);
+    std::copy(samples.Origins.begin(), samples.Origins.end(), origins->GetPointer(0));
+    fd->AddArray(origins);
+  };
   if (samples.FloatOrigins)
   {
-    auto floats = vtkSmartPointer<vtkFloatArray>::New();
-    floats->SetNumberOfComponents(3);
-    floats->SetNumberOfTuples(nRays);
-    std::copy(samples.Origins.begin(), samples.Origins.end(), floats->GetPointer(0));
-    origins = floats;
+    addOrigins(vtkSmartPointer<vtkFloatArray>::New());
   }
   else
   {
-    auto doubles = vtkSmartPointer<vtkDoubleArray>::New();
-    doubles->SetNumberOfComponents(3);
-    doubles->SetNumberOfTuples(nRays);
-    std::copy(samples.Origins.begin(), samples.Origins.end(), doubles->GetPointer(0));
-    origins = doubles;
+    addOrigins(vtkSmartPointer<vtkDoubleArray>::New());
   }
-  origins->SetName(names::RayOrigins);
-  fd->AddArray(origins);
   vtkNew<vtkFloatArray> normals;
   normals->SetName(names::RayNormals);
   normals->SetNumberOfComponents(3);
