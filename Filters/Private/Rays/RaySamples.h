@@ -85,20 +85,20 @@ public:
   const double* data() const { return this->Doubles.data(); }
   const double* begin() const { return this->Doubles.begin(); }
   const double* end() const { return this->Doubles.end(); }
-  std::size_t size() const { return this->FloatValues ? this->FloatSize : this->Doubles.size(); }
+  std::size_t size() const { return this->InFloats ? this->Floats.size() : this->Doubles.size(); }
   /** Read `array`'s doubles from now on, without a copy. */
   void Lend(vtkDoubleArray* array)
   {
-    this->DropFloats();
+    this->Floats = SampleValues<float, vtkFloatArray>();
+    this->InFloats = false;
     this->Doubles.Lend(array);
   }
   /** Read `array`'s floats from now on, without a copy. */
   void Lend(vtkFloatArray* array)
   {
     this->Doubles = SampleValues<double, vtkDoubleArray>();
-    this->Floats = array;
-    this->FloatValues = array->GetPointer(0);
-    this->FloatSize = static_cast<std::size_t>(array->GetNumberOfValues());
+    this->InFloats = true;
+    this->Floats.Lend(array);
   }
   /** Lend `array`, of doubles or floats; false for another type. */
   bool Lend(vtkDataArray* array)
@@ -118,10 +118,11 @@ public:
   /** The doubles to write: those held here (what was lent is copied here first). */
   std::vector<double>& Own()
   {
-    if (this->FloatValues)
+    if (this->InFloats)
     {
-      std::vector<double> copy(this->FloatValues, this->FloatValues + this->FloatSize);
-      this->DropFloats();
+      std::vector<double> copy(this->Floats.begin(), this->Floats.end());
+      this->Floats = SampleValues<float, vtkFloatArray>();
+      this->InFloats = false;
       this->Doubles.Own().swap(copy);
     }
     return this->Doubles.Own();
@@ -129,9 +130,9 @@ public:
   /** Sample s's position. */
   std::array<double, 3> Point(vtkIdType s) const
   {
-    if (this->FloatValues)
+    if (this->InFloats)
     {
-      const float* x = this->FloatValues + 3 * s;
+      const float* x = this->Floats.data() + 3 * s;
       return { x[0], x[1], x[2] };
     }
     const double* x = this->Doubles.data() + 3 * s;
@@ -140,15 +141,8 @@ public:
 
 private:
   SampleValues<double, vtkDoubleArray> Doubles;
-  vtkSmartPointer<vtkFloatArray> Floats;
-  const float* FloatValues = nullptr;
-  std::size_t FloatSize = 0;
-  void DropFloats()
-  {
-    this->Floats = nullptr;
-    this->FloatValues = nullptr;
-    this->FloatSize = 0;
-  }
+  SampleValues<float, vtkFloatArray> Floats; // lent, when InFloats
+  bool InFloats = false;
 };
 
 /** The samples' normals, 3 floats a sample, unit length. */
