@@ -207,24 +207,40 @@ void JoinGaps(
     {
       members[pieces.Find(static_cast<int32_t>(v))].push_back(static_cast<int32_t>(v));
     }
-    std::vector<std::tuple<double, int32_t, int32_t>> touching;
-    for (size_t v = 0; v < n; ++v)
+    // visit(b, distance) for each vertex b of another piece than a's whose tube comes
+    // within the resolution of a's (axes closer than their radii and it), until visit
+    // returns true; whether one did.
+    const auto anyClose = [&](int32_t a, auto&& visit)
     {
       double x[3];
-      points->GetPoint(static_cast<vtkIdType>(v), x);
-      locator->FindPointsWithinRadius(vertices[v].Radius() + widest + resolution, x, near);
+      points->GetPoint(a, x);
+      locator->FindPointsWithinRadius(vertices[a].Radius() + widest + resolution, x, near);
       for (vtkIdType k = 0; k < near->GetNumberOfIds(); ++k)
       {
-        const int32_t w = static_cast<int32_t>(near->GetId(k));
+        const int32_t b = static_cast<int32_t>(near->GetId(k));
         double y[3];
-        points->GetPoint(w, y);
-        const double length = std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
-        if (w > static_cast<int32_t>(v) && pieces.Find(w) != pieces.Find(static_cast<int32_t>(v)) &&
-          length <= vertices[v].Radius() + vertices[w].Radius() + resolution)
+        points->GetPoint(b, y);
+        const double d = std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
+        if (pieces.Find(b) != pieces.Find(a) &&
+          d <= vertices[a].Radius() + vertices[b].Radius() + resolution && visit(b, d))
         {
-          touching.emplace_back(length, static_cast<int32_t>(v), w);
+          return true;
         }
       }
+      return false;
+    };
+    std::vector<std::tuple<double, int32_t, int32_t>> touching;
+    for (int32_t v = 0; v < static_cast<int32_t>(n); ++v)
+    {
+      anyClose(v,
+        [&](int32_t w, double d)
+        {
+          if (w > v)
+          {
+            touching.emplace_back(d, v, w);
+          }
+          return false;
+        });
     }
     std::sort(touching.begin(), touching.end());
     // Each piece's length (its edges') and widest radius.
@@ -252,20 +268,7 @@ void JoinGaps(
       }
       for (int32_t a : members[piece])
       {
-        double x[3];
-        points->GetPoint(a, x);
-        locator->FindPointsWithinRadius(vertices[a].Radius() + widest + resolution, x, near);
-        bool close = false;
-        for (vtkIdType k = 0; k < near->GetNumberOfIds() && !close; ++k)
-        {
-          const int32_t b = static_cast<int32_t>(near->GetId(k));
-          double y[3];
-          points->GetPoint(b, y);
-          close = pieces.Find(b) == other &&
-            std::sqrt(vtkMath::Distance2BetweenPoints(x, y)) <=
-              vertices[a].Radius() + vertices[b].Radius() + resolution;
-        }
-        if (!close)
+        if (!anyClose(a, [&](int32_t b, double) { return pieces.Find(b) == other; }))
         {
           return true;
         }
