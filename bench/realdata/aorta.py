@@ -29,7 +29,9 @@ Extra arguments after DATA are passed to extract_centerline as name=value. With
 --vmtk (the Python of a venv with `pip install vmtk`, see ../shared/TOOLCHAIN.md),
 VMTK's seedless network centerlines (bench/realdata/vmtk_centerlines.py) are scored
 the same way, live; with --kimimaro (a venv with `pip install kimimaro`), kimimaro's
-TEASAR skeleton of the level set's inside (bench/realdata/kimimaro_skeleton.py). Appends its table to bench/results/aorta.md.
+TEASAR skeleton of the level set's inside (bench/realdata/kimimaro_skeleton.py). Appends its table to bench/results/aorta.md
+and draws the closed surface with our line (coloured by section area) and VMTK's (black) in
+bench/results/aorta.png.
 """
 import os
 import subprocess
@@ -315,6 +317,14 @@ def main():
         graph, image, extract = cv.extract_centerline(surface, **extra)
         seconds = time.perf_counter() - start
         s = score(graph, reference, None if name.endswith(".mha") else surface)
+        if name == "aorta-surface.vtp":
+            # Ours coloured by section area, VMTK's line in black beside it.
+            geometry.picture(
+                surface,
+                geometry.measure(graph, surface, Spacing=0.5),
+                os.path.join(HERE, "..", "results", "aorta.png"),
+                others=[(reference, (0, 0, 0))],
+            )
         tool = "CenterlineVote (R %.1f, voxel %.2f)" % (
             extract.GetEffectiveAccumulationDistance(),
             image.GetSpacing()[0],

@@ -250,8 +250,9 @@ def vs_vmtk(data, vmtk_python, out):
     return centerline, surface
 
 
-def picture(surface, measured, path):
-    """The surface, translucent, and the measured centerline as tubes coloured by section area."""
+def picture(surface, measured, path, others=()):
+    """The surface, translucent, and the measured centerline as tubes coloured by section area;
+    `others`, (polydata, rgb) pairs, as thinner tubes of one colour."""
     import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
     from vtkmodules.vtkFiltersCore import vtkTubeFilter
     from vtkmodules.vtkIOImage import vtkPNGWriter
@@ -289,6 +290,18 @@ def picture(surface, measured, path):
     actor = vtkActor()
     actor.SetMapper(mapper)
     renderer.AddActor(actor)
+    for lines, colour in others:
+        thin = vtkTubeFilter()
+        thin.SetInputData(lines)
+        thin.SetRadius(0.4)
+        thin.SetNumberOfSides(8)
+        other = vtkPolyDataMapper()
+        other.SetInputConnection(thin.GetOutputPort())
+        other.ScalarVisibilityOff()
+        actor = vtkActor()
+        actor.SetMapper(other)
+        actor.GetProperty().SetColor(*colour)
+        renderer.AddActor(actor)
     bar = vtkScalarBarActor()
     bar.SetLookupTable(lut)
     bar.SetTitle("section area (mm^2)")
