@@ -15,8 +15,9 @@
  *   over its area, SamplingDensity per voxel face area, so that the result does not
  *   depend on how the surface is triangulated; the normal of a face is its cell-data
  *   normals array when there is one, else the winding (v1 - v0) x (v2 - v0); or
- * - an oriented point cloud (points, no faces) with a point-data normals array:
- *   one ray per point.
+ * - a point cloud (points, no faces), with a point-data normals array or without
+ *   (the normals then estimated from the points): one ray per point, a dense cloud
+ *   thinned to three times SamplingDensity rays per voxel face area.
  *
  * Output: a vtkImageData over the bounding box of the input padded by
  * AccumulationDistance, voxels of VoxelSize (world units), with the point-data array
@@ -122,7 +123,9 @@ public:
   ///@{
   /**
    * Rays cast per voxel face area (VoxelSize squared) of surface, in [0.01, 1000];
-   * default 4. Ignored for point clouds, which cast one ray per point.
+   * default 4. A point cloud casts one ray per point where it is sparser than three
+   * times this (its points are noisy, a mesh's samples lie on its faces), and is
+   * thinned to about that density where it is denser.
    */
   vtkSetClampMacro(SamplingDensity, double, 0.01, 1000.0);
   vtkGetMacro(SamplingDensity, double);

@@ -31,7 +31,7 @@
       <DoubleVectorProperty name="SamplingDensity" command="SetSamplingDensity" number_of_elements="1"
                             default_values="4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1000" />
-        <Documentation>Rays cast per voxel face area of surface (default 4). Point clouds cast one ray per point.</Documentation>
+        <Documentation>Rays cast per voxel face area of surface (default 4). Point clouds cast one ray per point, a dense cloud thinned to about three times this density.</Documentation>
       </DoubleVectorProperty>
       <IdTypeVectorProperty name="MaximumNumberOfVoxels" command="SetMaximumNumberOfVoxels"
                             number_of_elements="1" default_values="268435456" panel_visibility="advanced">

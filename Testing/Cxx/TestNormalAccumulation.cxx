@@ -557,8 +557,8 @@ TEST(NormalAccumulation, ABareSparseCloudCastsTheRaysOfTheSameCloudWithItsNormal
 {
   // 3 000 points over half a cylinder of radius 5 and length 60 (3 a unit area, 1%
   // of the radius of noise): about 20 within the smoothing radius (1.44), fewer than
-  // 8 at places near the scan's edges, too few for a quadric there; about 2 000 cast
-  // rays (the sampling density). Without its
+  // 8 at places near the scan's edges, too few for a quadric there; each casts a ray
+  // (3 a voxel face, under the 12 a cloud keeps). Without its
   // normals (estimated: planes of 16 points, tilted at the edges) every ray must
   // still go the way it goes with them, to within 3 degrees.
   constexpr double radius = 5, dacc = 8;
@@ -588,8 +588,8 @@ TEST(NormalAccumulation, ABareSparseCloudCastsTheRaysOfTheSameCloudWithItsNormal
   auto* na = vtkFloatArray::SafeDownCast(a->GetFieldData()->GetAbstractArray("RayNormals"));
   auto* nb = vtkFloatArray::SafeDownCast(b->GetFieldData()->GetAbstractArray("RayNormals"));
   ASSERT_TRUE(na && nb);
-  const vtkIdType rays = na->GetNumberOfTuples(); // (thinned to the sampling density)
-  ASSERT_GT(rays, 1500);
+  const vtkIdType rays = na->GetNumberOfTuples(); // (each point's: a sparse cloud)
+  ASSERT_EQ(rays, 3000);
   ASSERT_EQ(nb->GetNumberOfTuples(), rays);
   double worst = 0;
   for (vtkIdType s = 0; s < rays; ++s)

@@ -10,6 +10,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkFloatArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -251,10 +252,43 @@ TEST(RayStages, ADrawOfACloudKeepsItsShareTheSameWhateverTheOrder)
   EXPECT_EQ(centerlinevote::DrawPoints(a, 0)->GetNumberOfPoints(), 0);
 }
 
+namespace
+{
+// The cloud of `points` with their `normals`.
+vtkSmartPointer<vtkPolyData> Cloud(vtkPoints* points, vtkDataArray* normals)
+{
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  cloud->SetPoints(points);
+  cloud->GetPointData()->SetNormals(normals);
+  return cloud;
+}
+
+// The ray samples of a cloud, at the sampling density 4 on `grid`.
+void CastFromCloud(
+  vtkPolyData* cloud, const centerlinevote::VoxelGrid& grid, centerlinevote::RaySamples& samples)
+{
+  std::string error;
+  ASSERT_TRUE(centerlinevote::BuildRaySamples(
+    cloud, grid, 4, 0, 1 << 30, samples, error, centerlinevote::Ranks(nullptr)))
+    << error;
+}
+
+// The grid of voxels of `voxel` over the points of `data`.
+centerlinevote::VoxelGrid GridOver(vtkPolyData* data, double voxel)
+{
+  double bounds[6];
+  data->GetBounds(bounds);
+  centerlinevote::VoxelGrid grid;
+  centerlinevote::PlanVoxelGrid(bounds, voxel, 1, grid);
+  return grid;
+}
+} // namespace
+
 TEST(RayStages, ADrawOfADenseCloudCastsAsManyRaysAsTheCloud)
 {
   // A dense patch (a million points on a 4 x 4 square, 62 500 a unit area) is thinned
-  // to the sampling density (4 a voxel face: about 1 000 rays at voxel 0.25). A draw
+  // to three times the sampling density (12 a voxel face: about 3 000 rays at voxel
+  // 0.25; 2 000 as this plane lies in one layer of cells, one a voxel face). A draw
   // of a quarter of its points is as dense as the thinning needs: it casts about as
   // many rays, not four times as many (the draw must not decide which points the
   // thinning keeps).
@@ -271,27 +305,52 @@ TEST(RayStages, ADrawOfADenseCloudCastsAsManyRaysAsTheCloud)
     points->InsertNextPoint(uniform(random), uniform(random), 0);
     normals->InsertNextTuple3(0, 0, 1);
   }
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(points);
-  cloud->GetPointData()->SetNormals(normals);
-  double bounds[6];
-  cloud->GetBounds(bounds);
-  centerlinevote::VoxelGrid grid;
-  centerlinevote::PlanVoxelGrid(bounds, 0.25, 1, grid);
-  const centerlinevote::Ranks alone(nullptr);
+  const vtkSmartPointer<vtkPolyData> cloud = Cloud(points, normals);
+  const centerlinevote::VoxelGrid grid = GridOver(cloud, 0.25);
   std::vector<vtkIdType> rays;
   const vtkSmartPointer<vtkPolyData> drawn = centerlinevote::DrawPoints(cloud, 0.25);
-  for (vtkPolyData* input : { static_cast<vtkPolyData*>(cloud), static_cast<vtkPolyData*>(drawn) })
+  for (vtkPolyData* input : { cloud.Get(), drawn.Get() })
   {
     centerlinevote::RaySamples samples;
-    std::string error;
-    ASSERT_TRUE(centerlinevote::BuildRaySamples(input, grid, 4, 0, 1 << 30, samples, error, alone))
-      << error;
+    CastFromCloud(input, grid, samples);
     rays.push_back(samples.GetNumberOfSamples());
   }
-  EXPECT_GT(rays[0], 500);
-  EXPECT_LT(rays[0], 2000);
+  EXPECT_GT(rays[0], 1500);
+  EXPECT_LT(rays[0], 6000);
   EXPECT_NEAR(static_cast<double>(rays[1]), static_cast<double>(rays[0]), 0.15 * rays[0]);
+}
+
+TEST(RayStages, ACloudAsDenseAsAMeshsSamplesCastsARayFromEveryPoint)
+{
+  // A scan of a tube as dense as a mesh's samples, 4 points a voxel face (voxel 0.1),
+  // a third of the 12 a cloud keeps (three times the sampling density): nothing to
+  // thin. Its points fall unevenly into the voxel cells
+  // (a cell the surface crosses by a corner holds few, one it crosses through the
+  // middle several times as many), so a cell's own count is no measure of the
+  // cloud's density: thinned by it, a noisy one-sided cloud of bench/accuracy's
+  // loop (2 points a voxel face) lost a ray in ten, where its cells held more, and
+  // its ring broke.
+  const double voxel = 0.1, radius = 1, length = 10;
+  const vtkIdType n = static_cast<vtkIdType>(
+    4 * 2 * vtkMath::Pi() * radius * length / (voxel * voxel)); // 4 a voxel face area
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> turn(0, 2 * vtkMath::Pi()), along(0, length);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double a = turn(random);
+    points->InsertNextPoint(radius * std::cos(a), radius * std::sin(a), along(random));
+    normals->InsertNextTuple3(std::cos(a), std::sin(a), 0);
+  }
+  const vtkSmartPointer<vtkPolyData> cloud = Cloud(points, normals);
+  centerlinevote::RaySamples samples;
+  CastFromCloud(cloud, GridOver(cloud, voxel), samples);
+  EXPECT_EQ(samples.GetNumberOfSamples(), n);
+  EXPECT_EQ(samples.Thinned, 0);
 }
 
 namespace

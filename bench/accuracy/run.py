@@ -389,8 +389,10 @@ def run_case(surface, truth, scale):
     return score(graph, truth, scale)
 
 
-# Noise is random: the noisy one-sided cloud again with other seeds than variants' (5).
-CLOUD_SEEDS = (11, 12, 13)
+# Noise is random: the noisy one-sided cloud again with other seeds than variants' (5),
+# enough of them (15 a shape) that a change is judged by its failures over a hundred
+# clouds, not by one seed's (a cloud's pass or fail turns on where its noise falls).
+CLOUD_SEEDS = tuple(range(11, 26))
 
 
 def main():
@@ -487,9 +489,15 @@ def main():
     if seeded:
         lines += [
             "",
-            "The noisy one-sided point cloud of every shape again, with noise seeds %s (the table's: 5): "
-            "%d of %d pass."
-            % (", ".join(map(str, CLOUD_SEEDS)), sum(s["passed"] for s in seeded), len(seeded)),
+            "The noisy one-sided point cloud of every shape again, with noise seeds %d to %d "
+            "(the table's: 5): %d of %d pass, median p95 %.3f."
+            % (
+                CLOUD_SEEDS[0],
+                CLOUD_SEEDS[-1],
+                sum(s["passed"] for s in seeded),
+                len(seeded),
+                float(np.median([s["p95"] for s in seeded])),
+            ),
             "",
             "| shape | seed | p95 | cover | components | ends | junctions | radius error | result |",
             "|---|---:|---:|---:|---:|---:|---:|---:|---|",

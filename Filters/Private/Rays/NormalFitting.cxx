@@ -85,7 +85,7 @@ std::vector<double> GhostSamples(const RaySamples& samples, double radius, const
 } // namespace
 
 std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
-  const double* xyz, vtkIdType n, double& side, const StageProgress& progress)
+  const double* xyz, vtkIdType n, double& side, const StageProgress& progress, uint64_t* strides)
 {
   constexpr double inf = std::numeric_limits<double>::infinity();
   double low[3] = { inf, inf, inf }, high[3] = { -inf, -inf, -inf };
@@ -117,6 +117,10 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
   }
   const uint64_t stride[3] = { static_cast<uint64_t>(count[1]) * static_cast<uint64_t>(count[2]),
     static_cast<uint64_t>(count[2]), 1 };
+  if (strides)
+  {
+    std::copy(stride, stride + 3, strides);
+  }
   std::vector<std::pair<uint64_t, vtkIdType>> keys(n);
   if (!ForInBatches(
         n,

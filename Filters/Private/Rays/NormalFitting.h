@@ -42,10 +42,13 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
  * them, cells anchored at the world's origin (the same whichever points a process
  * holds): (the cell's key, the point), by key then by point, the same for any
  * number of threads. `side` grows (doubles) in the unlikely case that 2^63 cells
- * would not span the points. Reports `progress`; empty when the user stopped it.
+ * would not span the points. A key is the cell's indices in mixed radix: with
+ * `strides`, it receives the radix of each axis (key = i strides[0] + j strides[1]
+ * + k, strides[2] = 1; cells along j: strides[0] / strides[1], along k: strides[1]).
+ * Reports `progress`; empty when the user stopped it.
  */
-std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
-  const double* xyz, vtkIdType n, double& side, const StageProgress& progress = StageProgress());
+std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(const double* xyz, vtkIdType n,
+  double& side, const StageProgress& progress = StageProgress(), uint64_t* strides = nullptr);
 
 /** Where each cell's points start in `keys` (SortIntoCells), and their end, n. */
 std::vector<vtkIdType> CellStarts(const std::vector<std::pair<uint64_t, vtkIdType>>& keys);

@@ -249,36 +249,79 @@ bool BuildPointCloudSamples(vtkPolyData* input, RaySamples& samples, std::string
   return true;
 }
 
-// The points of a dense cloud that cast rays: about `density` a voxel face area of
-// surface, as a mesh's samples (a cloud of a thousand points a voxel face cast a
-// thousand times the rays the maps need, and the rays' cost grew with them). In
-// voxel cells (a surface crosses about 1.5 of them per voxel face area) each point
-// of a cell of c points is kept with probability min(1, density / 1.5 / c), drawn
-// from a hash of its coordinates: the same for any order, threads or pieces. Empty
-// (keep all) when no cell holds more. Every point still informs the normal fitting.
+// The points of a dense cloud that cast rays: about `CloudDensity` times `density`
+// a voxel face area of surface (a cloud of a thousand points a voxel face cast a
+// thousand times the rays the maps need, and the rays' cost grew with them). The
+// cloud's density about a point is read from the voxel cells around the one that
+// holds it: a surface crosses about 1.5 cells per voxel face area, so where the
+// occupied cells of its 3 x 3 x 3 block hold c points each on average, it has 1.5 c
+// points a voxel face area, and each point of the cell is kept with probability
+// min(1, CloudDensity density / 1.5 / c), drawn from a hash of its coordinates: the
+// same for any order or threads. (A cell's own count is no measure of it: the
+// surface crosses one cell by a corner, another through its middle with several
+// times the area; thinned by its own count, a noisy one-sided cloud of
+// bench/accuracy's loop, 2 points a voxel face, lost a ray in ten where its cells
+// held more, and its ring broke.) Empty (keep all) when nowhere is denser. Every
+// point still informs the normal fitting.
+//
+// A cloud keeps three times a mesh's density: its points are each off the surface
+// by the scan's noise, where a mesh's samples lie on its faces, and more rays
+// average more of it out. Measured on 80 noisy one-sided clouds (bench/accuracy's
+// loop, thin tree, tree, Y and helix, 16 noise seeds each): thinned to the mesh's
+// density, 4 fail its criteria (9 thinned by each cell's own count), at three
+// times, 2, the same 2 as the clouds not thinned at all (5 times: as 3).
+constexpr double CloudDensity = 3;
 std::vector<char> ThinDenseCloud(
   const RaySamples& samples, double voxel, double density, const StageProgress& progress)
 {
   const vtkIdType n = samples.GetNumberOfSamples();
-  const double wanted = density / 1.5;
+  const double wanted = CloudDensity * density / 1.5;
   double side = voxel;
+  uint64_t stride[3];
   const std::vector<std::pair<uint64_t, vtkIdType>> keys =
-    SortIntoCells(samples.Origins.data(), n, side, progress.Part(0, 0.5));
+    SortIntoCells(samples.Origins.data(), n, side, progress.Part(0, 0.5), stride);
   if (static_cast<vtkIdType>(keys.size()) != n)
   {
     return {}; // stopped: the next stage sees it too
   }
-  // The cells in parallel (each draws for its points wherever they are).
   const std::vector<vtkIdType> starts = CellStarts(keys);
+  const vtkIdType nCells = static_cast<vtkIdType>(starts.size()) - 1;
+  std::vector<uint64_t> cellKeys(nCells); // increasing
+  for (vtkIdType c = 0; c < nCells; ++c)
+  {
+    cellKeys[c] = keys[starts[c]].first;
+  }
+  const uint64_t alongJ = stride[0] / stride[1], alongK = stride[1];
+  // The cells in parallel (each counts its block and draws for its points wherever
+  // they are).
   std::vector<char> keep(n, 1);
   std::atomic<bool> thinned(false);
   const bool done = ForInBatches(
-    static_cast<vtkIdType>(starts.size()) - 1,
+    nCells,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType c = begin; c < end; ++c)
       {
-        const double share = wanted / static_cast<double>(starts[c + 1] - starts[c]);
+        const uint64_t key = cellKeys[c];
+        const uint64_t i = key / stride[0], j = (key / stride[1]) % alongJ, k = key % alongK;
+        const uint64_t k0 = k > 0 ? k - 1 : 0, k1 = std::min(k + 1, alongK - 1);
+        double points = 0, occupied = 0;
+        for (uint64_t ii = i > 0 ? i - 1 : 0; ii <= i + 1; ++ii)
+        {
+          for (uint64_t jj = j > 0 ? j - 1 : 0; jj <= std::min(j + 1, alongJ - 1); ++jj)
+          {
+            // The block's row along k: consecutive keys.
+            const uint64_t row = ii * stride[0] + jj * stride[1];
+            for (auto at = std::lower_bound(cellKeys.begin(), cellKeys.end(), row + k0);
+                 at != cellKeys.end() && *at <= row + k1; ++at)
+            {
+              const vtkIdType other = at - cellKeys.begin();
+              points += static_cast<double>(starts[other + 1] - starts[other]);
+              ++occupied;
+            }
+          }
+        }
+        const double share = wanted * occupied / points;
         if (share >= 1)
         {
           continue;
@@ -287,9 +330,9 @@ std::vector<char> ThinDenseCloud(
         {
           thinned = true;
         }
-        for (vtkIdType j = starts[c]; j < starts[c + 1]; ++j)
+        for (vtkIdType p = starts[c]; p < starts[c + 1]; ++p)
         {
-          const vtkIdType s = keys[j].second;
+          const vtkIdType s = keys[p].second;
           keep[s] = CoordinateDraw(&samples.Origins[3 * s]) < share;
         }
       }
