@@ -19,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -388,6 +390,57 @@ vtkSmartPointer<vtkPoints> SampledHelix(
   return points;
 }
 } // namespace
+
+TEST(RayStages, ASparseNoisyCloudsNormalsHoldAtTheScansEdge)
+{
+  // One side of a tube of radius 5 as a cloud of 4 points a unit area, each off the
+  // surface by up to a tenth of the radius (bench/accuracy's straight tube as a noisy
+  // one-sided cloud): within the smoothing radius (1.35) of a point at the scan's
+  // edge lie about 10 points, spread across the surface by the noise as much as
+  // along it. The fit there must reach further: of the points within half a
+  // smoothing radius of the edge, 90% have normals within 30 degrees of the tube's
+  // (20; fitted to the 8 nearest 52, and rays from such went outward and met).
+  const double radius = 5, length = 60, smoothing = 1.35;
+  const vtkIdType n = static_cast<vtkIdType>(4 * vtkMath::Pi() * radius * length);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  std::mt19937_64 random(24);
+  std::uniform_real_distribution<double> turn(0, vtkMath::Pi()), along(0, length), noise(-0.5, 0.5);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double a = turn(random), r = radius + noise(random);
+    points->InsertNextPoint(r * std::cos(a), r * std::sin(a), along(random));
+    normals->InsertNextTuple3(std::cos(a), std::sin(a), 0);
+  }
+  const vtkSmartPointer<vtkPolyData> cloud = Cloud(points, normals);
+  centerlinevote::RaySamples samples;
+  std::string error;
+  ASSERT_TRUE(centerlinevote::BuildRaySamples(cloud, GridOver(cloud, 0.94), 4, smoothing, 1 << 30,
+    samples, error, centerlinevote::Ranks(nullptr)))
+    << error;
+  ASSERT_EQ(samples.GetNumberOfSamples(), n); // (sparse: not thinned)
+  std::vector<double> angles;                 // (degrees)
+  for (vtkIdType s = 0; s < n; ++s)
+  {
+    const std::array<double, 3> x = samples.Origins.Point(s);
+    if (x[1] > smoothing / 2 || x[2] < smoothing || x[2] > length - smoothing)
+    {
+      continue; // (not at the edges along the tube, at y = 0)
+    }
+    double radial[3] = { x[0], x[1], 0 };
+    vtkMath::Normalize(radial);
+    const float* v = &samples.Normals[3 * s];
+    const double cosine = std::abs(radial[0] * v[0] + radial[1] * v[1]) /
+      std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    angles.push_back(vtkMath::DegreesFromRadians(std::acos(std::min(1.0, cosine))));
+  }
+  ASSERT_GT(angles.size(), 200u);
+  std::sort(angles.begin(), angles.end());
+  EXPECT_LT(angles[angles.size() * 9 / 10], 30.0);
+}
 
 TEST(RayStages, ACloudOfDoublePointsLendsItsPointsToTheSamples)
 {

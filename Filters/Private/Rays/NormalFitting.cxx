@@ -375,6 +375,21 @@ struct Jet
   }
 };
 
+// The samples a fit wants: where the radius holds fewer, it reaches further. A
+// quadric has 6 coefficients: 8 samples do for a mesh's, drawn evenly over its faces
+// at the sampling density (about 26 within the radius). A cloud's points are each
+// off the surface by the scan's noise, and fewer within the radius where the scan is
+// sparse: fitted to the 9 its radius held at the edge of bench/accuracy's straight
+// tube as a one-sided cloud (noise of a tenth of its radius), spread as much across
+// the surface as along it, the normal came out 45 degrees off, and the rays of
+// several such went outward and met (a spur two radii out of the tube). Measured on
+// the 112 noisy one-sided clouds of bench/accuracy (7 shapes, 16 noise seeds),
+// passes and median p95: at least 8 points 108, 0.111 radius; 16: 108, 0.101; 24:
+// 108, 0.083; 32: 111, 0.074; 48: 0.068, at most as many passes. (For meshes too,
+// 32 moved the thin tree's ends by up to a radius and failed the tree as a 126-degree
+// arc: their samples are not observations, their faces are.)
+constexpr int MeshFitSamples = 8, CloudFitSamples = 32;
+
 // The jet of the cells `ids` (at least 8 samples in all) around `centre`.
 Jet FitJet(const SampleCells& cells, vtkIdList* ids, const Eigen::Vector3d& centre, double radius)
 {
@@ -452,6 +467,7 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
   // fallback's, below) and two cells further, so that every cell within that of a
   // cell here is whole.
   const double side = radius / 16;
+  const int fitSamples = samples.FromPointCloud ? CloudFitSamples : MeshFitSamples;
   const std::vector<double> ghosts = ranks.Parallel()
     ? GhostSamples(samples, 2 * radius + 2 * std::sqrt(3.0) * side, ranks)
     : std::vector<double>();
@@ -522,14 +538,14 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
         }
         Jet jet;
         double reach = radius;
-        if (weight < 8)
+        if (weight < fitSamples)
         {
-          // Too few for a quadric within the radius (at a sparse scan's edge): the
-          // nearest 8 cells within twice the radius (the ghosts' reach), the fit's
-          // reach as far as the farthest (averaging their normals instead turned a
-          // bare cloud's rays there by up to 60 degrees: its normals are planes of
-          // 16 points, tilted at an edge).
-          locator->FindClosestNPoints(8, centroid.data(), ids);
+          // Too few to pin a quadric down against noise within the radius (a sparse
+          // scan, its edges): the nearest fitSamples cells within twice the radius
+          // (the ghosts' reach), the fit's reach as far as the farthest (averaging
+          // their normals instead turned a bare cloud's rays there by up to 60
+          // degrees: its normals are planes of 16 points, tilted at an edge).
+          locator->FindClosestNPoints(fitSamples, centroid.data(), ids);
           weight = 0;
           reach = 0;
           vtkIdType kept = 0;

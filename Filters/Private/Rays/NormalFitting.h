@@ -22,8 +22,11 @@ namespace centerlinevote
  * units): the normal at the sample of the quadric fitted to their positions in
  * the frame of their plane (PCA), its slopes shrunk towards the plane's by their
  * signal to noise (a plane alone is tilted where the neighbours lie on one side,
- * at a scan's edge), turned to agree with the sample's own normal; with fewer
- * than 8 neighbours, the average of their normals (each turned to agree first).
+ * at a scan's edge), turned to agree with the sample's own normal. Where the
+ * radius holds too few for the fit (8 of a mesh's samples; 32 of a cloud's points,
+ * each off the surface by the scan's noise), the nearest that many within twice the
+ * radius; with fewer than 8 there, the average of their normals (each turned to
+ * agree first).
  * Vertex noise on a scan tilts face normals by tens of degrees, and tilted rays
  * meet off the axis (the confident voxels then form a ring around it, and on a
  * partial scan move towards the scanned side); the positions of many samples pin
