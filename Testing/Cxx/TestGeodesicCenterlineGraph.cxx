@@ -512,6 +512,63 @@ TEST(GeodesicCenterlineGraph, EndsSitAtTheCapCentres)
     }
 }
 
+// The vertex nearest `point`: how far.
+double NearestVertex(vtkPolyData* graph, const Vec3& point)
+{
+  double nearest = 1e9;
+  for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+  {
+    const double* p = graph->GetPoint(i);
+    nearest = std::min(nearest, std::hypot(p[0] - point[0], p[1] - point[1], p[2] - point[2]));
+  }
+  return nearest;
+}
+
+TEST(GeodesicCenterlineGraph, EndsOfNoisyScansSitAtTheirCapCentres)
+{
+  // Vertex noise of a tenth of the radius, on the whole tube and on a scan of one
+  // side, three draws each: the last band past a cap's base is often a sliver that
+  // a few noisy rays voted for, and was an end of its own up to a fifth of a
+  // radius from the cap's centre; the end is within a tenth of it.
+  const Vec3 start = { 0, 0, 0 }, end = { 0, 0, 40 };
+  auto tube = TubeSurface({ { start, end, R, R } }, 0.5);
+  for (const bool oneSided : { false, true })
+    for (const unsigned seed : { 1u, 2u, 3u })
+    {
+      auto scan = Noisy(oneSided ? OneSided(tube, { 0, 1, 0 }) : tube, 0.1 * R, seed);
+      auto graph = Centerline(scan, Dacc);
+      for (const Vec3& cap : { start, end })
+      {
+        EXPECT_LT(NearestVertex(graph, cap), 0.1 * R)
+          << "cap at z " << cap[2] << ", one-sided " << oneSided << ", seed " << seed;
+      }
+    }
+}
+
+TEST(GeodesicCenterlineGraph, EndsOfAThinTubeScannedOnAnArcReachItsCaps)
+{
+  // A tube of two voxels' radius scanned over a quarter and over a half of its
+  // circumference: its caps are seen in part, and at some ends too few of their
+  // rays come back into the tube to place the end by. Such an end stayed in the
+  // middle of its band, 0.6 and 0.7 radius short of the cap's centre; it goes
+  // where the walls end, within 0.45 radius of it.
+  constexpr double thin = 1.2, dacc = 0.6 * Dacc; // voxel 0.6
+  const Vec3 start = { 0, 0, 0 }, end = { 0, 0, 20 };
+  auto tube = TubeSurface({ { start, end, thin, thin } }, 0.2);
+  for (const double degrees : { 90.0, 180.0 })
+  {
+    const double half = 0.5 * degrees * vtkMath::Pi() / 180;
+    auto scan =
+      WithFacesWhere(tube, [&](const Vec3& c) { return std::abs(std::atan2(c[0], c[1])) < half; });
+    auto graph = Centerline(scan, dacc);
+    for (const Vec3& cap : { start, end })
+    {
+      EXPECT_LT(NearestVertex(graph, cap), 0.45 * thin)
+        << "cap at z " << cap[2] << ", an arc of " << degrees << " degrees";
+    }
+  }
+}
+
 TEST(GeodesicCenterlineGraph, EndsOfAnOpenTubeSitAtTheCentresOfItsRims)
 {
   // A tube cut open at both ends (no caps: a pipe, a vessel cut at its inlet): its

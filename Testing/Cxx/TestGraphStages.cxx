@@ -163,6 +163,39 @@ TEST(GraphStages, TrimTipsMergesTipsTooThinlyVotedToPlaceIntoTheirNeighbours)
   EXPECT_EQ(g.Edges.size(), 4u);
 }
 
+TEST(GraphStages, TrimTipsMergesASliverOfABandPastTheTubesLastIntoIt)
+{
+  // Three tubes of 100 votes a vertex. Their tips: 6 votes (a sliver of the last
+  // band, past the cap: its rays a noisy few), merged; 25 votes (a short last band,
+  // a real end), kept; and 6 votes off a junction (a twig's one vertex beside a
+  // wide trunk's, not a sliver of it), kept.
+  Graph sliver;
+  AddPath(sliver, 5, 0, 1);
+  Graph shortEnd = sliver;
+  for (Graph* g : { &sliver, &shortEnd })
+  {
+    for (Vertex& v : g->Vertices)
+    {
+      v.Votes = 100;
+    }
+  }
+  sliver.Vertices[4].Votes = 6;
+  shortEnd.Vertices[4].Votes = 25;
+  EXPECT_EQ(TrimTips(sliver), (std::vector<int32_t>{ 0, 1, 2, 3, 3 }));
+  EXPECT_DOUBLE_EQ(sliver.Vertices[3].Votes, 106);
+  EXPECT_EQ(TrimTips(shortEnd), (std::vector<int32_t>{ 0, 1, 2, 3, 4 }));
+
+  Graph twig = Tee(1); // 0..10 along, 11 off the junction 5
+  for (Vertex& v : twig.Vertices)
+  {
+    v.Votes = 100;
+  }
+  twig.Vertices.back().Votes = 6;
+  const size_t before = twig.GetNumberOfVertices();
+  TrimTips(twig);
+  EXPECT_EQ(twig.GetNumberOfVertices(), before);
+}
+
 TEST(GraphStages, PruneSpursRemovesShortSideBranchesOnly)
 {
   Graph shortSpur = Tee(1); // a side branch 1 long, radius 1: shorter than 2 radii

@@ -209,10 +209,13 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     // it goes to their mean origin + r d (not to where the cap's lines meet, which
     // noise and the one-sided normals at a partial cap's edge throw far). Without
     // a cap's ray (at most 2% of them: an open rim, or a cap not scanned; a few are
-    // a cap's last, on a sliver of the end's band, which stays) the walls end where
-    // the tube does: the rim rays' origins spread evenly along it over the end's
-    // band up to there, so the end goes along its axis to their mean height +
-    // sqrt(3) times their spread (a uniform spread's end), never back.
+    // a cap's last, on a sliver of the end's band), and with too few of them to
+    // place it by (under a tenth: a cap mostly not scanned; such an end stayed in
+    // its band's middle, half a band short, on bench/accuracy's thin tree scanned
+    // over an arc of 126 degrees), the walls end where the tube does: the rim rays'
+    // origins spread evenly along it over the end's band up to there, so the end
+    // goes along its axis to their mean height + sqrt(3) times their spread (a
+    // uniform spread's end), never back.
     const double m = sum[CapVoters];
     if (neighbours[k].size() == 1 && m <= 0.02 * sum[Voters])
     {
@@ -225,7 +228,7 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     {
       height = (sum[CapHeight] + radius[WallDistance] / radius[Walls] * sum[CapReach]) / m;
     }
-    else if (m <= 0.02 * sum[Voters] && radius[RimVoters] >= 3 && radius[Walls] >= 3)
+    else if (radius[RimVoters] >= 3 && radius[Walls] >= 3)
     {
       a = axes[k];
       const double w = radius[RimVoters];

@@ -34,7 +34,8 @@ constexpr double PlacementVoters = 3;
  * origins, hold it at their mean height, half a band short; the cap's rays (those
  * that go back into the tube, at 60 degrees or less from its axis) point at the
  * centre from one radius away, the radius of the walls' rays across the tube. An
- * end without a cap (an open rim, or a cap not scanned) goes along its tube's axis
+ * end without a cap (an open rim, or a cap not scanned), or with too few of its
+ * rays to place it by (under a tenth of the end's), goes along its tube's axis
  * (the direction its rays' lines leave free) to where its walls end: the rays
  * square to the axis start evenly along it up to there, at their mean height +
  * sqrt(3) times their spread.

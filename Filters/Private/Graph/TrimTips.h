@@ -24,7 +24,8 @@ namespace graph
  * placed on (PlacementVoters: a sliver of a band past the last full one, where a
  * cut or a cap ends a tube, its barycentre wherever one vote fell) is merged into
  * its neighbour when that one has enough: the neighbour is the end, with the
- * sliver's rays.
+ * sliver's rays. So is a tip of less than a tenth of the votes of the vertex of
+ * degree 2 it continues (a sliver, its few rays a noisy cap's last).
  * Returns each old vertex's new number (-1: removed; a merged tip: its neighbour's).
  */
 std::vector<int32_t> TrimTips(Graph& graph);
