@@ -30,6 +30,7 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkGenericCell.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -42,7 +43,9 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStaticCellLocator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -191,11 +194,42 @@ int vtkGeodesicCenterlineGraph::RequestData(
   }
   this->UpdateProgress(0.7);
   // (The surface's resolution: pieces whose tubes come closer are one, see
-  // JoinGaps. Every process has the same graph: all ask for it, or none.)
-  graph::JoinGaps(g, this->GapLength, scales.SmallestRepair,
-    [&]() {
-      return surface ? centerlinevote::MedianEdgeLength(surface, maps.Grid.Spacing, ranks) : 0.0;
-    });
+  // JoinGaps; and whether its faces pass between two pieces' axes: each process
+  // tests its own, a face of any is a wall. Every process has the same graph: all
+  // ask, or none.)
+  const auto wallsBetween = [&](const std::vector<double>& segments)
+  {
+    const size_t m = segments.size() / 6;
+    const bool faces = surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
+    if (!ranks.Any(faces))
+    {
+      return std::vector<char>(m, 1); // a point cloud: nothing says there is none
+    }
+    std::vector<vtkTypeUInt32> crossed(m, 0);
+    if (faces)
+    {
+      vtkNew<vtkStaticCellLocator> locator;
+      locator->SetDataSet(surface);
+      locator->BuildLocator();
+      vtkNew<vtkGenericCell> cell;
+      for (size_t k = 0; k < m; ++k)
+      {
+        double a[3], b[3], x[3], pc[3], t;
+        int sub;
+        vtkIdType id;
+        std::copy(&segments[6 * k], &segments[6 * k] + 3, a);
+        std::copy(&segments[6 * k] + 3, &segments[6 * k] + 6, b);
+        crossed[k] = locator->IntersectWithLine(a, b, 0.0, t, x, pc, sub, id, cell) ? 1 : 0;
+      }
+    }
+    ranks.Or(crossed.data(), static_cast<vtkIdType>(m));
+    return std::vector<char>(crossed.begin(), crossed.end());
+  };
+  graph::JoinGaps(
+    g, this->GapLength, scales.SmallestRepair,
+    [&]()
+    { return surface ? centerlinevote::MedianEdgeLength(surface, maps.Grid.Spacing, ranks) : 0.0; },
+    wallsBetween);
   graph::MergeJunctions(g);
   const std::vector<int32_t> formerJunctions =
     graph::PruneSpurs(g, this->SpurLength, scales.SmallestRepair);

@@ -943,3 +943,18 @@ TEST(GeodesicCenterlineGraph, BranchesAreSmoothedWithoutShrinking)
   EXPECT_LT(smooth, 0.9 * rough); // measured: 0.13 against 0.17 voxel
   EXPECT_LT(std::abs(smoothRadius - 20), std::abs(roughRadius - 20) + 0.02);
 }
+
+TEST(GeodesicCenterlineGraph, TwoClosedTubesSideBySideStayTwo)
+{
+  // Their surfaces part by less than a mesh edge (0.5), or by two: a gap the surface
+  // is too coarse to show joins pieces, but here its faces lie between the two
+  // axes all along (two bodies, not one).
+  for (const double gap : { 0.3, 2.0 })
+  {
+    auto first = TubeSurface(StraightAxis(R, 30), 0.5);
+    auto second = Translated(first, { 2 * R + gap, 0, 0 });
+    const GraphStats s = Analyze(Centerline(Merged(first, second), Dacc));
+    EXPECT_EQ(s.Components, 2) << "gap " << gap;
+    EXPECT_EQ(s.Ends, 4) << "gap " << gap;
+  }
+}

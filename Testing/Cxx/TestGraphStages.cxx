@@ -316,6 +316,47 @@ TEST(GraphStages, JoinGapsJoinsPiecesWhoseTubesComeWithinTheSurfacesResolution)
   EXPECT_EQ(asked, 0);
 }
 
+TEST(GraphStages, JoinGapsJoinsPiecesSideBySideWhereNoSurfaceLiesBetweenThem)
+{
+  // Two paths side by side (1.5 apart, radius 1 each): two tubes where the surface
+  // passes between their axes, one body where it does not (a fragment of axis in a
+  // cell body beside the rest, navis' neurons): joined once, at the closest pair
+  // the surface leaves open, so that no loop is made.
+  const auto sideBySide = []()
+  {
+    Graph g;
+    AddPath(g, 5, 0, 1);
+    AddPath(g, 5, 0, 1, 1.5);
+    g.SortEdges();
+    return g;
+  };
+  const auto resolution = []() { return 1.0; };
+  std::vector<std::array<double, 6>> asked;
+  const auto walls = [&](bool wall)
+  {
+    return [&asked, wall](const std::vector<double>& segments)
+    {
+      for (size_t k = 0; k + 6 <= segments.size(); k += 6)
+      {
+        asked.push_back({ segments[k], segments[k + 1], segments[k + 2], segments[k + 3],
+          segments[k + 4], segments[k + 5] });
+      }
+      return std::vector<char>(segments.size() / 6, wall ? 1 : 0);
+    };
+  };
+  Graph walled = sideBySide();
+  JoinGaps(walled, 1.9, 0.1, resolution, walls(true));
+  EXPECT_EQ(walled.Edges.size(), 8u);
+  EXPECT_FALSE(asked.empty()); // the pairs within reach were asked about
+  Graph open = sideBySide();
+  JoinGaps(open, 1.9, 0.1, resolution, walls(false));
+  ASSERT_EQ(open.Edges.size(), 9u); // one piece, no loop
+  const auto across = std::find_if(open.Edges.begin(), open.Edges.end(),
+    [](const std::pair<int32_t, int32_t>& e) { return e.first < 5 && e.second >= 5; });
+  ASSERT_NE(across, open.Edges.end());
+  EXPECT_EQ(across->second - across->first, 5); // straight across: a closest pair
+}
+
 TEST(GraphStages, JoinGapsJoinsABranchWhoseEndLiesBesideItsParent)
 {
   // A branch that lost its junction: it leaves its parent (a path along x) at 20

@@ -20,8 +20,8 @@ namespace centerlinevote
 namespace graph
 {
 
-void JoinGaps(
-  Graph& graph, double factor, double minimumScale, const std::function<double()>& resolutionOf)
+void JoinGaps(Graph& graph, double factor, double minimumScale,
+  const std::function<double()>& resolutionOf, const Walls& wallsBetween)
 {
   const std::vector<Vertex>& vertices = graph.Vertices;
   const size_t n = vertices.size();
@@ -243,6 +243,26 @@ void JoinGaps(
         });
     }
     std::sort(touching.begin(), touching.end());
+    // Whether the surface passes between each pair's axes (no surface known: it
+    // does, as far as anyone can tell).
+    std::vector<char> walled(touching.size(), 1);
+    if (wallsBetween && !touching.empty())
+    {
+      std::vector<double> segments;
+      segments.reserve(6 * touching.size());
+      for (const auto& t : touching)
+      {
+        double x[3], y[3];
+        points->GetPoint(std::get<1>(t), x);
+        points->GetPoint(std::get<2>(t), y);
+        segments.insert(segments.end(), { x[0], x[1], x[2], y[0], y[1], y[2] });
+      }
+      std::vector<char> answer = wallsBetween(segments);
+      if (answer.size() == walled.size())
+      {
+        walled.swap(answer);
+      }
+    }
     // Each piece's length (its edges') and widest radius.
     std::vector<double> length(n, 0), width(n, 0);
     for (const auto& e : graph.Edges)
@@ -279,8 +299,9 @@ void JoinGaps(
     // two tubes side by side are not each tested again; forgotten at each join,
     // which changes a piece under its root's id.)
     std::set<std::pair<int32_t, int32_t>> alongside;
-    for (const auto& t : touching)
+    for (size_t k = 0; k < touching.size(); ++k)
     {
+      const auto& t = touching[k];
       const int32_t v = std::get<1>(t), w = std::get<2>(t);
       int32_t a = pieces.Find(v), b = pieces.Find(w);
       if (a == b)
@@ -292,7 +313,8 @@ void JoinGaps(
       {
         std::swap(a, b);
       }
-      if (alongside.count({ a, b }) || !leaves(a, b))
+      // (Nothing of the surface between their axes: one body, whichever way they run.)
+      if (walled[k] && (alongside.count({ a, b }) || !leaves(a, b)))
       {
         alongside.insert({ a, b });
         continue;

@@ -11,6 +11,7 @@
 #include "Private/Graph/Graph.h"
 
 #include <functional>
+#include <vector>
 
 namespace centerlinevote
 {
@@ -39,10 +40,14 @@ namespace graph
  * closest first: the surface cannot show a gap narrower than its own edges (navis' neurons: meshes
  * of 30 to 90 pieces whose neurites' surfaces part by less than an edge, a cell in 3 to 7 pieces of
  * graph); unless the smaller piece runs alongside the other, every vertex of it that close to it
- * (two tubes side by side), and is longer than its tube is wide (shorter, it is a fragment).
+ * (two tubes side by side), and is longer than its tube is wide (shorter, it is a fragment), and
+ * the surface passes between them there: `walls` says, for segments between the axes (6
+ * coordinates each), whether the surface crosses each (none given: it does). Where it does not,
+ * the two lie in one body (a fragment of axis in a neuron's cell body beside the rest).
  */
-void JoinGaps(
-  Graph& graph, double factor, double minimumScale, const std::function<double()>& resolution = {});
+using Walls = std::function<std::vector<char>(const std::vector<double>& segments)>;
+void JoinGaps(Graph& graph, double factor, double minimumScale,
+  const std::function<double()>& resolution = {}, const Walls& walls = {});
 
 } // namespace graph
 } // namespace centerlinevote
