@@ -551,7 +551,9 @@ TEST(GeodesicCenterlineGraph, EndsOfAThinTubeScannedOnAnArcReachItsCaps)
   // circumference: its caps are seen in part, and at some ends too few of their
   // rays come back into the tube to place the end by. Such an end stayed in the
   // middle of its band, 0.6 and 0.7 radius short of the cap's centre; it goes
-  // where the walls end, within 0.45 radius of it.
+  // where the walls end, within 0.45 radius of it, and no vertex goes past a cap's
+  // centre by more than a tenth of the radius (the half scan's went a quarter past,
+  // to where its walls would have ended on the tilted axis, beyond the last).
   constexpr double thin = 1.2, dacc = 0.6 * Dacc; // voxel 0.6
   const Vec3 start = { 0, 0, 0 }, end = { 0, 0, 20 };
   auto tube = TubeSurface({ { start, end, thin, thin } }, 0.2);
@@ -565,6 +567,11 @@ TEST(GeodesicCenterlineGraph, EndsOfAThinTubeScannedOnAnArcReachItsCaps)
     {
       EXPECT_LT(NearestVertex(graph, cap), 0.45 * thin)
         << "cap at z " << cap[2] << ", an arc of " << degrees << " degrees";
+    }
+    for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+    {
+      const double z = graph->GetPoint(i)[2];
+      EXPECT_LT(std::max(-z, z - end[2]), 0.1 * thin) << "an arc of " << degrees << " degrees";
     }
   }
 }

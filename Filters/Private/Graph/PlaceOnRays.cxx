@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace centerlinevote
 {
@@ -168,6 +169,9 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     RadiusSize
   };
   std::vector<double> radii(RadiusSize * n, 0.0);
+  // (And how far along the axis the last rim ray starts, from the vertex: floats, the
+  // largest over the processes.)
+  std::vector<float> rimTop(n, std::numeric_limits<float>::lowest());
   for (vtkIdType s = 0; s < nRays; ++s)
   {
     const int32_t k = rayVertex[s];
@@ -191,9 +195,12 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
       radius[RimVoters] += 1;
       radius[RimHeight] += h;
       radius[RimHeight2] += h * h;
+      rimTop[k] =
+        std::max(rimTop[k], static_cast<float>(h - axes[k].dot(Vector(vertices[k].Point))));
     }
   }
   ranks.Sum(radii.data(), static_cast<vtkIdType>(radii.size()));
+  ranks.Max(rimTop.data(), static_cast<vtkIdType>(rimTop.size()));
   for (size_t k = 0; k < n; ++k)
   {
     if (!vertices[k].Placed)
@@ -215,7 +222,9 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     // over an arc of 126 degrees), the walls end where the tube does: the rim rays'
     // origins spread evenly along it over the end's band up to there, so the end
     // goes along its axis to their mean height + sqrt(3) times their spread (a
-    // uniform spread's end), never back.
+    // uniform spread's end), never back, and not past the last of them (a partial
+    // cap's rays square to an axis tilted by a one-sided scan start beyond its base:
+    // the thin tree as a 126-degree arc had an end half a radius past its cap).
     const double m = sum[CapVoters];
     if (neighbours[k].size() == 1 && m <= 0.02 * sum[Voters])
     {
@@ -234,7 +243,7 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
       const double w = radius[RimVoters];
       const double mean = radius[RimHeight] / w;
       const double variance = std::max(0.0, radius[RimHeight2] / w - mean * mean);
-      height = std::max(a.dot(x), mean + std::sqrt(3 * variance));
+      height = std::max(a.dot(x), std::min(mean + std::sqrt(3 * variance), a.dot(x) + rimTop[k]));
     }
     else
     {

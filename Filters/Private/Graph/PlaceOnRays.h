@@ -38,7 +38,7 @@ constexpr double PlacementVoters = 3;
  * rays to place it by (under a tenth of the end's), goes along its tube's axis
  * (the direction its rays' lines leave free) to where its walls end: the rays
  * square to the axis start evenly along it up to there, at their mean height +
- * sqrt(3) times their spread.
+ * sqrt(3) times their spread, and not past the last of them.
  * Junctions are left at their barycentre: there the rays of several tubes meet on
  * several axes, not at one point. A ray belongs to the vertex of the voxel it votes
  * for (`vertexOfVoxel`, per voxel of `set`). Sums run over rays in order, so the
