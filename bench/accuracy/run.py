@@ -216,10 +216,18 @@ def reversed_faces(mesh, share, seed=7):
 
 
 def decimated(mesh, keep=0.05):
-    from vtkmodules.vtkFiltersCore import vtkQuadricDecimation
+    from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkQuadricDecimation
 
+    # Coincident points merged first, as one would before decimating: where the
+    # contour passes through a grid point it leaves several vertices there (the bent
+    # pipe's 7 126 points stand at 6 954 places), and vtkQuadricDecimation collapsed
+    # the bent pipe's first straight run along them into a sheet that missed the tube
+    # by 10.8 radii (the other shapes: within 0.08 either way, as now for all).
+    clean = vtkCleanPolyData()
+    clean.SetInputData(mesh)
+    clean.Update()
     d = vtkQuadricDecimation()
-    d.SetInputData(mesh)
+    d.SetInputConnection(clean.GetOutputPort())
     d.SetTargetReduction(1 - keep)
     d.Update()
     points, triangles = shapes.arrays(d.GetOutput())
