@@ -53,6 +53,7 @@ set(private_headers
   Private/Graph/Scales.h
   Private/IO/TextLines.h
   Private/Pipeline/InnerErrors.h
+  Private/Rays/FaceLocator.h
   Private/Rays/Faces.h
   Private/Rays/PointTree.h
   Private/Rays/RayWalk.h)

@@ -22,6 +22,7 @@
 #include "Private/Pipeline/ImageProtocol.h"
 #include "Private/Pipeline/Ranks.h"
 #include "Private/Pipeline/Requests.h"
+#include "Private/Rays/FaceLocator.h"
 #include "Private/Rays/RayCasting.h"
 #include "Private/Rays/RaySamples.h"
 #include "Private/Rays/VoxelGrid.h"
@@ -197,6 +198,15 @@ int vtkGeodesicCenterlineGraph::RequestData(
   // JoinGaps; and whether its faces pass between two pieces' axes: each process
   // tests its own, a face of any is a wall. Every process has the same graph: all
   // ask, or none.)
+  double edgeLength = -1; // the surface's median edge, when first asked (collective)
+  const auto resolution = [&]()
+  {
+    if (edgeLength < 0)
+    {
+      edgeLength = centerlinevote::MedianEdgeLength(surface, maps.Grid.Spacing, ranks);
+    }
+    return edgeLength;
+  };
   const auto wallsBetween = [&](const std::vector<double>& segments)
   {
     const size_t m = segments.size() / 6;
@@ -205,31 +215,28 @@ int vtkGeodesicCenterlineGraph::RequestData(
     {
       return std::vector<char>(m, 1); // a point cloud: nothing says there is none
     }
+    const double edge = resolution(); // (bins about two edges across; collective)
     std::vector<vtkTypeUInt32> crossed(m, 0);
     if (faces)
     {
-      vtkNew<vtkStaticCellLocator> locator;
-      locator->SetDataSet(surface);
-      locator->BuildLocator();
+      const vtkSmartPointer<vtkStaticCellLocator> locator =
+        centerlinevote::FaceLocator(surface, edge);
       vtkNew<vtkGenericCell> cell;
       for (size_t k = 0; k < m; ++k)
       {
-        double a[3], b[3], x[3], pc[3], t;
+        double x[3], pc[3], t;
         int sub;
         vtkIdType id;
-        std::copy(&segments[6 * k], &segments[6 * k] + 3, a);
-        std::copy(&segments[6 * k] + 3, &segments[6 * k] + 6, b);
-        crossed[k] = locator->IntersectWithLine(a, b, 0.0, t, x, pc, sub, id, cell) ? 1 : 0;
+        crossed[k] = locator->IntersectWithLine(
+                       &segments[6 * k], &segments[6 * k] + 3, 0.0, t, x, pc, sub, id, cell)
+          ? 1
+          : 0;
       }
     }
     ranks.Or(crossed.data(), static_cast<vtkIdType>(m));
     return std::vector<char>(crossed.begin(), crossed.end());
   };
-  graph::JoinGaps(
-    g, this->GapLength, scales.SmallestRepair,
-    [&]()
-    { return surface ? centerlinevote::MedianEdgeLength(surface, maps.Grid.Spacing, ranks) : 0.0; },
-    wallsBetween);
+  graph::JoinGaps(g, this->GapLength, scales.SmallestRepair, resolution, wallsBetween);
   graph::MergeJunctions(g);
   const std::vector<int32_t> formerJunctions =
     graph::PruneSpurs(g, this->SpurLength, scales.SmallestRepair);

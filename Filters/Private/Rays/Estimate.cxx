@@ -5,6 +5,7 @@
 #include "Private/Geometry.h"
 #include "Private/Pipeline/InnerErrors.h"
 #include "Private/Pipeline/Ranks.h"
+#include "Private/Rays/FaceLocator.h"
 #include "Private/Rays/Faces.h"
 #include "Private/Rays/RayCasting.h"
 #include "Private/Rays/RaySamples.h"
@@ -156,44 +157,24 @@ double FromTheWalls(vtkPolyData* surface, const double bounds[6], double diagona
       draws.push_back(draw);
     }
   }
-  vtkNew<vtkStaticCellLocator> locator; // this piece's faces, built once for both passes
+  // This piece's faces, built once for both passes, bins about two faces across.
+  vtkSmartPointer<vtkStaticCellLocator> locator;
   if (mesh->GetNumberOfPolys() > 0)
   {
-    locator->SetDataSet(mesh);
-    // Bins of about two faces across: the automatic ones divide the bounding box
-    // by the number of faces, and over a sparse shape (a neuron: neurites of
-    // radius 20 over 20 000) each then holds hundreds of faces for every line
-    // that crosses it to test. At most 64 bins a face, 4 million in all (32 MB).
     std::vector<double> sizes;
     for (size_t f = 0; f < mine.size() / 7; ++f)
     {
       sizes.push_back(std::sqrt(mine[7 * f + 6]));
     }
+    double size = 0;
     if (!sizes.empty())
     {
-      double box[6];
-      mesh->GetBounds(box);
       std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
-      const double bin = 2 * sizes[sizes.size() / 2];
-      double divisions[3], product = 1;
-      for (int a = 0; a < 3; ++a)
-      {
-        divisions[a] = std::max(1.0, std::ceil((box[2 * a + 1] - box[2 * a]) / bin));
-        product *= divisions[a];
-      }
-      const double cap = std::min(64.0 * static_cast<double>(mesh->GetNumberOfPolys()), 4194304.0);
-      const double shrink = product > cap ? std::cbrt(cap / product) : 1.0;
-      int bins[3];
-      for (int a = 0; a < 3; ++a)
-      {
-        bins[a] = static_cast<int>(std::max(1.0, std::floor(divisions[a] * shrink)));
-      }
-      locator->AutomaticOff();
-      locator->SetDivisions(bins);
+      size = sizes[sizes.size() / 2];
     }
-    locator->BuildLocator();
+    locator = FaceLocator(mesh, size);
   }
-  vtkStaticCellLocator* walls = mesh->GetNumberOfPolys() > 0 ? locator.Get() : nullptr;
+  vtkStaticCellLocator* walls = locator.Get();
   // A probe of about a thousand of them first: a scan of one side (few walls seen)
   // goes to the coarse pass without measuring every face.
   const double probeShare = std::min(1.0, 1000 / total);
