@@ -608,3 +608,17 @@ def test_a_python_without_vtk_gets_one_line_naming_the_python_to_use(tmp_path):
     assert (
         len(lines) == 1 and "cannot import VTK" in lines[0] and "--system-site-packages" in lines[0]
     )
+
+
+def test_the_previews_colours_span_most_radii_not_an_outlier():
+    # A neuron's cell body is one vertex of radius 20 times its neurites': a range
+    # from the smallest to the largest radius drew every neurite in one colour.
+    from centerlinevote.preview import colour_range
+
+    radii = np.concatenate([np.linspace(30, 60, 400), [683.0]])
+    low, high = colour_range(radii)
+    assert low <= 31 and 59 <= high <= 61
+    assert colour_range(np.array([2.0, 2.0])) == (2.0, 3.0)  # one value: a range still
+    assert colour_range(np.array([])) == (0.0, 1.0)
+    # Few vertices: each counts, the whole range.
+    assert colour_range(np.array([1.0, 2.0, 9.0])) == (1.0, 9.0)

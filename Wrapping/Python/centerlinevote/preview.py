@@ -60,8 +60,53 @@ def _vertex_spacing(graph):
     return float(np.median(steps)) if len(steps) else float("inf")
 
 
+def _ends_and_junctions(graph):
+    """The vertices of `graph` whose degree is not 2 (ends, junctions, lone ones), as points."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+    out = vtkPolyData()
+    points = vtkPoints()
+    n = graph.GetNumberOfPoints()
+    if n > 0:
+        degree = np.zeros(n, dtype=int)
+        lines = graph.GetLines()
+        if lines is not None and lines.GetNumberOfCells() > 0:
+            offsets = vtk_to_numpy(lines.GetOffsetsArray())
+            chains = vtk_to_numpy(lines.GetConnectivityArray())
+            inner = np.ones(len(chains) - 1, bool)
+            inner[offsets[1:-1] - 1] = False  # no step from one branch to the next
+            steps = np.stack([chains[:-1], chains[1:]], axis=1)[inner]
+            np.add.at(degree, steps.ravel(), 1)
+        where = vtk_to_numpy(graph.GetPoints().GetData())[degree != 2]
+        points.SetData(numpy_to_vtk(np.ascontiguousarray(where, dtype=float), deep=True))
+    out.SetPoints(points)
+    return out
+
+
+def colour_range(values):
+    """The range the colours span: from the 1st to the 99th percentile of `values`
+    (the whole range under 100 of them), never empty; (0, 1) without any. A few
+    outliers, a neuron's cell body among its neurites, do not squeeze the rest into
+    one colour; values beyond take the end colours."""
+    import numpy as np
+
+    values = np.asarray(values, dtype=float)
+    values = values[np.isfinite(values)]
+    if len(values) == 0:
+        return 0.0, 1.0
+    if len(values) < 100:
+        low, high = float(values.min()), float(values.max())
+    else:
+        low, high = (float(v) for v in np.percentile(values, [1, 99]))
+    return low, high if high > low else low + 1.0
+
+
 def render_png(surface, graph, path, size=(1000, 800)):
     """The surface translucent, the centerline as tubes coloured by radius, to `path`."""
+    from vtkmodules.util import numpy_support
     from vtkmodules.vtkFiltersCore import vtkTubeFilter
     from vtkmodules.vtkFiltersSources import vtkSphereSource
     from vtkmodules.vtkFiltersCore import vtkGlyph3D
@@ -102,22 +147,36 @@ def render_png(surface, graph, path, size=(1000, 800)):
         tubes.SetNumberOfSides(16)
         tubes.CappingOn()
         radius = graph.GetPointData().GetArray("Radius")
-        low, high = radius.GetRange() if radius else (0, 1)
+        low, high = colour_range(numpy_support.vtk_to_numpy(radius) if radius else [])
         line = vtkPolyDataMapper()
         line.SetInputConnection(tubes.GetOutputPort())
         line.SetScalarModeToUsePointFieldData()
         line.SelectColorArray("Radius")
-        line.SetScalarRange(low, high if high > low else low + 1)
+        line.SetScalarRange(low, high)
         line.ScalarVisibilityOn()
         line_actor = vtkActor()
         line_actor.SetMapper(line)
         renderer.AddActor(line_actor)
+        # The lines too, a few pixels wide: over a wide extent (a neuron) the tubes,
+        # no wider than the vertices are apart, are thinner than a pixel.
+        thin = vtkPolyDataMapper()
+        thin.SetInputData(graph)
+        thin.SetScalarModeToUsePointFieldData()
+        thin.SelectColorArray("Radius")
+        thin.SetScalarRange(low, high)
+        thin.SetLookupTable(line.GetLookupTable())
+        thin.ScalarVisibilityOn()
+        thin_actor = vtkActor()
+        thin_actor.SetMapper(thin)
+        thin_actor.GetProperty().SetLineWidth(3)
+        renderer.AddActor(thin_actor)
 
-        # The vertices as small balls, so that ends and junctions show.
+        # Ends and junctions as small balls (every vertex as one hid the colours of
+        # a graph of thousands, a neuron's).
         ball = vtkSphereSource()
         ball.SetRadius(ball_radius)
         glyphs = vtkGlyph3D()
-        glyphs.SetInputData(graph)
+        glyphs.SetInputData(_ends_and_junctions(graph))
         glyphs.SetSourceConnection(ball.GetOutputPort())
         glyphs.ScalingOff()
         balls = vtkPolyDataMapper()
