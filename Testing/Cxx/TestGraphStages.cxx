@@ -700,6 +700,50 @@ TEST(GraphStages, PlaceJunctionsPutsAJunctionWhereTheAxesMeetAndDropsTheHookBehi
   EXPECT_TRUE(joined);
 }
 
+TEST(GraphStages, PlaceJunctionsReachesAsFarAsTwoRadiiOfItsWidestBranch)
+{
+  // A trunk along x to (10, 0), where two children part at 60 degrees: tubes of
+  // radius r part r / sin(30 degrees) = 2 r past the point where their axes meet,
+  // and the junction's band piece lies there, (15, 0) for r = 2.5, beyond the move
+  // allowed in bands (3). It goes to (10, 0) all the same; with tubes of radius 1 the
+  // same move (5, 5 radii) is too far, and the junction stays.
+  for (double radius : { 2.5, 1.0 })
+  {
+    Graph g;
+    AddPath(g, 10, 0, 1, 0, radius); // 0..9, x = 0..9
+    g.Vertices.push_back(At(15, 0, 0, radius));
+    g.Edges.emplace_back(9, 10);
+    for (int side : { 1, -1 })
+    {
+      int32_t previous = 10;
+      for (int k = 0; k < 6; ++k)
+      {
+        const double t = 6 + 1.5 * k; // along the child from (10, 0)
+        g.Vertices.push_back(At(
+          10 + t * std::cos(vtkMath::Pi() / 6), side * t * std::sin(vtkMath::Pi() / 6), 0, radius));
+        const int32_t v = static_cast<int32_t>(g.Vertices.size()) - 1;
+        g.Edges.emplace_back(previous, v);
+        previous = v;
+      }
+    }
+    g.SortEdges();
+    PlaceJunctions(g, 3);
+    const std::vector<size_t> degree = g.Degrees();
+    int32_t junction = -1;
+    for (size_t v = 0; v < degree.size(); ++v)
+    {
+      junction = degree[v] == 3 ? static_cast<int32_t>(v) : junction;
+    }
+    ASSERT_GE(junction, 0);
+    double x[3];
+    g.Vertices[junction].Position(x);
+    // (LinesMeet's pull towards the piece, 2e-3 of the lines' weight over a move of 5
+    // against the children's hold along x, sin^2(30 degrees) each: 0.02.)
+    EXPECT_NEAR(x[0], radius > 2 ? 10 : 15, 0.025) << radius;
+    EXPECT_NEAR(x[1], 0, 1e-3) << radius;
+  }
+}
+
 TEST(GraphStages, TrimBehindJunctionsLeavesBranchesThatGoAhead)
 {
   Graph g = Tee(5);

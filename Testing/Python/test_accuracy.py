@@ -19,6 +19,7 @@ CASES = [
     ("Y", "20% reversed"),
     ("loop", "one-sided"),
     ("straight", "decimated 5%"),
+    ("bent", "decimated 5%"),
     ("bent", "arc 90"),
     ("helix", "arc 126"),
     ("tree", "one-sided"),
@@ -31,7 +32,9 @@ CASES = [
 # while a ray could vote for the voxel it starts in (its count never rising above
 # that): such rays, where noise turned the normals, put confident voxels on the
 # surface and the graph's ends ran out to it (p95 0.57, 0.59, 0.48 radius).
-CLOUDS = [("straight", 13), ("bent", 11), ("bent", 12)]
+# The tree with seed 23 failed while a junction moved no further than two bands:
+# its piece lay past that in the crotch of the second fork (p95 0.29).
+CLOUDS = [("straight", 13), ("bent", 11), ("bent", 12), ("tree", 23)]
 
 
 @pytest.mark.parametrize("shape,variant", CASES)

@@ -4,6 +4,8 @@
 
 #include "Private/Geometry.h"
 
+#include <algorithm>
+
 namespace centerlinevote
 {
 namespace graph
@@ -37,6 +39,7 @@ void MoveJunctions(Graph& graph, double maximumMove)
     }
     LinesMeet axes;
     size_t lines = 0;
+    double widest = 0; // the widest branch's radius, by its first vertex
     for (int32_t w1 : neighbours[j])
     {
       if (!vertices[w1].Placed || neighbours[w1].size() != 2)
@@ -57,14 +60,21 @@ void MoveJunctions(Graph& graph, double maximumMove)
       }
       axes.Add(p1, d);
       ++lines;
+      widest = std::max(widest, vertices[w1].Radius());
     }
     if (lines < 3)
     {
       continue;
     }
+    // Tubes of radius r at an angle a part r / sin(a / 2) past where their axes
+    // meet: the junction's piece is there, up to 2 r away for a fork of 60 degrees.
+    // (Bands alone, 2 of them, held back a noisy cloud's junction 0.01 radius short
+    // of the move it needed and left it 1.2 radii in the crotch, bench/accuracy's
+    // tree with seed 23; the thin tree's noisy clouds: p95 0.12-0.20 -> 0.08-0.12.)
+    const double reach = std::max(maximumMove, 2 * widest);
     const Vector centre = position(static_cast<int32_t>(j));
     const Vector x = axes.Solve(centre);
-    if (x.allFinite() && (x - centre).norm() <= maximumMove)
+    if (x.allFinite() && (x - centre).norm() <= reach)
     {
       moves.emplace_back(j, x);
     }

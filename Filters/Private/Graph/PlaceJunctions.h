@@ -20,7 +20,9 @@ namespace graph
  * where their axes meet. With the branch vertices on the axes, put the junction
  * where the axes meet: the point nearest the lines through the first two vertices
  * of each branch (least squares), when the branches are straight enough near it
- * for that to be a point not far from the piece. A junction that moves back along
+ * for that to be a point not far from the piece: within `maximumMove` or twice the
+ * widest branch's radius (tubes part that far past the point for a fork of 60
+ * degrees). A junction that moves back along
  * the branch it came from leaves that branch's last vertices behind it (a hook: the
  * branch runs past the junction and turns back); those vertices are removed (see
  * TrimBehindJunctions) and the junction placed again from the branches as they are
