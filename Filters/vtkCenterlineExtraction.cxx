@@ -9,6 +9,9 @@
 #include "Private/Graph/TraceBranches.h"
 #include "Private/Pipeline/InnerErrors.h"
 #include "Private/Pipeline/Ranks.h"
+#include "Private/Rays/FaceLocator.h"
+#include "Private/Rays/PointTree.h"
+#include "Private/Rays/RaySamples.h"
 #include "vtkAccumulationConfidence.h"
 #include "vtkAlgorithmOutput.h"
 #include "vtkCallbackCommand.h"
@@ -18,6 +21,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkGenericCell.h"
 #include "vtkGeodesicCenterlineGraph.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
@@ -31,12 +35,14 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticCellLocator.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -202,6 +208,53 @@ vtkSmartPointer<vtkPolyData> Shared(
     controller->Broadcast(shared, 0);
   }
   return shared;
+}
+
+// Each vertex's distance to the nearest point of the surface (of its faces, else of
+// its points, `xyz`), the least over the processes' pieces (collective).
+std::vector<double> Clearance(vtkPolyData* surface, const std::vector<double>& xyz,
+  const centerlinevote::graph::Graph& g, double unit, const centerlinevote::Ranks& ranks)
+{
+  const size_t n = g.GetNumberOfVertices();
+  std::vector<float> negated(n, -std::numeric_limits<float>::max());
+  const bool faces = surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
+  const double edge = centerlinevote::MedianEdgeLength(surface, unit, ranks);
+  const vtkIdType points = static_cast<vtkIdType>(xyz.size() / 3);
+  if (faces)
+  {
+    const vtkSmartPointer<vtkStaticCellLocator> locator =
+      centerlinevote::FaceLocator(surface, edge);
+    vtkNew<vtkGenericCell> cell;
+    for (size_t v = 0; v < n; ++v)
+    {
+      double x[3], nearest[3], d2 = 0;
+      vtkIdType id;
+      int sub;
+      g.Vertices[v].Position(x);
+      locator->FindClosestPoint(x, nearest, cell, id, sub, d2);
+      negated[v] = -static_cast<float>(std::sqrt(d2));
+    }
+  }
+  else if (points > 0)
+  {
+    const vtkSmartPointer<vtkKdTreePointLocator> tree =
+      centerlinevote::PointTree(xyz.data(), points);
+    for (size_t v = 0; v < n; ++v)
+    {
+      double x[3];
+      g.Vertices[v].Position(x);
+      const vtkIdType id = tree->FindClosestPoint(x);
+      negated[v] = -static_cast<float>(
+        std::sqrt(vtkMath::Distance2BetweenPoints(x, &xyz[3 * static_cast<size_t>(id)])));
+    }
+  }
+  ranks.Max(negated.data(), static_cast<vtkIdType>(n));
+  std::vector<double> clearance(n);
+  for (size_t v = 0; v < n; ++v)
+  {
+    clearance[v] = -static_cast<double>(negated[v]);
+  }
+  return clearance;
 }
 } // namespace
 
@@ -531,7 +584,7 @@ bool vtkCenterlineExtraction::RunOctaves(vtkPolyData* output, std::string& warni
   {
     // The tubes this octave resolves, and the surface they leave.
     graph::Graph resolved = g;
-    graph::KeepResolved(resolved, 2 * voxel);
+    graph::KeepResolved(resolved, 2 * voxel, Clearance(surface, xyz, resolved, voxel, ranks));
     std::vector<char> left = unexplained;
     graph::MarkExplained(resolved, xyz.data(), n, 1.5, voxel, left);
     vtkSmartPointer<vtkPolyData> rest =

@@ -127,6 +127,55 @@ TEST(CenterlineExtraction, AThinBranchOfAThickTubeIsFoundAtItsOwnOctave)
   EXPECT_TRUE(worst > 0.1 || Analyze(extract->GetOutput()).Ends != 3) << worst;
 }
 
+TEST(CenterlineExtraction, TwoThinTubesSideBySideOffAThickTrunkAreFoundApart)
+{
+  // A trunk tapering from radius 6 to 1 ends in a U of two arms of radius 1 whose
+  // surfaces are 1 apart, along y from 0 to 30 at x = 0 and x = 3. At the trunk's
+  // octave (voxel 1.1) the pair looked like one tube between them (its votes come
+  // from their outer walls): one line in the gap, outside both, with the trunk's
+  // branch, so kept as resolved and the arms never looked at again.
+  std::vector<Segment> axis;
+  const double gap = 1, r = 1, d = 2 * r + gap;
+  Vec3 previous = { 0, 0, 0 };
+  for (int k = 1; k <= 24; ++k)
+  {
+    const double a = vtkMath::Pi() * k / 24;
+    const Vec3 next = { d / 2 - d / 2 * std::cos(a), -d / 2 * std::sin(a), 0 };
+    axis.push_back({ previous, next, r, r });
+    previous = next;
+  }
+  axis.push_back({ { 0, 0, 0 }, { 0, 30, 0 }, r, r });
+  axis.push_back({ { d, 0, 0 }, { d, 30, 0 }, r, r });
+  axis.push_back({ { d / 2, -d / 2, 0 }, { d / 2, -d / 2 - 36, 0 }, r, 6 });
+  auto surface = TubeSurface(axis, 0.25);
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputData(surface);
+  extract->Update();
+  vtkPolyData* graph = extract->GetOutput();
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 3);
+  EXPECT_EQ(s.Junctions, 1);
+  EXPECT_EQ(s.Loops, 0);
+  // Along the arms, every vertex on one of them (within a fifth of their radius),
+  // and both arms held.
+  const std::vector<Segment> left = { axis[24] }, right = { axis[25] };
+  int onLeft = 0, onRight = 0;
+  for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+  {
+    const double* p = graph->GetPoint(i);
+    if (p[1] > 2)
+    {
+      const double toLeft = DistanceToAxis(left, p), toRight = DistanceToAxis(right, p);
+      EXPECT_LT(std::min(toLeft, toRight), 0.2 * r) << "vertex " << i << " at x " << p[0];
+      onLeft += toLeft < 0.2 * r;
+      onRight += toRight < 0.2 * r;
+    }
+  }
+  EXPECT_GT(onLeft, 10);
+  EXPECT_GT(onRight, 10);
+}
+
 TEST(CenterlineExtraction, OctavesApplyOnlyWhenTheScaleIsAutomatic)
 {
   auto surface = TubeSurface(TrunkAndTwig(), 0.25);

@@ -499,10 +499,47 @@ TEST(GraphStages, KeepResolvedDropsThinBranchesButNotAThinVertexOfAWideOne)
   }
   g.Edges.emplace_back(junction, first);
   g.SortEdges();
-  KeepResolved(g, 2.0);
+  KeepResolved(g, 2.0, std::vector<double>(g.GetNumberOfVertices(), 10.0));
   EXPECT_EQ(g.GetNumberOfVertices(), 11u);
   EXPECT_EQ(g.Edges.size(), 10u);
   EXPECT_EQ(CountDegree(g, 1), 2);
+}
+
+TEST(GraphStages, KeepResolvedJudgesAlongABranchAndCountsVerticesBetweenTubesAsThin)
+{
+  const std::vector<double> clear(20, 10.0);
+  // A tube of radius 3 that goes on as one of radius 1, in one branch: its thick
+  // half stays, its thin half goes to the finer octave (judged by the branch's
+  // median the whole branch stayed).
+  Graph tapered;
+  AddPath(tapered, 20, 0, 1, 0, 3);
+  for (int k = 10; k < 20; ++k)
+  {
+    tapered.Vertices[k].Place(tapered.Vertices[k].Point, 1);
+  }
+  KeepResolved(tapered, 2.0, clear);
+  ASSERT_EQ(tapered.GetNumberOfVertices(), 10u);
+  for (const Vertex& v : tapered.Vertices)
+  {
+    EXPECT_EQ(v.Radius(), 3);
+  }
+  // Radius 3 all along, but half of it nearer the surface than half its radius:
+  // votes from walls farther than the nearest, between two tubes: that half goes.
+  Graph between;
+  AddPath(between, 20, 0, 1, 0, 3);
+  std::vector<double> clearance = clear;
+  std::fill(clearance.begin() + 10, clearance.end(), 1.0);
+  KeepResolved(between, 2.0, clearance);
+  EXPECT_EQ(between.GetNumberOfVertices(), 10u);
+  // Five thick vertices in a thin branch are shorter than the window: no tube.
+  Graph bump;
+  AddPath(bump, 20, 0, 1, 0, 1);
+  for (int k = 8; k < 13; ++k)
+  {
+    bump.Vertices[k].Place(bump.Vertices[k].Point, 3);
+  }
+  KeepResolved(bump, 2.0, clear);
+  EXPECT_EQ(bump.GetNumberOfVertices(), 0u);
 }
 
 TEST(GraphStages, JoinOctavesJoinsAFinerEndToTheNearestPointOfACoarserBranch)

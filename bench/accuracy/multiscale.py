@@ -11,6 +11,9 @@ shapes, with their truth on paper:
                   4 generations: radius 5 down to 0.24 (1/20);
   neuron-like     branches of radius 1 (tapering to 0.7) over an extent of 2000;
   close forks     two side branches 1.5 trunk radii apart on a trunk of radius 2;
+  twin arms       a trunk tapering from radius 6 to 1 ending in a U of two arms of
+                  radius 1 whose surfaces are 1 apart (two tubes side by side that
+                  the trunk's voxel does not part);
   wide cap        a can: radius 10, length 16, flat caps (one end vertex at each cap).
 Each tube is meshed on its own (rings of 24 vertices, so every tube has the same
 faces per radius whatever its size), and the faces inside another tube are
@@ -98,6 +101,22 @@ def close_forks():
     return axis
 
 
+def twin_arms():
+    """A trunk tapering from radius 6 to 1 that ends in a U: two arms of radius 1 whose
+    surfaces are 1 apart (closer than the trunk's voxel), side by side over 30."""
+    gap, r = 1.0, 1.0
+    d = 2 * r + gap
+    bottom = [
+        (d / 2 - d / 2 * math.cos(math.pi * k / 24), -d / 2 * math.sin(math.pi * k / 24), 0.0)
+        for k in range(25)
+    ]
+    axis = run.polyline(bottom, r)
+    axis.append(((0.0, 0.0, 0.0), (0.0, 30.0, 0.0), r, r))
+    axis.append(((d, 0.0, 0.0), (d, 30.0, 0.0), r, r))
+    axis.append(((d / 2, -d / 2, 0.0), (d / 2, -d / 2 - 36.0, 0.0), r, 6.0))
+    return axis
+
+
 def wide_cap():
     return [((0.0, 0.0, 0.0), (0.0, 0.0, 16.0), 10.0, 10.0)]
 
@@ -107,6 +126,7 @@ SHAPES = {
     "Murray tree": (murray_tree, (1, 0, 0), False),
     "neuron-like": (neuron_like, (0, 0, 1), False),
     "close forks": (close_forks, (0, 1, 0), False),
+    "twin arms": (twin_arms, (0, 0, 1), False),
     "wide cap": (wide_cap, (1, 0, 0), True),
 }
 

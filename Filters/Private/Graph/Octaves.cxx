@@ -25,33 +25,76 @@ namespace graph
 {
 
 //------------------------------------------------------------------------------
-void KeepResolved(Graph& graph, double smallestRadius)
+void KeepResolved(Graph& graph, double smallestRadius, const std::vector<double>& clearance)
 {
-  // By branch, on its median radius, so that one thin vertex (a junction's) does not
-  // cut a resolved branch; a vertex goes when every branch through it goes.
-  std::vector<char> removed(graph.GetNumberOfVertices(), 1);
+  // Vertex by vertex along each branch, on the median of the vertex and its
+  // Window neighbours on either side, so that one thin vertex (a junction's) does
+  // not cut a resolved branch, but a thick tube's thin end or a stretch between two
+  // tubes goes to the finer octave; a vertex goes when every branch through it
+  // drops it.
+  constexpr int Window = 3, Run = 2 * Window + 1;
+  const size_t n = graph.GetNumberOfVertices();
+  std::vector<double> radius(n);
+  for (size_t v = 0; v < n; ++v)
+  {
+    // (Votes from walls farther than the nearest: between two tubes, not on an axis.)
+    const double r = graph.Vertices[v].Radius();
+    radius[v] = v < clearance.size() && clearance[v] < 0.5 * r ? 0.0 : r;
+  }
+  auto median = [](std::vector<double> values)
+  {
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    return values[values.size() / 2];
+  };
+  std::vector<char> removed(n, 1);
   for (const std::vector<vtkIdType>& chain : TraceBranches(graph))
   {
-    std::vector<double> radii;
-    for (const vtkIdType v : chain)
+    const int m = static_cast<int>(chain.size());
+    std::vector<double> radii(m);
+    for (int k = 0; k < m; ++k)
     {
-      radii.push_back(graph.Vertices[v].Radius());
+      radii[k] = radius[chain[k]];
     }
-    std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-    if (radii[radii.size() / 2] >= smallestRadius)
+    std::vector<char> kept(m, 0);
+    if (m < Run)
     {
-      for (const vtkIdType v : chain)
+      // A short branch as a whole.
+      std::fill(kept.begin(), kept.end(), median(radii) >= smallestRadius);
+    }
+    else
+    {
+      for (int k = 0; k < m; ++k)
       {
-        removed[v] = 0;
+        kept[k] = median(std::vector<double>(radii.begin() + std::max(0, k - Window),
+                    radii.begin() + std::min(m, k + Window + 1))) >= smallestRadius;
       }
+      // A stretch kept shorter than the window is the window's noise, not a tube
+      // (left alone, a lone vertex of an octave that no join could reach).
+      for (int k = 0; k < m;)
+      {
+        int end = k;
+        while (end < m && kept[end] == kept[k])
+        {
+          ++end;
+        }
+        if (kept[k] && end - k < Run)
+        {
+          std::fill(kept.begin() + k, kept.begin() + end, 0);
+        }
+        k = end;
+      }
+    }
+    for (int k = 0; k < m; ++k)
+    {
+      removed[chain[k]] = removed[chain[k]] && !kept[k];
     }
   }
   const std::vector<size_t> degrees = graph.Degrees();
-  for (size_t v = 0; v < removed.size(); ++v)
+  for (size_t v = 0; v < n; ++v)
   {
     if (degrees[v] == 0)
     {
-      removed[v] = graph.Vertices[v].Radius() < smallestRadius;
+      removed[v] = radius[v] < smallestRadius;
     }
   }
   graph.Remove(removed);

@@ -22,11 +22,18 @@ namespace graph
 {
 
 /**
- * Drop the branches (and the vertices left without one) of median radius below
- * `smallestRadius`: a tube thinner than two voxels is not resolved at that voxel
- * (its axis wanders by a radius or more, or breaks).
+ * Drop the vertices (and the edges left without them) where the tube is thinner
+ * than `smallestRadius`: a tube thinner than two voxels is not resolved at that
+ * voxel (its axis wanders by a radius or more, or breaks). A vertex nearer the
+ * surface than half its radius (`clearance`, per vertex: its distance to the
+ * nearest point of the surface) counts as thin: its votes came from walls farther
+ * than the nearest, so it stands between two tubes that the voxel does not part
+ * (two thin tubes side by side look like one tube between them), not on an axis.
+ * Judged along each branch by the median over each vertex and the 3 on either side
+ * (a branch of fewer than 7 vertices as a whole), stretches kept of fewer than 7
+ * vertices dropped; a vertex goes when every branch through it drops it.
  */
-void KeepResolved(Graph& graph, double smallestRadius);
+void KeepResolved(Graph& graph, double smallestRadius, const std::vector<double>& clearance);
 
 /** Add `other`'s vertices and edges to `graph` (renumbered after graph's own). */
 void Append(Graph& graph, const Graph& other);
