@@ -7,6 +7,7 @@
 #include "Private/Graph/PruneSpurs.h"
 #include "Private/Graph/Scales.h"
 #include "Private/Graph/TraceBranches.h"
+#include "Private/Pipeline/ImageProtocol.h"
 #include "Private/Pipeline/InnerErrors.h"
 #include "Private/Pipeline/Ranks.h"
 #include "Private/Rays/FaceLocator.h"
@@ -210,15 +211,27 @@ vtkSmartPointer<vtkPolyData> Shared(
   return shared;
 }
 
-// Each vertex's distance to the nearest point of the surface (of its faces, else of
-// its points, `xyz`), the least over the processes' pieces (collective).
-std::vector<double> Clearance(vtkPolyData* surface, const std::vector<double>& xyz,
+// Each vertex's distance to the nearest point of the surface: of its faces, else of
+// the rays' origins of the octave's accumulation `rays` (a cloud's points thinned
+// to the sampling density: a tree over all of a dense cloud's took 1.7 s and 16
+// bytes a point for 4 million), the least over the processes' pieces (collective).
+std::vector<double> Clearance(vtkPolyData* surface, vtkImageData* rays,
   const centerlinevote::graph::Graph& g, double unit, const centerlinevote::Ranks& ranks)
 {
   const size_t n = g.GetNumberOfVertices();
   std::vector<float> negated(n, -std::numeric_limits<float>::max());
   const bool faces = surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
   const double edge = centerlinevote::MedianEdgeLength(surface, unit, ranks);
+  centerlinevote::RayRecord record;
+  std::vector<double> xyz;
+  if (!faces && rays && centerlinevote::ReadRays(rays, record) && record.Origins)
+  {
+    xyz.resize(3 * static_cast<size_t>(record.Origins->GetNumberOfTuples()));
+    for (vtkIdType i = 0; i < record.Origins->GetNumberOfTuples(); ++i)
+    {
+      record.Origins->GetTuple(i, &xyz[3 * static_cast<size_t>(i)]);
+    }
+  }
   const vtkIdType points = static_cast<vtkIdType>(xyz.size() / 3);
   if (faces)
   {
@@ -580,11 +593,12 @@ bool vtkCenterlineExtraction::RunOctaves(vtkPolyData* output, std::string& warni
     voxelOf.resize(joined.GetNumberOfVertices(), pieceVoxel);
   };
   graph::Graph g = graph::ReadGraph(Shared(this->Graph->GetOutput(), ranks, this->Controller));
+  vtkImageData* rays = this->Accumulation->GetOutput(); // the rays g was made from
   for (int octave = 2;; ++octave)
   {
     // The tubes this octave resolves, and the surface they leave.
     graph::Graph resolved = g;
-    graph::KeepResolved(resolved, 2 * voxel, Clearance(surface, xyz, resolved, voxel, ranks));
+    graph::KeepResolved(resolved, 2 * voxel, Clearance(surface, rays, resolved, voxel, ranks));
     std::vector<char> left = unexplained;
     graph::MarkExplained(resolved, xyz.data(), n, 1.5, voxel, left);
     vtkSmartPointer<vtkPolyData> rest =
@@ -652,6 +666,7 @@ bool vtkCenterlineExtraction::RunOctaves(vtkPolyData* output, std::string& warni
     voxel /= 2;
     lengths.push_back(length);
     g = std::move(finer);
+    rays = a->GetOutput();
   }
   if (lengths.size() == 1)
   {

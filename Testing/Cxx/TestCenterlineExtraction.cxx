@@ -147,33 +147,40 @@ TEST(CenterlineExtraction, TwoThinTubesSideBySideOffAThickTrunkAreFoundApart)
   axis.push_back({ { 0, 0, 0 }, { 0, 30, 0 }, r, r });
   axis.push_back({ { d, 0, 0 }, { d, 30, 0 }, r, r });
   axis.push_back({ { d / 2, -d / 2, 0 }, { d / 2, -d / 2 - 36, 0 }, r, 6 });
-  auto surface = TubeSurface(axis, 0.25);
-  vtkNew<vtkCenterlineExtraction> extract;
-  extract->SetInputData(surface);
-  extract->Update();
-  vtkPolyData* graph = extract->GetOutput();
-  const GraphStats s = Analyze(graph);
-  EXPECT_EQ(s.Components, 1);
-  EXPECT_EQ(s.Ends, 3);
-  EXPECT_EQ(s.Junctions, 1);
-  EXPECT_EQ(s.Loops, 0);
-  // Along the arms, every vertex on one of them (within a fifth of their radius),
-  // and both arms held.
-  const std::vector<Segment> left = { axis[24] }, right = { axis[25] };
-  int onLeft = 0, onRight = 0;
-  for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+  const auto mesh = TubeSurface(axis, 0.25);
+  // The mesh, and its faces' centres with their normals as a cloud (whose distances
+  // to the surface are taken to the rays' origins, not to faces).
+  const auto cloud = PointCloud(mesh);
+  for (vtkPolyData* surface : { mesh.Get(), cloud.Get() })
   {
-    const double* p = graph->GetPoint(i);
-    if (p[1] > 2)
+    SCOPED_TRACE(surface->GetNumberOfPolys() > 0 ? "mesh" : "cloud");
+    vtkNew<vtkCenterlineExtraction> extract;
+    extract->SetInputData(surface);
+    extract->Update();
+    vtkPolyData* graph = extract->GetOutput();
+    const GraphStats s = Analyze(graph);
+    EXPECT_EQ(s.Components, 1);
+    EXPECT_EQ(s.Ends, 3);
+    EXPECT_EQ(s.Junctions, 1);
+    EXPECT_EQ(s.Loops, 0);
+    // Along the arms, every vertex on one of them (within a fifth of their radius),
+    // and both arms held.
+    const std::vector<Segment> left = { axis[24] }, right = { axis[25] };
+    int onLeft = 0, onRight = 0;
+    for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
     {
-      const double toLeft = DistanceToAxis(left, p), toRight = DistanceToAxis(right, p);
-      EXPECT_LT(std::min(toLeft, toRight), 0.2 * r) << "vertex " << i << " at x " << p[0];
-      onLeft += toLeft < 0.2 * r;
-      onRight += toRight < 0.2 * r;
+      const double* p = graph->GetPoint(i);
+      if (p[1] > 2)
+      {
+        const double toLeft = DistanceToAxis(left, p), toRight = DistanceToAxis(right, p);
+        EXPECT_LT(std::min(toLeft, toRight), 0.2 * r) << "vertex " << i << " at x " << p[0];
+        onLeft += toLeft < 0.2 * r;
+        onRight += toRight < 0.2 * r;
+      }
     }
+    EXPECT_GT(onLeft, 10);
+    EXPECT_GT(onRight, 10);
   }
-  EXPECT_GT(onLeft, 10);
-  EXPECT_GT(onRight, 10);
 }
 
 TEST(CenterlineExtraction, OctavesApplyOnlyWhenTheScaleIsAutomatic)
