@@ -211,64 +211,76 @@ vtkSmartPointer<vtkPolyData> Shared(
   return shared;
 }
 
-// Each vertex's distance to the nearest point of the surface: of its faces, else of
-// the rays' origins of the octave's accumulation `rays` (a cloud's points thinned
-// to the sampling density: a tree over all of a dense cloud's took 1.7 s and 16
-// bytes a point for 4 million), the least over the processes' pieces (collective).
-std::vector<double> Clearance(vtkPolyData* surface, vtkImageData* rays,
-  const centerlinevote::graph::Graph& g, double unit, const centerlinevote::Ranks& ranks)
+// The distances from the graph's vertices to the nearest point of the surface: of
+// its faces (their locator built once, for every octave), else of the rays' origins
+// of the octave's accumulation (a cloud's points thinned to the sampling density: a
+// tree over all of a dense cloud's took 1.7 s and 16 bytes a point for 4 million).
+class SurfaceDistance
 {
-  const size_t n = g.GetNumberOfVertices();
-  std::vector<float> negated(n, -std::numeric_limits<float>::max());
-  const bool faces = surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
-  const double edge = centerlinevote::MedianEdgeLength(surface, unit, ranks);
-  centerlinevote::RayRecord record;
-  std::vector<double> xyz;
-  if (!faces && rays && centerlinevote::ReadRays(rays, record) && record.Origins)
+public:
+  // (Collective: the surface's median edge sizes the locator's bins.)
+  SurfaceDistance(vtkPolyData* surface, double unit, const centerlinevote::Ranks& ranks)
+    : Ranks(ranks)
   {
-    xyz.resize(3 * static_cast<size_t>(record.Origins->GetNumberOfTuples()));
-    for (vtkIdType i = 0; i < record.Origins->GetNumberOfTuples(); ++i)
+    const double edge = centerlinevote::MedianEdgeLength(surface, unit, ranks);
+    if (surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0)
     {
-      record.Origins->GetTuple(i, &xyz[3 * static_cast<size_t>(i)]);
+      this->Faces = centerlinevote::FaceLocator(surface, edge);
     }
   }
-  const vtkIdType points = static_cast<vtkIdType>(xyz.size() / 3);
-  if (faces)
+
+  // Each vertex's distance, the least over the processes' pieces (collective).
+  std::vector<double> Clearance(const centerlinevote::graph::Graph& g, vtkImageData* rays) const
   {
-    const vtkSmartPointer<vtkStaticCellLocator> locator =
-      centerlinevote::FaceLocator(surface, edge);
-    vtkNew<vtkGenericCell> cell;
+    const size_t n = g.GetNumberOfVertices();
+    std::vector<float> negated(n, -std::numeric_limits<float>::max());
+    centerlinevote::RayRecord record;
+    if (this->Faces)
+    {
+      vtkNew<vtkGenericCell> cell;
+      for (size_t v = 0; v < n; ++v)
+      {
+        double x[3], nearest[3], d2 = 0;
+        vtkIdType id;
+        int sub;
+        g.Vertices[v].Position(x);
+        this->Faces->FindClosestPoint(x, nearest, cell, id, sub, d2);
+        negated[v] = -static_cast<float>(std::sqrt(d2));
+      }
+    }
+    else if (rays && centerlinevote::ReadRays(rays, record) && record.Origins &&
+      record.Origins->GetNumberOfTuples() > 0)
+    {
+      const vtkIdType points = record.Origins->GetNumberOfTuples();
+      std::vector<double> xyz(3 * static_cast<size_t>(points));
+      for (vtkIdType i = 0; i < points; ++i)
+      {
+        record.Origins->GetTuple(i, &xyz[3 * static_cast<size_t>(i)]);
+      }
+      const vtkSmartPointer<vtkKdTreePointLocator> tree =
+        centerlinevote::PointTree(xyz.data(), points);
+      for (size_t v = 0; v < n; ++v)
+      {
+        double x[3];
+        g.Vertices[v].Position(x);
+        const vtkIdType id = tree->FindClosestPoint(x);
+        negated[v] = -static_cast<float>(
+          std::sqrt(vtkMath::Distance2BetweenPoints(x, &xyz[3 * static_cast<size_t>(id)])));
+      }
+    }
+    this->Ranks.Max(negated.data(), static_cast<vtkIdType>(n));
+    std::vector<double> clearance(n);
     for (size_t v = 0; v < n; ++v)
     {
-      double x[3], nearest[3], d2 = 0;
-      vtkIdType id;
-      int sub;
-      g.Vertices[v].Position(x);
-      locator->FindClosestPoint(x, nearest, cell, id, sub, d2);
-      negated[v] = -static_cast<float>(std::sqrt(d2));
+      clearance[v] = -static_cast<double>(negated[v]);
     }
+    return clearance;
   }
-  else if (points > 0)
-  {
-    const vtkSmartPointer<vtkKdTreePointLocator> tree =
-      centerlinevote::PointTree(xyz.data(), points);
-    for (size_t v = 0; v < n; ++v)
-    {
-      double x[3];
-      g.Vertices[v].Position(x);
-      const vtkIdType id = tree->FindClosestPoint(x);
-      negated[v] = -static_cast<float>(
-        std::sqrt(vtkMath::Distance2BetweenPoints(x, &xyz[3 * static_cast<size_t>(id)])));
-    }
-  }
-  ranks.Max(negated.data(), static_cast<vtkIdType>(n));
-  std::vector<double> clearance(n);
-  for (size_t v = 0; v < n; ++v)
-  {
-    clearance[v] = -static_cast<double>(negated[v]);
-  }
-  return clearance;
-}
+
+private:
+  const centerlinevote::Ranks& Ranks;
+  vtkSmartPointer<vtkStaticCellLocator> Faces;
+};
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -594,11 +606,12 @@ bool vtkCenterlineExtraction::RunOctaves(vtkPolyData* output, std::string& warni
   };
   graph::Graph g = graph::ReadGraph(Shared(this->Graph->GetOutput(), ranks, this->Controller));
   vtkImageData* rays = this->Accumulation->GetOutput(); // the rays g was made from
+  const SurfaceDistance distance(surface, voxel, ranks);
   for (int octave = 2;; ++octave)
   {
     // The tubes this octave resolves, and the surface they leave.
     graph::Graph resolved = g;
-    graph::KeepResolved(resolved, 2 * voxel, Clearance(surface, rays, resolved, voxel, ranks));
+    graph::KeepResolved(resolved, 2 * voxel, distance.Clearance(resolved, rays));
     std::vector<char> left = unexplained;
     graph::MarkExplained(resolved, xyz.data(), n, 1.5, voxel, left);
     vtkSmartPointer<vtkPolyData> rest =
