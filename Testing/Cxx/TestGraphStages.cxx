@@ -511,12 +511,17 @@ TEST(GraphStages, KeepResolvedJudgesAlongABranchAndCountsVerticesBetweenTubesAsT
   // A tube of radius 3 that goes on as one of radius 1, in one branch: its thick
   // half stays, its thin half goes to the finer octave (judged by the branch's
   // median the whole branch stayed).
+  // Vertices first..last - 1 of a graph given radius r where they are.
+  auto setRadius = [](Graph& g, int first, int last, double r)
+  {
+    for (int k = first; k < last; ++k)
+    {
+      g.Vertices[k].Place(g.Vertices[k].Point, r);
+    }
+  };
   Graph tapered;
   AddPath(tapered, 20, 0, 1, 0, 3);
-  for (int k = 10; k < 20; ++k)
-  {
-    tapered.Vertices[k].Place(tapered.Vertices[k].Point, 1);
-  }
+  setRadius(tapered, 10, 20, 1);
   KeepResolved(tapered, 2.0, clear);
   ASSERT_EQ(tapered.GetNumberOfVertices(), 10u);
   for (const Vertex& v : tapered.Vertices)
@@ -534,10 +539,7 @@ TEST(GraphStages, KeepResolvedJudgesAlongABranchAndCountsVerticesBetweenTubesAsT
   // Five thick vertices in a thin branch are shorter than the window: no tube.
   Graph bump;
   AddPath(bump, 20, 0, 1, 0, 1);
-  for (int k = 8; k < 13; ++k)
-  {
-    bump.Vertices[k].Place(bump.Vertices[k].Point, 3);
-  }
+  setRadius(bump, 8, 13, 3);
   KeepResolved(bump, 2.0, clear);
   EXPECT_EQ(bump.GetNumberOfVertices(), 0u);
 }
