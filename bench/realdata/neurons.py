@@ -17,11 +17,20 @@ here). Scores per cell:
           radii: 1 where the trace runs on the axis of a tube of its radius (it
           is not 1 here: the meshes are coarse, their tubes thinner than the
           traced radii, and the traces leave them);
+  trace within one radius of the mesh  the share of those nodes inside the mesh
+          (generalized winding number over one half) or within one SWC radius of
+          its surface: the most of the first cover a graph inside the surface can
+          reach (the rest lie further than their radius outside the mesh);
+  mesh handles  the genus of the mesh's surface (its duplicated faces out, both
+          copies, where two tubes share a wall: the solid is their union; its
+          holes closed): (2 pieces - Euler characteristic - holes) / 2, the loops
+          of a skeleton of the solid it bounds (a half: edges left non-manifold);
   trace contacts  places where two branches of the trace come within one mesh edge
           of each other, more than six mesh edges apart along it: closer than the
           mesh can keep apart, so its surface may join them there;
   pieces  connected components of our graph (one cell: 1);
-  loops   independent cycles of our graph (E - V + pieces) against the skeleton's (0),
+  loops   independent cycles of our graph (E - V + pieces) against the skeleton's (0)
+          and the mesh's handles,
           and how many of them (one per edge outside a breadth-first spanning
           forest) pass within one mesh edge of both sides of a trace contact;
   time and peak memory of the command line tool, one thread.
@@ -64,24 +73,92 @@ def graph_of(path):
     return points, sorted(edges)
 
 
-def trace_to_mesh(obj, xyz, radius, parent, edge):
-    """How far the trace is from the mesh it is scored on: the median distance of
-    its resolvable nodes to the mesh's surface, in SWC radii (a trace on the axis
-    of the mesh's tube of its own radius: 1)."""
+def faces_of(obj):
+    """The mesh's points and triangles, coincident points merged, and its duplicated
+    triangles taken out, both copies: where two tubes' walls share a face the mesh
+    holds both, and the solid is their union."""
     import centerlinevote as cv
+    from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkTriangleFilter
+
+    clean = vtkCleanPolyData()
+    clean.SetInputData(cv.read_surface(obj))
+    clean.SetTolerance(0)
+    triangles = vtkTriangleFilter()
+    triangles.SetInputConnection(clean.GetOutputPort())
+    triangles.Update()
+    mesh = triangles.GetOutput()
+    xyz = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
+    faces = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    _, which, copies = np.unique(
+        np.sort(faces, axis=1), axis=0, return_inverse=True, return_counts=True
+    )
+    return mesh, xyz, faces[copies[which.ravel()] == 1]
+
+
+def handles(faces):
+    """The surface's genus, its holes closed: (2 pieces - Euler characteristic -
+    holes) / 2, the independent loops a skeleton of the solid it bounds has."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    sides = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    edges, uses = np.unique(sides, axis=0, return_counts=True)
+    n = int(faces.max()) + 1
+
+    def pieces(links):
+        linked = coo_matrix((np.ones(len(links)), (links[:, 0], links[:, 1])), shape=(n, n))
+        label = connected_components(linked, directed=False)[1]
+        return len(np.unique(label[np.unique(links)])) if len(links) else 0
+
+    used = len(np.unique(faces))
+    euler = used - len(edges) + len(faces)
+    return (2 * pieces(edges) - euler - pieces(edges[uses == 1])) / 2
+
+
+def winding_numbers(xyz, faces, points):
+    """The generalized winding number of the triangles at each point (Van Oosterom
+    and Strackee's solid angles): 1 inside a closed surface, 0 outside, whatever
+    its faces' orientation (taken in absolute value) and its non-manifold edges."""
+    a, b, c = (xyz[faces[:, k]] for k in range(3))
+    out = np.zeros(len(points))
+    for s in range(0, len(points), 200):
+        p = points[s : s + 200, None, :]
+        u, v, w = a[None] - p, b[None] - p, c[None] - p
+        lu, lv, lw = (np.linalg.norm(x, axis=2) for x in (u, v, w))
+        dot = lambda x, y: np.einsum("ijk,ijk->ij", x, y)  # noqa: E731
+        angle = np.arctan2(
+            dot(u, np.cross(v, w)), lu * lv * lw + dot(u, v) * lw + dot(u, w) * lv + dot(v, w) * lu
+        )
+        out[s : s + 200] = np.abs(angle.sum(axis=1)) / (2 * np.pi)
+    return out
+
+
+def the_mesh(obj, xyz, radius, parent, edge):
+    """What the mesh allows, scored on the trace's resolvable nodes: the median
+    distance of the trace to the mesh's surface, in SWC radii (a trace on the axis
+    of the mesh's tube of its own radius: 1); the share of those nodes inside the
+    mesh or within one SWC radius of it (the most of them a graph inside the
+    surface can have within one radius); and the surface's handles."""
     from vtkmodules.vtkCommonCore import reference
     from vtkmodules.vtkCommonDataModel import vtkStaticCellLocator
 
+    mesh, points, faces = faces_of(obj)
     locator = vtkStaticCellLocator()
-    locator.SetDataSet(cv.read_surface(obj))
+    locator.SetDataSet(mesh)
     locator.BuildLocator()
     keep = swc.resolvable(xyz, parent, 3 * edge)
-    ratios = []
-    for q, r in zip(xyz[keep], radius[keep]):
+    distance = []
+    for q in xyz[keep]:
         closest, cell, sub, d2 = [0.0] * 3, reference(0), reference(0), reference(0.0)
         locator.FindClosestPoint(list(q), closest, cell, sub, d2)
-        ratios.append(np.sqrt(d2.get()) / r)
-    return float(np.median(ratios))
+        distance.append(np.sqrt(d2.get()))
+    distance = np.array(distance)
+    inside = winding_numbers(points, faces, xyz[keep]) > 0.5
+    return {
+        "trace_to_mesh": float(np.median(distance / radius[keep])),
+        "reachable": float(np.mean(inside | (distance <= radius[keep]))),
+        "handles": handles(faces),
+    }
 
 
 def jittered(obj, folder, seed):
@@ -111,9 +188,9 @@ def main():
         seed = int(extra[1])
         extra = extra[2:]
     rows = [
-        "| cell | mesh vertices | trace to mesh | %s | vertices | dacc | seconds | peak MB |"
-        % swc.COLUMNS,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| cell | mesh vertices | mesh handles | trace to mesh | trace within one radius of the mesh"
+        " | %s | vertices | dacc | seconds | peak MB |" % swc.COLUMNS,
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for obj in sorted(glob.glob(os.path.join(data, "obj", "*.obj"))):
         name = os.path.splitext(os.path.basename(obj))[0]
@@ -150,13 +227,16 @@ def main():
                 used = json.load(f)["parameters"]
         vertices = sum(1 for l in open(obj) if l.startswith("v "))
         s = swc.score(points, edges, xyz, radius, parent, edge)
+        m = the_mesh(obj, xyz, radius, parent, edge)
         dacc = "%.0f" % used["accumulation_distance"]
         rows.append(
-            "| %s | %d | %.2f | %s | %d | %s | %s | %.0f |"
+            "| %s | %d | %g | %.2f | %.2f | %s | %d | %s | %s | %.0f |"
             % (
                 name,
                 vertices,
-                trace_to_mesh(obj, xyz, radius, parent, edge),
+                m["handles"],
+                m["trace_to_mesh"],
+                m["reachable"],
                 swc.cells(s),
                 len(points),
                 dacc,
