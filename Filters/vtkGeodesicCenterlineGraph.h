@@ -31,8 +31,9 @@
  * polyline per branch, from an end or a junction to the next end or junction
  * (junction points are shared, a closed loop without junction is one polyline that
  * ends where it starts; an isolated vertex is a vertex cell). Point data: `Radius`
- * (world units: the mean distance from the vertex to the origins of its rays, or
- * without the surface the vote-weighted mean of the voxels' radius), `Confidence`
+ * (world units: the mean distance from the vertex's axis, the direction its rays'
+ * lines leave free, to the origins of its rays; at a junction, or without the
+ * surface, the vote-weighted mean of the voxels' radius), `Confidence`
  * (vote-weighted mean) and `Degree` (number of edges at the vertex: 1 at ends, 3 or more at
  * junctions). Cell data: `BranchId` (0, 1, ...) and `Length` (world units).
  *

@@ -123,7 +123,8 @@ TEST(GeodesicCenterlineGraph, RadiusIsTheTubeRadius)
   auto graph = Centerline(TubeSurface(StraightAxis(R, 40), 0.5), Dacc);
   vtkDataArray* radius = graph->GetPointData()->GetArray("Radius");
   ASSERT_NE(radius, nullptr);
-  // Vertices away from the caps: the mean distance to the voting rays' origins.
+  // Vertices away from the caps: the mean distance from their axis to the voting
+  // rays' origins.
   int checked = 0;
   for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
   {
@@ -136,6 +137,41 @@ TEST(GeodesicCenterlineGraph, RadiusIsTheTubeRadius)
     }
   }
   EXPECT_GT(checked, 5);
+}
+
+TEST(GeodesicCenterlineGraph, RadiusOfAThinTubeIsNotTheDistanceAlongItsBand)
+{
+  // A tube two voxels in radius (the octaves take a tube as resolved from there): a
+  // vertex's voters start anywhere along its band, three voxels long, so their
+  // distance to it holds up to 1.5 voxels along the axis (sqrt(r^2 + a^2): about 9%
+  // more than r). The radius is their distance to its axis. With noise too, whose
+  // normals tilt the rays along the axis.
+  const double r = 2;
+  const auto axis = StraightAxis(r, 40);
+  for (const double noise : { 0.0, 0.1 })
+  {
+    auto surface = TubeSurface(axis, 0.25);
+    if (noise > 0)
+    {
+      surface = Noisy(surface, noise * r);
+    }
+    auto graph = Centerline(surface, Dacc);
+    vtkDataArray* radius = graph->GetPointData()->GetArray("Radius");
+    ASSERT_NE(radius, nullptr);
+    std::vector<double> errors;
+    for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      graph->GetPoint(i, p);
+      if (p[2] > r + 3 && p[2] < 40 - r - 3)
+      {
+        errors.push_back(std::abs(radius->GetTuple1(i) - r) / r);
+      }
+    }
+    ASSERT_GT(errors.size(), 5u) << noise;
+    std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+    EXPECT_LT(errors[errors.size() / 2], 0.03) << "noise " << noise;
+  }
 }
 
 TEST(GeodesicCenterlineGraph, OneSidedCylinderGivesItsAxis)

@@ -137,13 +137,13 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     }
   }
 
-  // An end's axis: the direction its rays' lines leave free (the largest
-  // eigenvector of their sum), out of the tube. (The direction from the neighbour
-  // is a band long and tilted by up to 20 degrees on VMTK's aorta.)
+  // A placed vertex's axis: the direction its rays' lines leave free (the largest
+  // eigenvector of their sum); at an end, out of the tube. (The direction from the
+  // neighbour is a band long and tilted by up to 20 degrees on VMTK's aorta.)
   std::vector<Vector> axes(n, Vector::Zero());
   for (size_t k = 0; k < n; ++k)
   {
-    if (vertices[k].Placed && outwards[k].squaredNorm() > 0)
+    if (vertices[k].Placed)
     {
       const Vector axis =
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(lines[k].A).eigenvectors().col(2);
@@ -155,7 +155,9 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
   // on a cap's first ring as on a rim.
   const auto rimRay = [&](int32_t k, const Vector& d) { return std::abs(d.dot(axes[k])) < 0.05; };
 
-  // The radius: the mean distance from there to the rays' origins; at an end, also
+  // The radius: the mean distance from its axis to the rays' origins (they start
+  // anywhere along its band, three voxels long: their distance to the vertex was up
+  // to 9% more on a tube two voxels in radius); at an end, also
   // that to its walls' origins, across the tube; and the heights of its rim rays'
   // origins along its axis (how many, their sum and that of their squares).
   enum : size_t
@@ -181,7 +183,7 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     }
     const Vector u = origin(s) - Vector(vertices[k].Point);
     double* radius = &radii[RadiusSize * k];
-    radius[Distance] += u.norm();
+    radius[Distance] += (u - axes[k] * axes[k].dot(u)).norm();
     const Vector d = direction(s);
     if (wallRay(k, d))
     {
@@ -189,7 +191,7 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
       radius[Walls] += 1;
       radius[WallDistance] += (u - a * a.dot(u)).norm();
     }
-    if (axes[k].squaredNorm() > 0 && rimRay(k, d))
+    if (outwards[k].squaredNorm() > 0 && rimRay(k, d))
     {
       const double h = axes[k].dot(origin(s));
       radius[RimVoters] += 1;
