@@ -9,6 +9,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
+#include "vtkCylinderSource.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -19,6 +20,7 @@
 #include "vtkNormalAccumulation.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
+#include "vtkTriangleFilter.h"
 #include "vtkUnsignedIntArray.h"
 
 #include <gtest/gtest.h>
@@ -558,6 +560,35 @@ double NearestVertex(vtkPolyData* graph, const Vec3& point)
     nearest = std::min(nearest, std::hypot(p[0] - point[0], p[1] - point[1], p[2] - point[2]));
   }
   return nearest;
+}
+
+TEST(GeodesicCenterlineGraph, EndsSitAtTheCentresOfFlatCaps)
+{
+  // A can: a tube closed by flat caps, as VMTK caps a vessel's cut ends. Its cap's
+  // rays all point back along the tube from the cap's plane and never meet: the
+  // end is on that plane, at the cap's centre, not a radius short of it (where a
+  // round cap's rays would meet). Closed, and scanned from one side.
+  vtkNew<vtkCylinderSource> can; // (along y, centred at 0)
+  can->SetRadius(R);
+  can->SetHeight(40);
+  can->SetResolution(96);
+  can->CappingOn();
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(can->GetOutputPort());
+  triangles->Update();
+  vtkSmartPointer<vtkPolyData> surface = triangles->GetOutput();
+  for (const bool oneSided : { false, true })
+  {
+    auto graph = Centerline(oneSided ? OneSided(surface, { 0, 0, 1 }) : surface, Dacc);
+    const GraphStats s = Analyze(graph);
+    EXPECT_EQ(s.Ends, 2) << oneSided;
+    EXPECT_EQ(s.Junctions, 0) << oneSided;
+    for (const double y : { -20.0, 20.0 })
+    {
+      EXPECT_LT(NearestVertex(graph, { 0, y, 0 }), 0.1 * R)
+        << "cap at " << y << " one-sided " << oneSided;
+    }
+  }
 }
 
 TEST(GeodesicCenterlineGraph, EndsOfNoisyScansSitAtTheirCapCentres)

@@ -159,7 +159,13 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
   // anywhere along its band, three voxels long: their distance to the vertex was up
   // to 9% more on a tube two voxels in radius); at an end, also
   // that to its walls' origins, across the tube; and the heights of its rim rays'
-  // origins along its axis (how many, their sum and that of their squares).
+  // origins along its axis (how many, their sum and that of their squares); and
+  // how its cap's rays turn with their origins, across its axis (the sums of |u|^2
+  // and u . d across it, u = o - x, over the rays within 37 degrees of it: a round
+  // cap's d = -u / r, they meet at its centre; a flat cap's are parallel, d = 0
+  // across, whatever u; the steeper rays, for a flat cap's rim, where the fitted
+  // normals turn, tilts them); and its cap's rays' origins' mean height along its
+  // axis.
   enum : size_t
   {
     Distance,
@@ -168,6 +174,10 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     RimVoters,
     RimHeight,
     RimHeight2,
+    CapSteep,
+    CapAcross2,
+    CapAcrossReach,
+    CapPlane,
     RadiusSize
   };
   std::vector<double> radii(RadiusSize * n, 0.0);
@@ -190,6 +200,19 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
       const Vector& a = outwards[k];
       radius[Walls] += 1;
       radius[WallDistance] += (u - a * a.dot(u)).norm();
+    }
+    if (outwards[k].squaredNorm() > 0 && capRay(k, d))
+    {
+      radius[CapPlane] += axes[k].dot(origin(s));
+    }
+    if (outwards[k].squaredNorm() > 0 && d.dot(outwards[k]) <= -0.8)
+    {
+      const Vector& a = axes[k];
+      const Vector across = u - a * a.dot(u);
+      const Vector reach = d - a * a.dot(d);
+      radius[CapSteep] += 1;
+      radius[CapAcross2] += across.squaredNorm();
+      radius[CapAcrossReach] += across.dot(reach);
     }
     if (outwards[k].squaredNorm() > 0 && rimRay(k, d))
     {
@@ -216,7 +239,17 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     // tube they hold it at their mean height, short of the tube's end. A round cap's
     // rays point at its centre from one radius r (the walls') away: along the tube,
     // it goes to their mean origin + r d (not to where the cap's lines meet, which
-    // noise and the one-sided normals at a partial cap's edge throw far). Without
+    // noise and the one-sided normals at a partial cap's edge throw far), if they
+    // do turn towards it: k = -r sum(u . d) / sum(|u|^2) across the axis, 1 for a
+    // hemisphere, 0 for a flat cap, is at least a half (measured: round caps 0.92 to
+    // 1.00, with 10% noise 0.84 to 0.99, scanned on an arc 0.79 to 0.94; a flat can
+    // 0.00; VMTK's aorta, its inlet flat with a rounded rim 0.45, its domed outlets
+    // 0.63 and 0.68), over at least 16 of them (a noisy cap's one or two steep rays
+    // can turn anyhow). A flat cap's rays go back along the tube from its plane (o + r
+    // d a radius short of it: VMTK caps a vessel's cut ends so, and the aorta's inlet
+    // end was a radius short): the end goes along its axis to their origins' mean
+    // height (a move no longer than the others: the multi-scale wide cap, wider than
+    // long, went 0.86 radius off its axis when allowed a radius). Without
     // a cap's ray (at most 2% of them: an open rim, or a cap not scanned; a few are
     // a cap's last, on a sliver of the end's band), and with too few of them to
     // place it by (under a tenth: a cap mostly not scanned; such an end stayed in
@@ -235,9 +268,20 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     Vector a = outwards[k];
     Vector x(vertices[k].Point);
     double height = a.dot(x);
+    const double r = radius[Walls] > 0 ? radius[WallDistance] / radius[Walls] : 0.0;
+    const bool flat =
+      radius[CapSteep] >= 16 && -2 * r * radius[CapAcrossReach] < radius[CapAcross2];
     if (m >= std::max(3.0, 0.1 * sum[Voters]) && radius[Walls] >= 3)
     {
-      height = (sum[CapHeight] + radius[WallDistance] / radius[Walls] * sum[CapReach]) / m;
+      if (flat)
+      {
+        a = axes[k];
+        height = radius[CapPlane] / m;
+      }
+      else
+      {
+        height = (sum[CapHeight] + r * sum[CapReach]) / m;
+      }
     }
     else if (radius[RimVoters] >= 3 && radius[Walls] >= 3)
     {
