@@ -163,9 +163,9 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
   // how its cap's rays turn with their origins, across its axis (the sums of |u|^2
   // and u . d across it, u = o - x, over the rays within 37 degrees of it: a round
   // cap's d = -u / r, they meet at its centre; a flat cap's are parallel, d = 0
-  // across, whatever u; the steeper rays, for a flat cap's rim, where the fitted
-  // normals turn, tilts them); and its cap's rays' origins' mean height along its
-  // axis.
+  // across, whatever u; only the steeper rays, since at a flat cap's rim the fitted
+  // normals turn and tilt its rays); and its cap's rays' origins' mean height along
+  // its axis.
   enum : size_t
   {
     Distance,
