@@ -201,11 +201,12 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
       radius[Walls] += 1;
       radius[WallDistance] += (u - a * a.dot(u)).norm();
     }
-    if (outwards[k].squaredNorm() > 0 && capRay(k, d))
+    const bool end = outwards[k].squaredNorm() > 0;
+    if (end && capRay(k, d))
     {
       radius[CapPlane] += axes[k].dot(origin(s));
     }
-    if (outwards[k].squaredNorm() > 0 && d.dot(outwards[k]) <= -0.8)
+    if (end && d.dot(outwards[k]) <= -0.8)
     {
       const Vector& a = axes[k];
       const Vector across = u - a * a.dot(u);
@@ -214,7 +215,7 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
       radius[CapAcross2] += across.squaredNorm();
       radius[CapAcrossReach] += across.dot(reach);
     }
-    if (outwards[k].squaredNorm() > 0 && rimRay(k, d))
+    if (end && rimRay(k, d))
     {
       const double h = axes[k].dot(origin(s));
       radius[RimVoters] += 1;
@@ -301,7 +302,7 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     if ((x - Vector(c[0], c[1], c[2])).norm() <= maximumMove)
     {
       std::copy(x.data(), x.data() + 3, vertices[k].Point);
-      vertices[k].PointRadius = radius[WallDistance] / radius[Walls];
+      vertices[k].PointRadius = r;
     }
   }
   return withoutCaps;
