@@ -9,7 +9,6 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
-#include "vtkCylinderSource.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -20,7 +19,6 @@
 #include "vtkNormalAccumulation.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
-#include "vtkTriangleFilter.h"
 #include "vtkUnsignedIntArray.h"
 
 #include <gtest/gtest.h>
@@ -550,33 +548,13 @@ TEST(GeodesicCenterlineGraph, EndsSitAtTheCapCentres)
     }
 }
 
-// The vertex nearest `point`: how far.
-double NearestVertex(vtkPolyData* graph, const Vec3& point)
-{
-  double nearest = 1e9;
-  for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
-  {
-    const double* p = graph->GetPoint(i);
-    nearest = std::min(nearest, std::hypot(p[0] - point[0], p[1] - point[1], p[2] - point[2]));
-  }
-  return nearest;
-}
-
 TEST(GeodesicCenterlineGraph, EndsSitAtTheCentresOfFlatCaps)
 {
   // A can: a tube closed by flat caps, as VMTK caps a vessel's cut ends. Its cap's
   // rays all point back along the tube from the cap's plane and never meet: the
   // end is on that plane, at the cap's centre, not a radius short of it (where a
   // round cap's rays would meet). Closed, and scanned from one side.
-  vtkNew<vtkCylinderSource> can; // (along y, centred at 0)
-  can->SetRadius(R);
-  can->SetHeight(40);
-  can->SetResolution(96);
-  can->CappingOn();
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(can->GetOutputPort());
-  triangles->Update();
-  vtkSmartPointer<vtkPolyData> surface = triangles->GetOutput();
+  const vtkSmartPointer<vtkPolyData> surface = Can(R, 40); // (along y, centred at 0)
   for (const bool oneSided : { false, true })
   {
     auto graph = Centerline(oneSided ? OneSided(surface, { 0, 0, 1 }) : surface, Dacc);
@@ -586,6 +564,29 @@ TEST(GeodesicCenterlineGraph, EndsSitAtTheCentresOfFlatCaps)
     for (const double y : { -20.0, 20.0 })
     {
       EXPECT_LT(NearestVertex(graph, { 0, y, 0 }), 0.1 * R)
+        << "cap at " << y << " one-sided " << oneSided;
+    }
+  }
+}
+
+TEST(GeodesicCenterlineGraph, EndsOfACanWiderThanLongSitAtItsCaps)
+{
+  // A can of radius 10 and height 16, wider than long (bench/accuracy/multiscale.py's
+  // wide cap), its ray length 1.5 times its radius: its walls hold nine tenths of an
+  // end's voters, and the rays of its caps' rims, tilted by the fitted normals, start
+  // below the caps' planes: one end stayed 2.5 short of its cap. Each end is within a
+  // tenth of a radius of its cap's centre, closed and scanned from one side.
+  constexpr double wide = 2 * R, height = 3.2 * R;
+  const vtkSmartPointer<vtkPolyData> surface = Can(wide, height); // (along y, centred at 0)
+  for (const bool oneSided : { false, true })
+  {
+    auto graph = Centerline(oneSided ? OneSided(surface, { 0, 0, 1 }) : surface, 1.5 * wide);
+    const GraphStats s = Analyze(graph);
+    EXPECT_EQ(s.Ends, 2) << oneSided;
+    EXPECT_EQ(s.Junctions, 0) << oneSided;
+    for (const double y : { -height / 2, height / 2 })
+    {
+      EXPECT_LT(NearestVertex(graph, { 0, y, 0 }), 0.1 * wide)
         << "cap at " << y << " one-sided " << oneSided;
     }
   }

@@ -6,6 +6,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCylinderSource.h"
 #include "vtkFloatArray.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
@@ -17,6 +18,7 @@
 #include "vtkSMPTools.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
+#include "vtkTriangleFilter.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -467,6 +469,30 @@ double MaxJunctionDistance(vtkPolyData* graph, const Vec3& point)
     }
   }
   return worst;
+}
+
+vtkSmartPointer<vtkPolyData> Can(double radius, double height)
+{
+  vtkNew<vtkCylinderSource> can;
+  can->SetRadius(radius);
+  can->SetHeight(height);
+  can->SetResolution(96);
+  can->CappingOn();
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(can->GetOutputPort());
+  triangles->Update();
+  return triangles->GetOutput();
+}
+
+double NearestVertex(vtkPolyData* graph, const Vec3& point)
+{
+  double nearest = 1e9;
+  for (vtkIdType i = 0; i < graph->GetNumberOfPoints(); ++i)
+  {
+    const double* p = graph->GetPoint(i);
+    nearest = std::min(nearest, std::hypot(p[0] - point[0], p[1] - point[1], p[2] - point[2]));
+  }
+  return nearest;
 }
 
 Pipeline::Pipeline(vtkPolyData* surface, double dacc, bool refine)

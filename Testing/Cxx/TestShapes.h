@@ -39,6 +39,10 @@ struct Segment
  * triangulated at about `edge` world units, with outward winding. */
 vtkSmartPointer<vtkPolyData> TubeSurface(const std::vector<Segment>& axis, double edge);
 
+/** A can: a cylinder of `radius` along y from -height / 2 to height / 2, closed by flat
+ * caps, 96 faces around, triangulated (vtkCylinderSource). */
+vtkSmartPointer<vtkPolyData> Can(double radius, double height);
+
 /** Axis of a straight tube along z from 0 to `length`. */
 std::vector<Segment> StraightAxis(double radius, double length);
 /** Axis of a torus in the plane z = 0: circle of radius `major`, tube radius `minor`. */
@@ -105,6 +109,8 @@ double MaxDistanceToAxis(
   vtkPolyData* graph, const std::vector<Segment>& axis, int minDegree = 0, int maxDegree = 1 << 30);
 /** Largest distance from a junction (degree 3 or more) to `point`. */
 double MaxJunctionDistance(vtkPolyData* graph, const Vec3& point);
+/** Distance from `point` to the graph vertex nearest it (1e9 without vertices). */
+double NearestVertex(vtkPolyData* graph, const Vec3& point);
 
 /** Records the error and warning messages of algorithms. */
 class MessageLog

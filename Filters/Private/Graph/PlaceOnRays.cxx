@@ -76,17 +76,19 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
   { return outwards[k].squaredNorm() > 0 && std::abs(d.dot(outwards[k])) < 0.2; };
 
   // Per vertex, the lines of its rays and, at an end, its cap's rays: how many, and
-  // the sums of a . o and a . d over them (a: the end's direction).
+  // the sums of a . o and a . d over them (a: the end's direction); and the lines of
+  // its walls' rays alone.
   enum : size_t
   {
     Voters = 12,
     CapVoters,
     CapHeight,
     CapReach,
-    Size
+    WallLines, // (12: A, then B)
+    Size = WallLines + 12
   };
   std::vector<double> sums(Size * n, 0.0);
-  std::vector<LinesMeet> lines(n);
+  std::vector<LinesMeet> lines(n), wallLines(n);
   const vtkIdType nRays = static_cast<vtkIdType>(rayVertex.size());
   for (vtkIdType s = 0; s < nRays; ++s)
   {
@@ -106,17 +108,26 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
       sum[CapHeight] += outwards[k].dot(o);
       sum[CapReach] += outwards[k].dot(d);
     }
+    if (wallRay(k, d))
+    {
+      wallLines[k].Add(o, d);
+    }
   }
   for (size_t k = 0; k < n; ++k)
   {
     std::copy(lines[k].A.data(), lines[k].A.data() + 9, &sums[Size * k]);
     std::copy(lines[k].B.data(), lines[k].B.data() + 3, &sums[Size * k + 9]);
+    std::copy(wallLines[k].A.data(), wallLines[k].A.data() + 9, &sums[Size * k + WallLines]);
+    std::copy(wallLines[k].B.data(), wallLines[k].B.data() + 3, &sums[Size * k + WallLines + 9]);
   }
   ranks.Sum(sums.data(), static_cast<vtkIdType>(sums.size()));
   for (size_t k = 0; k < n; ++k)
   {
     std::copy(&sums[Size * k], &sums[Size * k] + 9, lines[k].A.data());
     std::copy(&sums[Size * k + 9], &sums[Size * k] + 12, lines[k].B.data());
+    std::copy(&sums[Size * k + WallLines], &sums[Size * k + WallLines] + 9, wallLines[k].A.data());
+    std::copy(
+      &sums[Size * k + WallLines + 9], &sums[Size * k + WallLines] + 12, wallLines[k].B.data());
   }
 
   // The point nearest the lines.
@@ -159,13 +170,14 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
   // anywhere along its band, three voxels long: their distance to the vertex was up
   // to 9% more on a tube two voxels in radius); at an end, also
   // that to its walls' origins, across the tube; and the heights of its rim rays'
-  // origins along its axis (how many, their sum and that of their squares); and
-  // how its cap's rays turn with their origins, across its axis (the sums of |u|^2
-  // and u . d across it, u = o - x, over the rays within 37 degrees of it: a round
-  // cap's d = -u / r, they meet at its centre; a flat cap's are parallel, d = 0
-  // across, whatever u; only the steeper rays, since at a flat cap's rim the fitted
-  // normals turn and tilt its rays); and its cap's rays' origins' mean height along
-  // its axis.
+  // origins along its axis (how many, their sum and that of their squares); and how
+  // its cap's rays turn with their origins, across its axis (the sums of |u|^2 and
+  // u . d across it, u = o - x, over the rays within 37 degrees of it: a round cap's
+  // d = -u / r, they meet at its centre; a flat cap's are parallel, d = 0 across,
+  // whatever u), their origins' mean height along it and their mean length. Only
+  // the steeper rays: at a flat cap's rim the fitted normals turn and tilt its rays,
+  // which start below its plane (with the rays within 60 degrees, the plane of a can
+  // wider than long came out 2.5 short of its cap).
   enum : size_t
   {
     Distance,
@@ -178,6 +190,7 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     CapAcross2,
     CapAcrossReach,
     CapPlane,
+    CapLength,
     RadiusSize
   };
   std::vector<double> radii(RadiusSize * n, 0.0);
@@ -202,10 +215,6 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
       radius[WallDistance] += (u - a * a.dot(u)).norm();
     }
     const bool end = outwards[k].squaredNorm() > 0;
-    if (end && capRay(k, d))
-    {
-      radius[CapPlane] += axes[k].dot(origin(s));
-    }
     if (end && d.dot(outwards[k]) <= -0.8)
     {
       const Vector& a = axes[k];
@@ -214,6 +223,8 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
       radius[CapSteep] += 1;
       radius[CapAcross2] += across.squaredNorm();
       radius[CapAcrossReach] += across.dot(reach);
+      radius[CapPlane] += a.dot(origin(s));
+      radius[CapLength] += casting.Lengths ? casting.Lengths[s] : casting.Length;
     }
     if (end && rimRay(k, d))
     {
@@ -248,12 +259,15 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     // 0.63 and 0.68), over at least 16 of them (a noisy cap's one or two steep rays
     // can turn anyhow). A flat cap's rays go back along the tube from its plane (o + r
     // d a radius short of it: VMTK caps a vessel's cut ends so, and the aorta's inlet
-    // end was a radius short): the end goes along its axis to their origins' mean
-    // height (a move no longer than the others: the multi-scale wide cap, wider than
-    // long, went 0.86 radius off its axis when allowed a radius). Without
+    // end was a radius short): across, it goes where its walls' lines meet (the cap's
+    // are parallel and say nothing of where the axis is: they pulled the ends of a
+    // can wider than long half a unit aside), and along its axis to their origins'
+    // mean height, however few they are among its voters (a tenth of that can's),
+    // and as far as they reach (they voted for it from there: that can's end was 6.9
+    // short of its cap, more than the band a vertex may move otherwise). Without
     // a cap's ray (at most 2% of them: an open rim, or a cap not scanned; a few are
     // a cap's last, on a sliver of the end's band), and with too few of them to
-    // place it by (under a tenth: a cap mostly not scanned; such an end stayed in
+    // place a round end by (under a tenth: a cap mostly not scanned; such an end stayed in
     // its band's middle, half a band short, on bench/accuracy's thin tree scanned
     // over an arc of 126 degrees), the walls end where the tube does: the rim rays'
     // origins spread evenly along it over the end's band up to there, so the end
@@ -272,17 +286,21 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     const double r = radius[Walls] > 0 ? radius[WallDistance] / radius[Walls] : 0.0;
     const bool flat =
       radius[CapSteep] >= 16 && -2 * r * radius[CapAcrossReach] < radius[CapAcross2];
-    if (m >= std::max(3.0, 0.1 * sum[Voters]) && radius[Walls] >= 3)
+    double reach = maximumMove;
+    if (flat && radius[Walls] >= 3)
     {
-      if (flat)
+      const Vector across = wallLines[k].Solve(x);
+      if (across.allFinite())
       {
-        a = axes[k];
-        height = radius[CapPlane] / m;
+        x = across;
       }
-      else
-      {
-        height = (sum[CapHeight] + r * sum[CapReach]) / m;
-      }
+      a = axes[k];
+      height = radius[CapPlane] / radius[CapSteep];
+      reach = radius[CapLength] / radius[CapSteep];
+    }
+    else if (m >= std::max(3.0, 0.1 * sum[Voters]) && radius[Walls] >= 3)
+    {
+      height = (sum[CapHeight] + r * sum[CapReach]) / m;
     }
     else if (radius[RimVoters] >= 3 && radius[Walls] >= 3)
     {
@@ -299,7 +317,7 @@ std::vector<int32_t> PlaceOnRays(Graph& graph, const RayCasting& casting, const 
     x += a * (height - a.dot(x));
     double c[3];
     vertices[k].Barycentre(c);
-    if ((x - Vector(c[0], c[1], c[2])).norm() <= maximumMove)
+    if ((x - Vector(c[0], c[1], c[2])).norm() <= reach)
     {
       std::copy(x.data(), x.data() + 3, vertices[k].Point);
       vertices[k].PointRadius = r;
