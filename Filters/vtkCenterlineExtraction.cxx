@@ -229,10 +229,25 @@ public:
     }
   }
 
-  // Each vertex's distance, the least over the processes' pieces (collective).
+  // Each vertex's distance, the least over the processes' pieces (collective). An
+  // end's is its neighbour's, the tube's there (an end on a flat cap's plane has
+  // none; a round cap's end, a radius); that of a piece of two ends, infinite (a
+  // piece too short to be told from the space between two tubes).
   std::vector<double> Clearance(const centerlinevote::graph::Graph& g, vtkImageData* rays) const
   {
     const size_t n = g.GetNumberOfVertices();
+    const std::vector<std::vector<int32_t>> neighbours = g.Neighbours();
+    // (Where each vertex's is measured: the vertex, its neighbour, or nowhere, -1.)
+    std::vector<int64_t> where(n);
+    for (size_t v = 0; v < n; ++v)
+    {
+      where[v] = static_cast<int64_t>(v);
+      if (neighbours[v].size() == 1)
+      {
+        const int32_t u = neighbours[v][0];
+        where[v] = neighbours[u].size() == 1 ? -1 : u;
+      }
+    }
     std::vector<float> negated(n, -std::numeric_limits<float>::max());
     centerlinevote::RayRecord record;
     if (this->Faces)
@@ -240,10 +255,14 @@ public:
       vtkNew<vtkGenericCell> cell;
       for (size_t v = 0; v < n; ++v)
       {
+        if (where[v] < 0)
+        {
+          continue;
+        }
         double x[3], nearest[3], d2 = 0;
         vtkIdType id;
         int sub;
-        g.Vertices[v].Position(x);
+        g.Vertices[where[v]].Position(x);
         this->Faces->FindClosestPoint(x, nearest, cell, id, sub, d2);
         negated[v] = -static_cast<float>(std::sqrt(d2));
       }
@@ -261,8 +280,12 @@ public:
         centerlinevote::PointTree(xyz.data(), points);
       for (size_t v = 0; v < n; ++v)
       {
+        if (where[v] < 0)
+        {
+          continue;
+        }
         double x[3];
-        g.Vertices[v].Position(x);
+        g.Vertices[where[v]].Position(x);
         const vtkIdType id = tree->FindClosestPoint(x);
         negated[v] = -static_cast<float>(
           std::sqrt(vtkMath::Distance2BetweenPoints(x, &xyz[3 * static_cast<size_t>(id)])));

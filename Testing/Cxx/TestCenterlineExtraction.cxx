@@ -183,6 +183,27 @@ TEST(CenterlineExtraction, TwoThinTubesSideBySideOffAThickTrunkAreFoundApart)
   }
 }
 
+TEST(CenterlineExtraction, ACanWiderThanLongEndsAtItsCapsCentres)
+{
+  // A can of radius 10 and height 16 (bench/accuracy/multiscale.py's wide cap), at
+  // the defaults. Its graph at the first octave is two ends, each on its cap's plane,
+  // as near the surface as the cap: they were taken for thin (a clearance under half
+  // the radius, as in the space between two tubes) and dropped, and the next octave
+  // found vertices along the rims, the nearest 6.7 and 7.1 from the caps' centres.
+  vtkNew<vtkCenterlineExtraction> extract;
+  extract->SetInputData(Can(10, 16)); // (along y, centred at 0)
+  extract->Update();
+  vtkPolyData* graph = extract->GetOutput();
+  const GraphStats s = Analyze(graph);
+  EXPECT_EQ(s.Components, 1);
+  EXPECT_EQ(s.Ends, 2);
+  EXPECT_EQ(s.Junctions, 0);
+  for (const double y : { -8.0, 8.0 })
+  {
+    EXPECT_LT(NearestVertex(graph, { 0, y, 0 }), 1.0) << "cap at " << y;
+  }
+}
+
 TEST(CenterlineExtraction, OctavesApplyOnlyWhenTheScaleIsAutomatic)
 {
   auto surface = TubeSurface(TrunkAndTwig(), 0.25);
