@@ -3,7 +3,8 @@
 """Accuracy benchmark: tubular shapes with known centerlines, in the variants real
 scans come in, scored against the truth.
 
-    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/accuracy/run.py [--quick]
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/accuracy/run.py [--quick] \
+        [name=value ...]
 
 Every case runs vtkCenterlineExtraction with default parameters except the
 accumulation distance (1.5 times the largest radius, what a user who knows the
@@ -17,6 +18,9 @@ shape would set). Scores, distances in units of the local radius:
 A case passes when p95 <= 0.25, cover >= 0.95, comp, ends and junc are exact and the
 radius error is <= 0.10. The noisy one-sided clouds run again with three other
 noise seeds (not with --quick). Writes bench/results/accuracy.md and accuracy.json.
+With name=value arguments (extract_centerline's parameters in snake case, e.g.
+sampling_density=2), every case runs with them too, and the results go to
+accuracy-NAME-VALUE.md and .json instead, beside the defaults'.
 """
 import json
 import math
@@ -392,8 +396,12 @@ def passes(s, truth):
     )
 
 
+# Parameters set on every case besides the ray length (name=value arguments).
+OVERRIDES = {}
+
+
 def run_case(surface, truth, scale):
-    graph, _, _ = cv.extract_centerline(surface, 1.5 * truth.max_radius * scale)
+    graph, _, _ = cv.extract_centerline(surface, 1.5 * truth.max_radius * scale, **OVERRIDES)
     return score(graph, truth, scale)
 
 
@@ -405,6 +413,11 @@ CLOUD_SEEDS = tuple(range(11, 26))
 
 def main():
     quick = "--quick" in sys.argv
+    settings = [a for a in sys.argv[1:] if "=" in a]
+    for arg in settings:
+        name, value = arg.split("=")
+        OVERRIDES[name] = float(value)
+    suffix = "".join("-" + a.replace("=", "-") for a in settings)
     os.makedirs(RESULTS, exist_ok=True)
     rows = []
     seeded = []
@@ -460,11 +473,11 @@ def main():
                 ),
                 flush=True,
             )
-    with open(os.path.join(RESULTS, "accuracy.json"), "w") as f:
+    with open(os.path.join(RESULTS, "accuracy%s.json" % suffix), "w") as f:
         json.dump({"cases": rows, "seeded_clouds": seeded}, f, indent=1)
     passed = sum(r["passed"] for r in rows)
     lines = [
-        "# Accuracy",
+        "# Accuracy" + ("".join(", %s = %g" % kv for kv in OVERRIDES.items())),
         "",
         "`bench/accuracy/run.py`: %d cases, %d pass. Distances in local radii; "
         "limits: p95 <= %.2f, cover >= %.2f, components, ends and junctions exact, radius error <= %.2f."
@@ -525,7 +538,7 @@ def main():
                     "pass" if s["passed"] else "**fail**",
                 )
             )
-    with open(os.path.join(RESULTS, "accuracy.md"), "w") as f:
+    with open(os.path.join(RESULTS, "accuracy%s.md" % suffix), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("%d of %d cases pass" % (passed, len(rows)))
 

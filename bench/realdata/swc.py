@@ -86,7 +86,7 @@ COLUMNS = (
 
 def cells(s):
     """score()'s values for a table row, in the order of COLUMNS."""
-    return "%d | %.2f | %.2f | %d | %d | %d" % (
+    return "%d | %.3f | %.3f | %d | %d | %d" % (
         s["contacts"],
         s["cover_radius"],
         s["cover_edge"],
