@@ -78,12 +78,13 @@ public:
   ///@{
   /**
    * Length of every ray, in world units: set it larger than the radius of the
-   * widest tube. 0 (the default) estimates it with EstimateAccumulationDistance,
-   * which is right for plain tubes; set it for real work. When it is estimated
-   * from the walls of a closed surface, a ray that meets no wall within it goes on
-   * across space wider than it is long (a cavity, or open space between two parts,
-   * which it then bridges), up to 8 times it, to
-   * the wall across; the output's field data RayLengths then holds each ray's.
+   * widest tube. 0 (the default) estimates it with EstimateAccumulationDistance
+   * (vtkCenterlineExtraction then halves it for the thinner tubes, by octaves).
+   * When it is estimated from the walls of a closed surface, a ray that meets no
+   * wall within it goes on across space wider than it is long (a cavity, or open
+   * space between two parts, which it then bridges), up to 8 times it, to the wall
+   * across; the output's field data RayLengths then holds each ray's. A length set
+   * here overrides both: it is every ray's, and the composite runs one scale.
    */
   vtkSetClampMacro(AccumulationDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(AccumulationDistance, double);

@@ -2,7 +2,7 @@
       <DoubleVectorProperty name="AccumulationDistance" command="SetAccumulationDistance"
                             number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" />
-        <Documentation>Ray length, in the units of the input: larger than the radius of the widest tube. 0 (default) estimates it from the data: 1.5 times the radius of 90% of the surface, half the distance from a face to the opposite wall (on one-sided scans, of the axis a coarse first pass finds); set it for real work. Estimated from the walls of a closed surface, it is where a ray starts: a ray that meets no wall within it goes on across space wider than it is long (a cavity, or open space between two parts, which it then bridges), up to 8 lengths; a length set here is every ray's.</Documentation>
+        <Documentation>Ray length, in the units of the input: larger than the radius of the widest tube. 0 (default) estimates it from the data: 1.5 times the radius of 90% of the surface, half the distance from a face to the opposite wall (on one-sided scans, of the axis a coarse first pass finds); the composite then halves it for the thinner tubes (Number Of Octaves). Estimated from the walls of a closed surface, it is where a ray starts: a ray that meets no wall within it goes on across space wider than it is long (a cavity, or open space between two parts, which it then bridges), up to 8 lengths. A length set here overrides all that: it is every ray's, and the composite runs one scale.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1"
                             default_values="0">

@@ -53,6 +53,26 @@ def test_help_gives_units_and_defaults():
         assert flag in out, p.name
 
 
+def test_each_option_says_its_default_once_and_what_an_automatic_one_is():
+    """An option's help names its default once (not "(default 2; 0 keeps all).
+    (default 2)"), and a default of 0 that stands for an estimate says what it is:
+    "(default 0)" alone reads as a ray length of zero. The octaves are not a measure."""
+    from centerlinevote import cli, parameters
+
+    p = cli.parser()
+    helps = {a.dest: a.help for a in p._actions}
+    groups = {a.dest: g.title for g in p._action_groups for a in g._group_actions}
+    for parameter in parameters.parameters():
+        text = helps[parameter.name]
+        assert text.lower().count("default") == 1, (parameter.name, text)
+        if "0 (default)" in parameter.documentation:
+            assert "0 (default)" in text, (parameter.name, text)
+    assert "1.5 times the radius" in helps["AccumulationDistance"]
+    assert "Accumulation Distance / 8" in helps["VoxelSize"]
+    assert "measures" not in groups["NumberOfOctaves"], groups["NumberOfOctaves"]
+    assert "measures" in groups["ComputeGeometry"], groups["ComputeGeometry"]
+
+
 def test_writes_every_output(tmp_path):
     graph, maps, doc, png = (str(tmp_path / n) for n in ("g.vtp", "m.vti", "g.json", "p.png"))
     code, out, err = run(

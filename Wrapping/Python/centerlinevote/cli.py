@@ -82,6 +82,19 @@ def in_range(kind, minimum, maximum):
     return check
 
 
+def help_text(p, default):
+    """Parameter p's first sentence, and its default once: the sentence of its
+    documentation that says what the default is ("0 (default) is 3 voxels.": an
+    automatic value is not a length of 0), else `default` in brackets."""
+    sentences = [s if s.endswith(".") else s + "." for s in p.documentation.split(". ")]
+    said = [s for s in sentences[1:] if "default" in s.lower()]
+    if "default" in p.summary.lower():
+        text = p.summary
+    else:
+        text = "%s %s" % (p.summary, said[0]) if said else "%s (%s)" % (p.summary, default)
+    return text.replace("%", "%%")  # argparse formats help with %
+
+
 def add_parameter(group, p):
     """The option of parameter p: its range and choices from its property file, its default from C++."""
     flags = FLAGS.get(p.name, ("--" + snake_case(p.name).replace("_", "-"),))
@@ -94,7 +107,7 @@ def add_parameter(group, p):
             action="store_const",
             const=not default,
             default=None,
-            help="%s (default: %s)" % (p.summary, "on" if default else "off"),
+            help=help_text(p, "default: %s" % ("on" if default else "off")),
         )
     elif p.choices:
         names = {v: k for k, v in p.choices.items()}
@@ -103,7 +116,7 @@ def add_parameter(group, p):
             dest=p.name,
             choices=sorted(p.choices),
             default=None,
-            help="%s (default %s)" % (p.summary, names[default]),
+            help=help_text(p, "default %s" % names[default]),
         )
     else:
         group.add_argument(
@@ -112,7 +125,7 @@ def add_parameter(group, p):
             type=in_range(p.kind, p.minimum, p.maximum),
             default=None,
             metavar="X" if p.kind == "double" else "N",
-            help="%s (default %s)" % (p.summary, "%g" % default),
+            help=help_text(p, "default %g" % default),
         )
 
 
@@ -151,12 +164,17 @@ def parser():
         "Confidence": "step 2, vote",
         "Graph": "step 3, graph",
         "Geometry": "measures on the centerline (with --geometry, --sections or --table)",
-        "Extraction": "measures: what to compute",
+        # The composite's own, by their group in ParaView's panel:
+        "Scales": "scales: octaves of ray length",
+        "Measures on the centerline": "measures: what to compute",
     }
     for stage, _ in _parameters.STAGES + (_parameters.COMPOSITE,):
-        group = p.add_argument_group("%s (lengths in input units)" % titles[stage])
+        groups = {}
         for parameter in _parameters.parameters(stage):
-            add_parameter(group, parameter)
+            title = titles[parameter.group if stage == _parameters.COMPOSITE[0] else stage]
+            if title not in groups:
+                groups[title] = p.add_argument_group("%s (lengths in input units)" % title)
+            add_parameter(groups[title], parameter)
     o = p.add_argument_group("more outputs")
     o.add_argument(
         "--json",

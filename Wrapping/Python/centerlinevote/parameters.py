@@ -60,6 +60,7 @@ class Parameter:
         self.kind = _KINDS[element.tag]
         self.xml_default = element.get("default_values")
         self.advanced = element.get("panel_visibility") == "advanced"
+        self.group = None  # the label of its PropertyGroup in the panel (set by _read)
         doc = element.find("Documentation")
         self.documentation = " ".join((doc.text or "").split()) if doc is not None else ""
         self.minimum = self.maximum = None
@@ -109,5 +110,9 @@ def _read(stage):
         with open(os.path.join(properties_folder(), name + ".xml")) as f:
             # A fragment (several elements), included as it is in the proxies' XML.
             root = ElementTree.fromstring("<Properties>" + f.read() + "</Properties>")
-        found.extend(Parameter(name, e) for e in root if e.tag in _KINDS)
+        groups = {p.get("name"): g.get("label") for g in root.iter("PropertyGroup") for p in g}
+        for e in root:
+            if e.tag in _KINDS:
+                found.append(Parameter(name, e))
+                found[-1].group = groups.get(found[-1].name)
     return tuple(found)
