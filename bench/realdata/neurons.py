@@ -38,6 +38,9 @@ With --jitter SEED, each mesh vertex's coordinates are moved by -1, 0 or +1 unit
 the last place of their float32 (drawn from SEED), the smallest change the OBJ's
 float points can take: how much of a score is the method's, and how much the
 mesh's last digit (the scores are still against the original mesh and trace).
+At the defaults (no options), it draws cell 754538881 with its trace and our graph
+in bench/results/neuron.png (rendered from navis' GPL-3 data: see that folder's
+NOTICE.md); it needs a display or xvfb-run.
 """
 import glob
 import json
@@ -161,6 +164,85 @@ def the_mesh(obj, xyz, radius, parent, edge):
     }
 
 
+#: The cell drawn in bench/results/neuron.png (its scores are the table's last row).
+PICTURED = "754538881"
+
+
+def picture(obj, graph_path, xyz, parent, edge, path):
+    """The cell's mesh (translucent), its trace (red) and our graph (blue): the whole
+    cell on the left, on the right a ball of 8 mesh edges' radius in its dendritic
+    tuft (around the trace nodes' median), where the lines can be told apart."""
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData, vtkSphere
+    from vtkmodules.vtkFiltersCore import vtkClipPolyData
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.vtkRenderingCore import (
+        vtkActor,
+        vtkPolyDataMapper,
+        vtkRenderer,
+        vtkRenderWindow,
+        vtkWindowToImageFilter,
+    )
+
+    import centerlinevote as cv
+
+    points, lines = vtkPoints(), vtkCellArray()
+    for q in xyz:
+        points.InsertNextPoint(*q)
+    for k, p in enumerate(parent):
+        if p >= 0:
+            lines.InsertNextCell(2)
+            lines.InsertCellPoint(k)
+            lines.InsertCellPoint(p)
+    trace = vtkPolyData()
+    trace.SetPoints(points)
+    trace.SetLines(lines)
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(graph_path)
+    reader.Update()
+    ball = vtkSphere()
+    ball.SetCenter(*np.median(xyz, axis=0))
+    ball.SetRadius(8 * edge)
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(1600, 800)
+    for side in (0, 1):
+        renderer = vtkRenderer()
+        renderer.SetViewport(0.5 * side, 0, 0.5 * side + 0.5, 1)
+        renderer.SetBackground(1, 1, 1)
+        window.AddRenderer(renderer)
+        for data, colour, opacity in (
+            (cv.read_surface(obj), (0.7, 0.7, 0.75), 0.18),
+            (trace, (0.85, 0.1, 0.1), 1),
+            (reader.GetOutput(), (0.1, 0.2, 0.9), 1),
+        ):
+            if side:
+                clip = vtkClipPolyData()
+                clip.SetInputData(data)
+                clip.SetClipFunction(ball)
+                clip.InsideOutOn()
+                clip.Update()
+                data = clip.GetOutput()
+            mapper = vtkPolyDataMapper()
+            mapper.SetInputData(data)
+            mapper.ScalarVisibilityOff()
+            actor = vtkActor()
+            actor.SetMapper(mapper)
+            actor.GetProperty().SetColor(*colour)
+            actor.GetProperty().SetOpacity(opacity)
+            actor.GetProperty().SetLineWidth(1 + side)
+            renderer.AddActor(actor)
+        renderer.ResetCamera()
+    window.Render()
+    image = vtkWindowToImageFilter()
+    image.SetInput(window)
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputConnection(image.GetOutputPort())
+    writer.Write()
+
+
 def jittered(obj, folder, seed):
     """A copy of the OBJ mesh in `folder`, each vertex coordinate moved by -1, 0 or +1
     unit in the last place of its float32 (a draw from `seed`)."""
@@ -225,6 +307,15 @@ def main():
             points, edges = graph_of(out)
             with open(out + ".json") as f:
                 used = json.load(f)["parameters"]
+            if name == PICTURED and not extra and seed is None:
+                picture(
+                    obj,
+                    out,
+                    xyz,
+                    parent,
+                    edge,
+                    os.path.join(ROOT, "bench", "results", "neuron.png"),
+                )
         vertices = sum(1 for l in open(obj) if l.startswith("v "))
         s = swc.score(points, edges, xyz, radius, parent, edge)
         m = the_mesh(obj, xyz, radius, parent, edge)
