@@ -22,7 +22,10 @@ VMTK's centerline (its MaximumInscribedSphereRadius at the nearest point):
               too (under the table);
   cover       share of VMTK's centerline points within one radius of our graph;
   ends, junc  degree-1 and degree-3+ vertices (the aorta: 3 ends, 1 junction).
-Under the table, for a surface with open ends: how far VMTK's centerline passes from
+Under the table, for each surface: the five vertices farthest from VMTK's line (they
+set the p95), and in the plane across our line at each, how far our vertex and VMTK's
+line are from the section's centre (whose line is off centre there); for a surface
+with open ends: how far VMTK's centerline passes from
 each rim's centre, in its local radius (VMTK's line ends near the rims but beside
 their centres: a graph whose end vertices are at the centres is that far from it).
 Extra arguments after DATA are passed to extract_centerline as name=value. With
@@ -212,6 +215,83 @@ def score(graph, reference, surface=None):
     }
 
 
+def section_centre(surface, x, normal):
+    """The centre (area centroid) and radius (of the disc of its area) of the closed
+    section of `surface` by the plane through `x` across `normal`, the loop nearest
+    `x`; None where that loop is open."""
+    from vtkmodules.vtkCommonDataModel import vtkPlane
+    from vtkmodules.vtkFiltersCore import vtkCutter, vtkPolyDataConnectivityFilter, vtkStripper
+
+    plane = vtkPlane()
+    plane.SetOrigin(*x)
+    plane.SetNormal(*normal)
+    cut = vtkCutter()
+    cut.SetInputData(surface)
+    cut.SetCutFunction(plane)
+    nearest = vtkPolyDataConnectivityFilter()
+    nearest.SetInputConnection(cut.GetOutputPort())
+    nearest.SetExtractionModeToClosestPointRegion()
+    nearest.SetClosestPoint(*x)
+    loops = vtkStripper()
+    loops.SetInputConnection(nearest.GetOutputPort())
+    loops.Update()
+    found = loops.GetOutput()
+    if found.GetNumberOfLines() != 1:
+        return None
+    ids = vtk_to_numpy(found.GetLines().GetConnectivityArray())
+    if ids[0] != ids[-1]:
+        return None  # an open arc
+    loop = vtk_to_numpy(found.GetPoints().GetData()).astype(float)[ids[:-1]]
+    origin = loop.mean(axis=0)
+    area, moment = 0.0, np.zeros(3)
+    for p, q in zip(loop - origin, np.roll(loop, -1, axis=0) - origin):
+        a = np.cross(p, q) @ normal / 2
+        area += a
+        moment += a * (p + q) / 3
+    return origin + moment / area, np.sqrt(abs(area) / np.pi)
+
+
+def setting_the_p95(graph, reference, surface, count=5):
+    """The `count` vertices farthest from VMTK's line (those that set the p95), each
+    with its distance (local radii), and in the plane across our line there (along the
+    chord of its neighbours, or from its one neighbour), how far our vertex and VMTK's
+    line are from the centre of the section, in section radii: whose line is off centre
+    there. (None where the section is open, or at a junction, which has no section.)"""
+    rp, ra, rb = segments(reference)
+    radius = vtk_to_numpy(reference.GetPointData().GetArray("MaximumInscribedSphereRadius"))
+    gp, ga, gb = segments(graph)
+    around = {}
+    for a, b in zip(ga, gb):
+        around.setdefault(a, set()).add(b)
+        around.setdefault(b, set()).add(a)
+    found = []
+    for v, q in enumerate(gp):
+        d, _, _, r = nearest_on_reference(rp, ra, rb, radius, q)
+        found.append((d / r, v))
+    rows = []
+    for distance, v in sorted(found, reverse=True)[:count]:
+        near = sorted(around.get(v, ()))
+        ours = theirs = None
+        if len(near) in (1, 2):
+            normal = gp[near[-1]] - gp[near[0]] if len(near) == 2 else gp[v] - gp[near[0]]
+            normal = normal / np.linalg.norm(normal)
+            section = section_centre(surface, gp[v], normal)
+            if section is not None:
+                centre, size = section
+                crossings = []  # VMTK's line through the plane, the point nearest ours
+                for a, b in zip(ra, rb):
+                    da, db = (rp[a] - gp[v]) @ normal, (rp[b] - gp[v]) @ normal
+                    if da * db <= 0 and da != db:
+                        crossings.append(rp[a] + (rp[b] - rp[a]) * da / (da - db))
+                if crossings:
+                    line = min(crossings, key=lambda p: np.linalg.norm(p - gp[v]))
+                    ours = np.linalg.norm(gp[v] - centre) / size
+                    theirs = np.linalg.norm(line - centre) / size
+        kind = {1: "end", 2: "vertex"}.get(len(near), "junction")
+        rows.append((kind, distance, ours, theirs))
+    return rows
+
+
 def row(surface, tool, s, seconds):
     """A line of the results table."""
     return "| %s | %s | %.3f | %.3f | %.3f | %s | %s | %.3f | %d | %d | %d | %.1f |" % (
@@ -346,6 +426,20 @@ def main():
             notes.append(
                 "%s: VMTK's centerline runs off its sections' centres by a median %.3f of"
                 " their radius, its free ends by up to %.3f" % (name, median, ends)
+            )
+            print(notes[-1], flush=True)
+        if not name.endswith(".mha"):
+            notes.append(
+                "%s: the vertices farthest from VMTK's line, which set the p95 (local radii;"
+                " in brackets, ours / VMTK's line off the centre of the section across our line"
+                " there, in section radii): %s"
+                % (
+                    name,
+                    "; ".join(
+                        "%s %.3f%s" % (kind, d, "" if o is None else " (%.3f / %.3f)" % (o, t))
+                        for kind, d, o, t in setting_the_p95(graph, reference, surface)
+                    ),
+                )
             )
             print(notes[-1], flush=True)
         offsets = reference_at_rims(surface, reference) if not name.endswith(".mha") else []
