@@ -21,7 +21,9 @@ dropped: the junctions keep seams about a face wide, as scans of branching shape
 do. A contoured grid would need a voxel of a fifth of the thinnest radius over the
 whole extent. Variants: closed, one-sided (half the faces, those facing a view
 direction), noise (10% of the local radius on every vertex). Scores and pass
-criteria are run.py's. Writes bench/results/multiscale.md.
+criteria are run.py's, with its end error (the largest distance from a true end, a
+round cap's centre or a flat one's, to the nearest end vertex, in radii: reported,
+not a criterion). Writes bench/results/multiscale.md.
 """
 import math
 import os
@@ -206,8 +208,8 @@ def variants(surface, truth, view):
 
 def main():
     rows = [
-        "| shape | radii | faces | variant | p95 | cover | comp | ends | junc | radius | dacc | seconds | result |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| shape | radii | faces | variant | p95 | cover | comp | ends | junc | radius | end error | dacc | seconds | result |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     passed = total = 0
     refusals = []
@@ -230,7 +232,7 @@ def main():
             passed += ok
             total += 1
             rows.append(
-                "| %s | %.2g-%.2g | %d | %s | %.2f | %.2f | %d/%d | %d/%d | %d/%d | %.2f | %s | %.1f | %s |"
+                "| %s | %.2g-%.2g | %d | %s | %.2f | %.2f | %d/%d | %d/%d | %d/%d | %.2f | %.2f | %s | %.1f | %s |"
                 % (
                     name,
                     min(radii),
@@ -246,6 +248,7 @@ def main():
                     s["junc"],
                     truth.junctions,
                     s["radius"],
+                    s.get("end", math.inf),
                     "%.3g" % dacc.GetValue(0) if dacc else "-",
                     seconds,
                     "pass" if ok else "FAIL",
