@@ -218,6 +218,34 @@ TEST(GraphStages, PruneSpursRemovesShortSideBranchesOnly)
   EXPECT_EQ(CountDegree(none, 3), 1);
 }
 
+TEST(GraphStages, PruneSpursTakesTheLeastVotedOfTwoAtOneJunctionFirst)
+{
+  // A tube's end forked by noise: the last vertex of a path has two tips, both
+  // shorter than two radii, the tube's own end (at its cap, where the cap's rays
+  // vote) and a sliver beside it that a few noisy rays voted for. Pruning one
+  // leaves the other a plain end: the one with fewer votes goes, whatever the
+  // order of the vertices (the noisy thin tube of multiscale.py's neuron-like
+  // tree lost its end so, the sliver kept, 1.1 radii off its cap's centre).
+  for (const bool endFirst : { true, false })
+  {
+    Graph g;
+    AddPath(g, 11, 0, 1); // 0..10 along x
+    const Vertex end = At(11, 0, 0, 1, 50), sliver = At(10.5, 0.8, 0, 1, 2);
+    g.Vertices.push_back(endFirst ? end : sliver);
+    g.Vertices.push_back(endFirst ? sliver : end);
+    g.Edges.emplace_back(10, 11);
+    g.Edges.emplace_back(10, 12);
+    g.SortEdges();
+    PruneSpurs(g, 2, 0.1);
+    ASSERT_EQ(g.GetNumberOfVertices(), 12u) << endFirst;
+    EXPECT_EQ(CountDegree(g, 3), 0) << endFirst;
+    double x[3];
+    g.Vertices.back().Position(x);
+    EXPECT_DOUBLE_EQ(x[0], 11.0) << endFirst;
+    EXPECT_DOUBLE_EQ(x[1], 0.0) << endFirst;
+  }
+}
+
 TEST(GraphStages, StraightenFormerJunctionsPutsThemBackOnTheBranch)
 {
   Graph g = Tee(1);

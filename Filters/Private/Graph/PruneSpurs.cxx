@@ -40,17 +40,26 @@ std::vector<int32_t> PruneSpurs(Graph& graph, double factor, double minimumScale
     }
     return int32_t(-1);
   };
+  // A spur: the chain from a free end to the junction it leaves, shorter than the
+  // tube is wide there.
+  struct Spur
+  {
+    double Votes;
+    double Length;
+    int32_t Junction;
+    std::vector<int32_t> Chain;
+  };
   for (bool changed = true; changed;)
   {
     changed = false;
+    std::vector<Spur> spurs;
     for (size_t end = 0; end < n; ++end)
     {
       if (removed[end] || degree[end] != 1)
       {
         continue;
       }
-      std::vector<int32_t> chain{ static_cast<int32_t>(end) };
-      double length = 0;
+      Spur spur{ 0, 0, -1, { static_cast<int32_t>(end) } };
       int32_t previous = -1, current = static_cast<int32_t>(end);
       for (;;)
       {
@@ -62,26 +71,49 @@ std::vector<int32_t> PruneSpurs(Graph& graph, double factor, double minimumScale
         double a[3], b[3];
         vertices[current].Position(a);
         vertices[following].Position(b);
-        length += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+        spur.Length += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
         previous = current;
         current = following;
         if (degree[current] != 2)
         {
           break;
         }
-        chain.push_back(current);
+        spur.Chain.push_back(current);
       }
       if (degree[current] >= 3 &&
-        length < factor * std::max(vertices[current].Radius(), minimumScale))
+        spur.Length < factor * std::max(vertices[current].Radius(), minimumScale))
       {
-        for (int32_t v : chain)
+        spur.Junction = current;
+        for (int32_t v : spur.Chain)
         {
-          removed[v] = 1;
+          spur.Votes += vertices[v].Votes;
         }
-        --degree[current];
-        lostSpur[current] = 1;
-        changed = true;
+        spurs.push_back(std::move(spur));
       }
+    }
+    // One at a time, the least voted first: where two leave one junction (a tube's
+    // end and a sliver of noise beside it), pruning one makes the other a plain end,
+    // and the one the rays voted for stays. (Ties: the shorter, then by vertex.)
+    std::sort(spurs.begin(), spurs.end(),
+      [](const Spur& p, const Spur& q)
+      {
+        return p.Votes != q.Votes ? p.Votes < q.Votes
+          : p.Length != q.Length  ? p.Length < q.Length
+                                  : p.Chain[0] < q.Chain[0];
+      });
+    for (const Spur& spur : spurs)
+    {
+      if (degree[spur.Junction] < 3)
+      {
+        continue; // no longer a junction: judged again, as part of a longer chain
+      }
+      for (int32_t v : spur.Chain)
+      {
+        removed[v] = 1;
+      }
+      --degree[spur.Junction];
+      lostSpur[spur.Junction] = 1;
+      changed = true;
     }
   }
   const std::vector<int32_t> renumber = graph.Remove(removed);
