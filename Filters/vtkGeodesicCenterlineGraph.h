@@ -8,7 +8,8 @@
  * confidence at least ConfidenceThreshold form thin sets along the tube axes; they
  * are dilated by a ball of DilationRadius so that the pieces of one axis join.
  * Every connected part of the dilated set with at least MinimumComponentSize
- * confident voxels gives its own part of the graph (two separate tubes give two
+ * confident voxels (or as many votes as that many of the set's median confident
+ * voxels: rays converged on it) gives its own part of the graph (two separate tubes give two
  * graphs): the geodesic distance inside the part is computed by fast marching from
  * its voxel of largest accumulation, and cut into bands of width GeodesicStep. Each
  * connected piece of a band is one vertex of the graph, at the barycentre of its
@@ -90,7 +91,9 @@ public:
 
   ///@{
   /** Connected parts with fewer confident voxels than this are dropped as noise; default 4 (an
-   * axis as short as half the ray length still counts: a wide, short can). */
+   * axis as short as half the ray length still counts: a wide, short can). A smaller part
+   * with as many votes as this many of the set's median confident voxels is kept: rays
+   * converged on it (the centre of a noisy round cap, cut off from its tube's axis). */
   vtkSetClampMacro(MinimumComponentSize, int, 1, VTK_INT_MAX);
   vtkGetMacro(MinimumComponentSize, int);
   ///@}

@@ -17,7 +17,7 @@
       <IntVectorProperty name="MinimumComponentSize" command="SetMinimumComponentSize"
                          number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" />
-        <Documentation>Connected parts with fewer confident voxels are dropped as noise (default 4).</Documentation>
+        <Documentation>Connected parts with fewer confident voxels are dropped as noise (default 4). A smaller part that holds as many votes as this many of the median confident voxel is kept: rays converged on it (the centre of a noisy round cap, cut off from its tube's axis by a gap).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SpurLength" command="SetSpurLength" number_of_elements="1"
                             default_values="2" panel_visibility="advanced">

@@ -11,6 +11,7 @@
 #include "Private/Graph/Octaves.h"
 #include "Private/Graph/PlaceJunctions.h"
 #include "Private/Graph/PruneSpurs.h"
+#include "Private/Graph/Seeds.h"
 #include "Private/Graph/SmoothBranches.h"
 #include "Private/Graph/TraceBranches.h"
 #include "Private/Graph/TrimTips.h"
@@ -908,6 +909,39 @@ TEST(GraphStages, ASetFindsTheNeighboursOfItsVoxelsInTheGrid)
       EXPECT_EQ(o[a], side == 0 ? -1 : 1);
     }
   }
+}
+
+TEST(GraphStages, SeedsKeepASmallPartThatMoreRaysVotedForThanTheMinimumsWorth)
+{
+  // A row of voxels: an axis of 20 confident voxels, 10 votes each; then parts of
+  // one or two confident voxels. A part under the minimum of confident voxels is
+  // noise, unless its rays converged on it: the centre of a noisy thin tube's round
+  // cap, cut off from its axis by a gap where the noise spread the votes, held a
+  // whole cap's votes in one voxel (multiscale.py's neuron-like tree: 3 of its 7
+  // ends a radius short of their caps). Kept: a part with at least as many votes as
+  // the minimum number of the set's median confident voxels.
+  centerlinevote::VoxelGrid grid;
+  grid.Dimensions[0] = 40;
+  grid.Dimensions[1] = grid.Dimensions[2] = 1;
+  VoxelSet set;
+  const auto add = [&](vtkIdType v, double accumulation, double confidence)
+  {
+    set.Voxels.push_back(v);
+    set.Confident.push_back(confidence >= 0.5);
+    set.Accumulation.push_back(accumulation);
+    set.Confidence.push_back(confidence);
+    set.Radius.push_back(1);
+  };
+  for (vtkIdType v = 0; v < 20; ++v)
+  {
+    add(v, 20, 0.5); // 10 votes each, the median
+  }
+  add(25, 100, 1.0);                  // a cap's centre: 100 votes, over 4 x 10
+  add(30, 6, 0.5);                    // noise: 3 votes
+  add(34, 20, 0.5), add(35, 20, 0.5); // two ordinary voxels: 20 votes, under 40
+  set.IndexRows(grid);
+  EXPECT_EQ(Seeds(set, 4), (std::vector<int32_t>{ 0, 20 }));
+  EXPECT_EQ(Seeds(set, 1), (std::vector<int32_t>{ 0, 20, 21, 22 })); // all kept
 }
 
 TEST(GraphStages, FastMarchingOnAStraightRowIsTheDistanceInVoxels)
