@@ -22,7 +22,8 @@ namespace graph
  * `factor` times the junction's radius, or than `factor` times `minimumScale` (the
  * band step) where the tube is thinner than the graph resolves, one at a time so
  * that a junction left with two branches becomes a plain vertex before the next
- * spur is judged (0: none). Returns the vertices that lost a spur, in the new
+ * spur is judged, the least voted first (a tube's end and a sliver of noise beside
+ * it: the end stays) (0: none). Returns the vertices that lost a spur, in the new
  * numbering, for StraightenFormerJunctions.
  */
 std::vector<int32_t> PruneSpurs(Graph& graph, double factor, double minimumScale);
