@@ -225,8 +225,8 @@ TEST(GraphStages, PruneSpursTakesTheLeastVotedOfTwoAtOneJunctionFirst)
   // shorter than two radii, the tube's own end (at its cap, where the cap's rays
   // vote) and a sliver beside it that a few noisy rays voted for. Pruning one
   // leaves the other a plain end: the one with fewer votes goes, whatever the
-  // order of the vertices (the noisy thin tube of multiscale.py's neuron-like
-  // tree lost its end so, the sliver kept, 1.1 radii off its cap's centre).
+  // order of the vertices (a noisy tube of radius 0.7 at a ray length of 1.05 lost
+  // its end so on one draw of the noise, the sliver kept, 1.55 radii off its cap).
   for (const bool endFirst : { true, false })
   {
     Graph g;
