@@ -400,6 +400,11 @@ def passes(s, truth):
 OVERRIDES = {}
 
 
+def overrides(args):
+    """The name=value arguments among `args`: extract_centerline's keyword arguments."""
+    return {name: float(value) for name, value in (a.split("=") for a in args if "=" in a)}
+
+
 def run_case(surface, truth, scale):
     graph, _, _ = cv.extract_centerline(surface, 1.5 * truth.max_radius * scale, **OVERRIDES)
     return score(graph, truth, scale)
@@ -414,9 +419,7 @@ CLOUD_SEEDS = tuple(range(11, 26))
 def main():
     quick = "--quick" in sys.argv
     settings = [a for a in sys.argv[1:] if "=" in a]
-    for arg in settings:
-        name, value = arg.split("=")
-        OVERRIDES[name] = float(value)
+    OVERRIDES.update(overrides(settings))
     suffix = "".join("-" + a.replace("=", "-") for a in settings)
     os.makedirs(RESULTS, exist_ok=True)
     rows = []

@@ -380,10 +380,7 @@ def main():
         if args and "=" not in args[0]
         else os.path.join(HERE, "..", "..", "..", "shared", "data", "vmtk")
     )
-    extra = {}
-    for arg in (a for a in args if "=" in a):
-        name, value = arg.split("=")
-        extra[name] = float(value)
+    extra = accuracy.overrides(args)
     reference = read(os.path.join(data, "aorta-centerline.vtp"))
     rows = [
         "| surface | tool | p95 | max | p95 within | rims | off centre (median / ends) | cover | ends | junctions | vertices | seconds |",
