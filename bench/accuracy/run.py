@@ -30,6 +30,7 @@ import sys
 import numpy as np
 
 import centerlinevote as cv
+from centerlinevote import parameters as cv_parameters
 
 # The test shapes live with the tests (Testing/Python/shapes.py), not in the package.
 sys.path.insert(
@@ -401,8 +402,13 @@ OVERRIDES = {}
 
 
 def overrides(args):
-    """The name=value arguments among `args`: extract_centerline's keyword arguments."""
-    return {name: float(value) for name, value in (a.split("=") for a in args if "=" in a)}
+    """The name=value arguments among `args`: extract_centerline's keyword arguments, each
+    read as its parameter's type (an int parameter's setter refuses a float)."""
+    kinds = {cv_parameters.snake_case(p.name): p.kind for p in cv_parameters.parameters()}
+    return {
+        name: int(value) if kinds.get(name) == "int" else float(value)
+        for name, value in (a.split("=") for a in args if "=" in a)
+    }
 
 
 def run_case(surface, truth, scale):
