@@ -33,6 +33,11 @@ here). Scores per cell:
           and the mesh's handles,
           and how many of them (one per edge outside a breadth-first spanning
           forest) pass within one mesh edge of both sides of a trace contact;
+  loops inside the mesh  how many of those loops are certainly not handles of the
+          surface: independent loops (rank over GF(2)) among the shortest cycle
+          through each edge outside a spanning forest whose disc (a fan of
+          triangles from the cycle's centroid, sampled) lies inside the mesh, so
+          that the cycle shrinks to a point within the solid;
   time and peak memory of the command line tool, one thread.
 With --jitter SEED, each mesh vertex's coordinates are moved by -1, 0 or +1 unit in
 the last place of their float32 (drawn from SEED), the smallest change the OBJ's
@@ -164,6 +169,63 @@ def the_mesh(obj, xyz, radius, parent, edge):
     }
 
 
+def loops_inside(points, edges, mesh_points, faces):
+    """How many independent loops of the graph (`points`, `edges`) shrink to a point
+    inside the mesh (`mesh_points`, `faces`): for each edge outside a spanning
+    forest, the shortest cycle through it (the edge, then the shortest path between
+    its ends without it); the cycles whose disc (a fan of triangles from their
+    centroid, six samples a triangle) lies inside the mesh; their rank over GF(2).
+    Such a loop is no handle of the surface (a loop whose disc leaves the mesh may
+    still be none: this is the least number of false loops, not the most)."""
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import dijkstra, minimum_spanning_tree
+
+    edges = sorted({(min(a, b), max(a, b)) for a, b in edges if a != b})
+    if not edges:
+        return 0
+    n = len(points)
+    index = {e: k for k, e in enumerate(edges)}
+    a, b = np.array(edges).T
+    length = np.maximum(np.linalg.norm(points[a] - points[b], axis=1), 1e-12)
+    graph = csr_matrix((length, (a, b)), shape=(n, n))
+    tree = minimum_spanning_tree(graph).tocoo()
+    spanning = {(min(u, v), max(u, v)) for u, v in zip(tree.row, tree.col)}
+    shrinking = []
+    for u, v in edges:
+        if (u, v) in spanning:
+            continue
+        without = graph.tolil()
+        without[u, v] = 0
+        without = without.tocsr()
+        without.eliminate_zeros()
+        _, before = dijkstra(without, directed=False, indices=u, return_predecessors=True)
+        if before[v] < 0:
+            continue
+        cycle = [v]
+        while cycle[-1] != u:
+            cycle.append(before[cycle[-1]])
+        polygon = points[cycle]
+        centre = polygon.mean(axis=0)
+        samples = [
+            centre + s * ((1 - t) * p + t * q - centre)
+            for p, q in zip(polygon, np.roll(polygon, -1, axis=0))
+            for s in (0.2, 0.5, 0.8)
+            for t in (0.0, 0.5)
+        ]
+        if np.all(winding_numbers(mesh_points, faces, np.array(samples)) > 0.5):
+            around = [(min(p, q), max(p, q)) for p, q in zip(cycle, cycle[1:] + cycle[:1])]
+            shrinking.append(sum(1 << index[e] for e in around))
+    basis = {}
+    for vector in shrinking:
+        while vector:
+            pivot = vector.bit_length() - 1
+            if pivot not in basis:
+                basis[pivot] = vector
+                break
+            vector ^= basis[pivot]
+    return len(basis)
+
+
 #: The cell drawn in bench/results/neuron.png (its scores are the table's last row).
 PICTURED = "754538881"
 
@@ -271,8 +333,8 @@ def main():
         extra = extra[2:]
     rows = [
         "| cell | mesh vertices | mesh handles | trace to mesh | trace within one radius of the mesh"
-        " | %s | vertices | dacc | seconds | peak MB |" % swc.COLUMNS,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        " | %s | loops inside the mesh | vertices | dacc | seconds | peak MB |" % swc.COLUMNS,
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for obj in sorted(glob.glob(os.path.join(data, "obj", "*.obj"))):
         name = os.path.splitext(os.path.basename(obj))[0]
@@ -319,9 +381,10 @@ def main():
         vertices = sum(1 for l in open(obj) if l.startswith("v "))
         s = swc.score(points, edges, xyz, radius, parent, edge)
         m = the_mesh(obj, xyz, radius, parent, edge)
+        _, mesh_points, faces = faces_of(obj)
         dacc = "%.0f" % used["accumulation_distance"]
         rows.append(
-            "| %s | %d | %g | %.2f | %.2f | %s | %d | %s | %s | %.0f |"
+            "| %s | %d | %g | %.2f | %.2f | %s | %d | %d | %s | %s | %.0f |"
             % (
                 name,
                 vertices,
@@ -329,6 +392,7 @@ def main():
                 m["trace_to_mesh"],
                 m["reachable"],
                 swc.cells(s),
+                loops_inside(points, edges, mesh_points, faces),
                 len(points),
                 dacc,
                 seconds,
