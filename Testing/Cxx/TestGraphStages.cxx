@@ -768,6 +768,44 @@ TEST(GraphStages, PlaceJunctionsPutsAJunctionWhereTheAxesMeetAndDropsTheHookBehi
   EXPECT_TRUE(joined);
 }
 
+TEST(GraphStages, PlaceJunctionsMergesALoopItMadeShorterThanTheCircumference)
+{
+  // A parent along x to a junction at (0, 0), a child along x from one at (4, 0), and
+  // between them a loop of two paths of radius 1 whose first vertices aim at (1, 0) and
+  // (3, 0): placed there, the junctions leave a loop of 5.98, under the circumference
+  // 6.28 (9.25 as the bands made it, which MergeJunctions keeps).
+  Graph g;
+  AddPath(g, 6, -6, 1);              // 0..5: x = -6..-1
+  g.Vertices.push_back(At(0, 0, 0)); // 6
+  g.Vertices.push_back(At(4, 0, 0)); // 7
+  AddPath(g, 6, 5, 1);               // 8..13: x = 5..10
+  g.Edges.emplace_back(5, 6);
+  g.Edges.emplace_back(7, 8);
+  for (double side : { 1.0, -1.0 })
+  {
+    int32_t previous = 6;
+    for (const auto& [x, y] :
+      { std::pair<double, double>{ 1.2, 0.4 }, { 1.4, 0.8 }, { 2.6, 0.8 }, { 2.8, 0.4 } })
+    {
+      g.Vertices.push_back(At(x, side * y, 0));
+      const int32_t v = static_cast<int32_t>(g.Vertices.size()) - 1;
+      g.Edges.emplace_back(previous, v);
+      previous = v;
+    }
+    g.Edges.emplace_back(previous, 7);
+  }
+  g.SortEdges();
+  Graph unplaced = g;
+  EXPECT_FALSE(MergeJunctions(unplaced));
+
+  PlaceJunctions(g, 3);
+  // One path from the parent to the child: no loop, no junction.
+  EXPECT_EQ(g.Edges.size() + 1, g.GetNumberOfVertices());
+  EXPECT_EQ(CountDegree(g, 3), 0);
+  EXPECT_EQ(CountDegree(g, 1), 2);
+  EXPECT_EQ(g.GetNumberOfVertices(), 13u); // 6 + the loop's one vertex + 6
+}
+
 TEST(GraphStages, PlaceJunctionsReachesAsFarAsTwoRadiiOfItsWidestBranch)
 {
   // A trunk along x to (10, 0), where two children part at 60 degrees: tubes of

@@ -11,7 +11,7 @@ namespace centerlinevote
 namespace graph
 {
 
-void MergeJunctions(Graph& graph)
+bool MergeJunctions(Graph& graph)
 {
   std::vector<Vertex>& vertices = graph.Vertices;
   const size_t n = vertices.size();
@@ -46,7 +46,7 @@ void MergeJunctions(Graph& graph)
   }
   if (!merged)
   {
-    return;
+    return false;
   }
   // Each group becomes its first vertex, with the sums of all of them (its
   // position the barycentre of all; PlaceJunctions may move it after).
@@ -74,6 +74,7 @@ void MergeJunctions(Graph& graph)
   rewired.erase(std::unique(rewired.begin(), rewired.end()), rewired.end());
   graph.Edges.swap(rewired);
   graph.Remove(removed);
+  return true;
 }
 } // namespace graph
 } // namespace centerlinevote

@@ -21,9 +21,10 @@ namespace graph
  * joined by an edge shorter than 1.5 times the widest tube around them, and the
  * vertices of loops shorter than the circumference of the widest tube around them
  * (no hole fits inside: not a loop of the shape): what was a small loop becomes a
- * single vertex (a leftover stub is then a spur).
+ * single vertex (a leftover stub is then a spur). Returns whether any was merged
+ * (a merged vertex is at the barycentre of its group, not placed).
  */
-void MergeJunctions(Graph& graph);
+bool MergeJunctions(Graph& graph);
 
 } // namespace graph
 } // namespace centerlinevote

@@ -3,6 +3,7 @@
 #include "Private/Graph/PlaceJunctions.h"
 
 #include "Private/Geometry.h"
+#include "Private/Graph/MergeJunctions.h"
 
 #include <algorithm>
 
@@ -23,8 +24,9 @@ Vector Where(const Vertex& v)
   return Vector(x[0], x[1], x[2]);
 }
 
-// The junctions' moves to where their branches' axes meet (see PlaceJunctions).
-void MoveJunctions(Graph& graph, double maximumMove)
+// The junctions' moves to where their branches' axes meet (see PlaceJunctions);
+// with `unplacedOnly`, of the junctions not placed yet only.
+void MoveJunctions(Graph& graph, double maximumMove, bool unplacedOnly = false)
 {
   std::vector<Vertex>& vertices = graph.Vertices;
   const size_t n = vertices.size();
@@ -33,7 +35,7 @@ void MoveJunctions(Graph& graph, double maximumMove)
   std::vector<std::pair<size_t, Vector>> moves;
   for (size_t j = 0; j < n; ++j)
   {
-    if (neighbours[j].size() < 3)
+    if (neighbours[j].size() < 3 || (unplacedOnly && vertices[j].Placed))
     {
       continue;
     }
@@ -99,6 +101,15 @@ void PlaceJunctions(Graph& graph, double maximumMove)
   if (TrimBehindJunctions(graph, maximumMove))
   {
     MoveJunctions(graph, maximumMove);
+  }
+  // Placed, the junctions of a loop can come closer together (each where its axes
+  // meet, the hooks behind it gone): a loop now shorter than its tube's
+  // circumference holds no hole, and is merged into one vertex, placed in turn
+  // (the others stay where they are: a second placement of a placed junction moves
+  // it again). In navis' neurons' tufts, 5 to 10 loops a cell.
+  if (MergeJunctions(graph))
+  {
+    MoveJunctions(graph, maximumMove, true);
   }
 }
 

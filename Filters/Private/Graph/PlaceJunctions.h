@@ -26,7 +26,9 @@ namespace graph
  * the branch it came from leaves that branch's last vertices behind it (a hook: the
  * branch runs past the junction and turns back); those vertices are removed (see
  * TrimBehindJunctions) and the junction placed again from the branches as they are
- * then.
+ * then. A loop that the placement leaves shorter than its tube's circumference (its
+ * junctions came closer) is then merged into one vertex (MergeJunctions), which is
+ * placed in turn.
  */
 void PlaceJunctions(Graph& graph, double maximumMove);
 
