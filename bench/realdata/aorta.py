@@ -12,6 +12,9 @@ VMTK's centerline (its MaximumInscribedSphereRadius at the nearest point):
   p95 / max   distance from our vertices to VMTK's centerline;
   p95 within  the same over the vertices alongside VMTK's lines, not beyond their
               ends (the rims score the ends there);
+  p95 along   the p95 of the distance over points along our edges (each edge cut
+              in 20), not only at the vertices: a graph's straight edges cut the
+              corners of a curved line, which its vertices do not show;
   rims        on a surface with open ends: the distance from each rim's centre (its
               boundary loop's centroid) to the nearest end vertex, in units of the
               rim's mean radius; the largest over the rims (issue 14: within 0.1);
@@ -188,7 +191,12 @@ def score(graph, reference, surface=None):
     rp, ra, rb = segments(reference, terminal)
     radius = vtk_to_numpy(reference.GetPointData().GetArray("MaximumInscribedSphereRadius"))
     gp, ga, gb = segments(graph)
-    errors, within = [], []
+    errors, within, along = [], [], []
+    for a, b in zip(ga, gb):
+        for t in np.arange(20) / 20:
+            q = (1 - t) * gp[a] + t * gp[b]
+            d, _, _, r = nearest_on_reference(rp, ra, rb, radius, q)
+            along.append(d / r)
     for q in gp:
         d, k, t, r = nearest_on_reference(rp, ra, rb, radius, q)
         errors.append(d / r)
@@ -206,6 +214,7 @@ def score(graph, reference, surface=None):
         "off_centre": centred,
         "p95": float(np.percentile(errors, 95)),
         "p95_within": float(np.percentile(within, 95)),
+        "p95_along": float(np.percentile(along, 95)) if along else float("nan"),
         "rims": rims,
         "max": float(np.max(errors)),
         "cover": float(np.mean(covered)),
@@ -294,12 +303,13 @@ def setting_the_p95(graph, reference, surface, count=5):
 
 def row(surface, tool, s, seconds):
     """A line of the results table."""
-    return "| %s | %s | %.3f | %.3f | %.3f | %s | %s | %.3f | %d | %d | %d | %.1f |" % (
+    return "| %s | %s | %.3f | %.3f | %.3f | %.3f | %s | %s | %.3f | %d | %d | %d | %.1f |" % (
         surface,
         tool,
         s["p95"],
         s["max"],
         s["p95_within"],
+        s["p95_along"],
         "-" if s["rims"] is None else "%.3f" % s["rims"],
         "-" if s["off_centre"][0] is None else "%.3f / %.3f" % s["off_centre"],
         s["cover"],
@@ -383,8 +393,8 @@ def main():
     extra = accuracy.overrides(args)
     reference = read(os.path.join(data, "aorta-centerline.vtp"))
     rows = [
-        "| surface | tool | p95 | max | p95 within | rims | off centre (median / ends) | cover | ends | junctions | vertices | seconds |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| surface | tool | p95 | max | p95 within | p95 along | rims | off centre (median / ends) | cover | ends | junctions | vertices | seconds |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     notes = []
     for name in ("aorta-surface.vtp", "aorta-surface-open-ends.stl", "aorta-final-levelset.mha"):
