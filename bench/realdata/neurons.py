@@ -141,8 +141,9 @@ def winding_numbers(xyz, faces, points):
     return out
 
 
-def the_mesh(obj, xyz, radius, parent, edge):
-    """What the mesh allows, scored on the trace's resolvable nodes: the median
+def the_mesh(cleaned, xyz, radius, parent, edge):
+    """What the mesh (`cleaned`: faces_of()'s mesh, points and triangles) allows,
+    scored on the trace's resolvable nodes: the median
     distance of the trace to the mesh's surface, in SWC radii (a trace on the axis
     of the mesh's tube of its own radius: 1); the share of those nodes inside the
     mesh or within one SWC radius of it (the most of them a graph inside the
@@ -150,7 +151,7 @@ def the_mesh(obj, xyz, radius, parent, edge):
     from vtkmodules.vtkCommonCore import reference
     from vtkmodules.vtkCommonDataModel import vtkStaticCellLocator
 
-    mesh, points, faces = faces_of(obj)
+    mesh, points, faces = cleaned
     locator = vtkStaticCellLocator()
     locator.SetDataSet(mesh)
     locator.BuildLocator()
@@ -380,8 +381,9 @@ def main():
                 )
         vertices = sum(1 for l in open(obj) if l.startswith("v "))
         s = swc.score(points, edges, xyz, radius, parent, edge)
-        m = the_mesh(obj, xyz, radius, parent, edge)
-        _, mesh_points, faces = faces_of(obj)
+        cleaned = faces_of(obj)
+        m = the_mesh(cleaned, xyz, radius, parent, edge)
+        _, mesh_points, faces = cleaned
         dacc = "%.0f" % used["accumulation_distance"]
         rows.append(
             "| %s | %d | %g | %.2f | %.2f | %s | %d | %d | %s | %s | %.0f |"
