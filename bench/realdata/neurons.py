@@ -8,7 +8,8 @@
 NAVIS_DATA is navis' data folder (`pip install navis` in a virtual environment, then
 <venv>/lib/python3.x/site-packages/navis/data): meshes obj/*.obj and traced skeletons
 swc/*.swc of the same cells, in one frame (GPL-3 data: read from there, never copied
-here). Scores per cell:
+here). The scores need numpy and scipy beside VTK in /usr/bin/python3 (Debian:
+`apt install python3-numpy python3-scipy`). Scores per cell:
   cover   share of the skeleton's nodes within one local radius (the SWC radius) of
           our graph, and within one mesh edge (the mesh's median edge, or the SWC
           radius where larger); nodes of twigs shorter than three mesh edges from
