@@ -4,7 +4,6 @@
 
 #include "Private/Geometry.h"
 #include "Private/Pipeline/Ranks.h"
-#include "Private/Rays/PointTree.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
@@ -12,6 +11,7 @@
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
 #include "vtk_eigen.h"
@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -343,8 +344,8 @@ struct Jet
   double Radius = 1;
   bool Valid = false; // false where the fit is degenerate: the plane's normal then
   Eigen::Matrix<double, 6, 1> Coefficients;
-  Eigen::Matrix<double, 6, 6> Inverse; // of the normal equations
-  double Residual = 0;                 // variance per sample
+  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> Solver; // of the normal equations
+  double Residual = 0;                             // variance per sample
 
   // The quadric's normal at `x` (a point near the centre), its slopes shrunk
   // towards the plane's by their signal to noise s^2 / (s^2 + var(s)), var(s) from
@@ -366,8 +367,10 @@ struct Jet
     const Eigen::Matrix<double, 6, 1>* rows[2] = { &du, &dv };
     for (int k = 0; k < 2; ++k)
     {
+      // (Solved for the two rows, not through the inverse: a mesh's cell has one
+      // sample, whose two solves cost a third of the inverse's six.)
       const double s = rows[k]->dot(this->Coefficients);
-      const double var = this->Residual * rows[k]->dot(this->Inverse * *rows[k]);
+      const double var = this->Residual * rows[k]->dot(this->Solver.solve(*rows[k]));
       slope[k] = s * s + var > 0 ? s * s * s / (s * s + var) : 0.0;
     }
     const Eigen::Vector3d n = plane - slope[0] * this->Frame.col(2) - slope[1] * this->Frame.col(1);
@@ -415,8 +418,11 @@ Jet FitJet(const SampleCells& cells, vtkIdList* ids, const Eigen::Vector3d& cent
     cov += static_cast<double>(cells.Weights[c]) * d * d.transpose();
   }
   jet.Frame = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors();
-  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
+  // The normal equations from the weighted moments of the neighbours' (u, v) up to
+  // degree 4 and of w times those up to degree 2: 22 sums a neighbour instead of the
+  // 43 of the products of its terms (the fits were a fifth of a neuron's time).
+  double moments[5][5] = {}; // sum of weight u^i v^j, i + j <= 4
+  double heights[3][3] = {}; // sum of weight w u^i v^j, i + j <= 2
   double btb = 0;
   for (vtkIdType k = 0; k < m; ++k)
   {
@@ -426,24 +432,176 @@ Jet FitJet(const SampleCells& cells, vtkIdList* ids, const Eigen::Vector3d& cent
       (Eigen::Map<const Eigen::Vector3d>(&cells.Centroids[3 * c]) - centre) / radius;
     const double x = d.dot(jet.Frame.col(2)), y = d.dot(jet.Frame.col(1)),
                  z = d.dot(jet.Frame.col(0));
-    Eigen::Matrix<double, 6, 1> row;
-    row << 1, x, y, x * x, x * y, y * y;
-    ata += w * row * row.transpose();
-    atb += w * z * row;
+    const double xs[5] = { w, w * x, w * x * x, w * x * x * x, w * x * x * x * x };
+    const double ys[5] = { 1, y, y * y, y * y * y, y * y * y * y };
+    for (int i = 0; i < 5; ++i)
+    {
+      for (int j = 0; i + j < 5; ++j)
+      {
+        moments[i][j] += xs[i] * ys[j];
+      }
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; i + j < 3; ++j)
+      {
+        heights[i][j] += z * xs[i] * ys[j];
+      }
+    }
     btb += w * z * z;
   }
-  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(ata);
-  if (solver.info() != Eigen::Success || !(solver.rcond() > 1e-6))
+  // The terms 1, u, v, u^2, u v, v^2 as powers of u and of v.
+  constexpr int pu[6] = { 0, 1, 0, 2, 1, 0 }, pv[6] = { 0, 0, 1, 0, 1, 2 };
+  Eigen::Matrix<double, 6, 6> ata;
+  Eigen::Matrix<double, 6, 1> atb;
+  for (int a = 0; a < 6; ++a)
+  {
+    for (int b = 0; b < 6; ++b)
+    {
+      ata(a, b) = moments[pu[a] + pu[b]][pv[a] + pv[b]];
+    }
+    atb[a] = heights[pu[a]][pv[a]];
+  }
+  jet.Solver.compute(ata);
+  if (jet.Solver.info() != Eigen::Success || !(jet.Solver.rcond() > 1e-6))
   {
     return jet;
   }
   jet.Valid = true;
-  jet.Coefficients = solver.solve(atb);
-  jet.Inverse = solver.solve(Eigen::Matrix<double, 6, 6>::Identity());
+  jet.Coefficients = jet.Solver.solve(atb);
   // (The cells' spread within is not seen: their centroids stand in for their samples.)
   jet.Residual = weight > 6 ? std::max(0.0, btb - jet.Coefficients.dot(atb)) / (weight - 6) : 0.0;
   return jet;
 }
+
+// Points in buckets of side `side` (or more, see SortIntoCells), anchored at the
+// world's origin, hashed: only the buckets that hold points are made, however wide
+// the box (a neuron's at its normal fits' radius would be 700 million), at 8 bytes
+// a point and a bucket's entry (sorted keys, or a k-d tree, took twice that: the
+// normal fits' peak was a neuron's).
+class Buckets
+{
+public:
+  Buckets(const double* xyz, vtkIdType n, double side)
+    : Next(n, -1)
+  {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double low[3] = { inf, inf, inf }, high[3] = { -inf, -inf, -inf };
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        low[a] = std::min(low[a], xyz[3 * p + a]);
+        high[a] = std::max(high[a], xyz[3 * p + a]);
+      }
+    }
+    for (;;) // (wider buckets in the unlikely case that 2^62 of them would not do)
+    {
+      double cells = 1;
+      for (int a = 0; a < 3; ++a)
+      {
+        this->First[a] = std::floor(low[a] / side);
+        this->Count[a] = static_cast<int64_t>(std::floor(high[a] / side) - this->First[a]) + 1;
+        cells *= static_cast<double>(this->Count[a]);
+      }
+      if (n == 0 || cells < 0x1p62)
+      {
+        break;
+      }
+      side *= 2;
+    }
+    this->Side = side;
+    // Each bucket's points linked from its head, in decreasing order (a point's
+    // next is the one before it in the bucket).
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      int64_t at[3];
+      this->Place(&xyz[3 * p], at);
+      const auto inserted = this->Head.emplace(this->Key(at), p);
+      if (inserted.second)
+      {
+        this->Keys.push_back(this->Key(at));
+      }
+      else
+      {
+        this->Next[p] = inserted.first->second;
+        inserted.first->second = p;
+      }
+    }
+  }
+
+  /** The buckets that hold points, in the order of their first points. */
+  vtkIdType GetNumberOfBuckets() const { return static_cast<vtkIdType>(this->Keys.size()); }
+
+  /** The points of bucket b (0 to GetNumberOfBuckets()), into `points` (cleared). */
+  void Members(vtkIdType b, std::vector<vtkIdType>& points) const
+  {
+    points.clear();
+    for (vtkIdType p = this->Head.at(this->Keys[b]); p >= 0; p = this->Next[p])
+    {
+      points.push_back(p);
+    }
+  }
+
+  /**
+   * The points of the buckets within `span` buckets along each axis of the one
+   * that would hold `x`, into `points` (cleared), in increasing order: with span
+   * 1, all those within the buckets' side of x (and more).
+   */
+  void Around(const double* x, int span, std::vector<vtkIdType>& points) const
+  {
+    int64_t at[3];
+    this->Place(x, at);
+    points.clear();
+    int64_t b[3];
+    for (b[0] = at[0] - span; b[0] <= at[0] + span; ++b[0])
+    {
+      for (b[1] = at[1] - span; b[1] <= at[1] + span; ++b[1])
+      {
+        for (b[2] = at[2] - span; b[2] <= at[2] + span; ++b[2])
+        {
+          if (b[0] < 0 || b[1] < 0 || b[2] < 0 || b[0] >= this->Count[0] ||
+            b[1] >= this->Count[1] || b[2] >= this->Count[2])
+          {
+            continue;
+          }
+          const auto found = this->Head.find(this->Key(b));
+          for (vtkIdType p = found == this->Head.end() ? -1 : found->second; p >= 0;
+               p = this->Next[p])
+          {
+            points.push_back(p);
+          }
+        }
+      }
+    }
+    std::sort(points.begin(), points.end());
+  }
+
+private:
+  void Place(const double* x, int64_t at[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const double cell = std::floor(x[a] / this->Side) - this->First[a];
+      at[a] = static_cast<int64_t>(
+        std::min(std::max(cell, 0.0), static_cast<double>(this->Count[a] - 1)));
+    }
+  }
+  uint64_t Key(const int64_t at[3]) const
+  {
+    return (static_cast<uint64_t>(at[0]) * static_cast<uint64_t>(this->Count[1]) +
+             static_cast<uint64_t>(at[1])) *
+      static_cast<uint64_t>(this->Count[2]) +
+      static_cast<uint64_t>(at[2]);
+  }
+
+  double Side = 1;
+  double First[3] = { 0, 0, 0 };
+  int64_t Count[3] = { 1, 1, 1 };
+  std::unordered_map<uint64_t, vtkIdType> Head; // bucket key: its last point
+  std::vector<vtkIdType> Next;                  // per point: the bucket's point before it, or -1
+  std::vector<uint64_t> Keys;                   // the buckets, in the order of their first points
+};
 
 } // namespace
 
@@ -500,122 +658,184 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
       return false;
     }
   }
-  // (A k-d tree: with uniform bins the neuron-like tree of
-  // bench/accuracy/multiscale.py took 104 s in all, 22 s with the tree; dense
-  // shapes: the same, 1.03x.)
-  const vtkSmartPointer<vtkKdTreePointLocator> locator =
-    PointTree(cells.Centroids.data(), cells.GetNumberOfCells());
   // Each sample's normal is written in place, once read: a sample is in one cell,
   // and the fits read the cells' normals, not the samples' (a copy of the normals
   // was 12 bytes a point of a dense cloud).
   std::vector<float>& normals = samples.Normals.Own();
-  vtkSMPThreadLocalObject<vtkIdList> neighbours;
-  const bool done = ForInBatches(
-    cells.GetNumberOfCells(),
-    [&](vtkIdType begin, vtkIdType end)
+  // Whether cell c holds a sample to fit (not a ghost, kept).
+  const auto toFit = [&](vtkIdType c)
+  {
+    for (vtkIdType j = cells.Starts[c]; j < cells.Starts[c + 1] && cells.Members[j] < n; ++j)
     {
-      vtkIdList* ids = neighbours.Local();
-      for (vtkIdType c = begin; c < end; ++c)
+      if (!keep || (*keep)[cells.Members[j]])
       {
-        const vtkIdType* first = &cells.Members[cells.Starts[c]];
-        const vtkIdType* last = &cells.Members[0] + cells.Starts[c + 1];
-        bool any = false; // a sample here to fit (not a ghost, kept)
-        for (const vtkIdType* s = first; s != last && *s < n && !any; ++s)
+        return true;
+      }
+    }
+    return false;
+  };
+  // The normals of cell c's samples from the cells `ids` (in increasing order, of
+  // `weight` samples in all) within `reach` of its centroid.
+  const auto fit = [&](vtkIdType c, vtkIdList* ids, double weight, double reach)
+  {
+    const Eigen::Map<const Eigen::Vector3d> centroid(&cells.Centroids[3 * c]);
+    const vtkIdType m = ids->GetNumberOfIds();
+    Jet jet;
+    if (weight >= 8) // else too few for a plane: the average of their normals
+    {
+      jet = FitJet(cells, ids, centroid, reach);
+    }
+    for (vtkIdType j = cells.Starts[c]; j < cells.Starts[c + 1] && cells.Members[j] < n; ++j)
+    {
+      const vtkIdType s = cells.Members[j];
+      if (keep && !(*keep)[s])
+      {
+        continue;
+      }
+      const float* own = &samples.Normals[3 * s];
+      double sum[3] = { 0, 0, 0 };
+      if (weight >= 8)
+      {
+        const Eigen::Vector3d nrm =
+          jet.NormalAt(Eigen::Map<const Eigen::Vector3d>(&samples.Origins[3 * s]));
+        const double sign = own[0] * nrm[0] + own[1] * nrm[1] + own[2] * nrm[2] < 0 ? -1 : 1;
+        for (int a = 0; a < 3; ++a)
         {
-          any = !keep || (*keep)[*s];
+          sum[a] = sign * nrm[a];
         }
-        if (!any)
-        {
-          continue;
-        }
-        const Eigen::Map<const Eigen::Vector3d> centroid(&cells.Centroids[3 * c]);
-        locator->FindPointsWithinRadius(radius, centroid.data(), ids);
-        vtkIdType m = ids->GetNumberOfIds();
-        double weight = 0;
+      }
+      else
+      {
         for (vtkIdType k = 0; k < m; ++k)
         {
-          weight += cells.Weights[ids->GetId(k)];
-        }
-        Jet jet;
-        double reach = radius;
-        if (weight < fitSamples)
-        {
-          // Too few to pin a quadric down against noise within the radius (a sparse
-          // scan, its edges): the nearest fitSamples cells within twice the radius
-          // (the ghosts' reach), the fit's reach as far as the farthest (averaging
-          // their normals instead turned a bare cloud's rays there by up to 60
-          // degrees: its normals are planes of 16 points, tilted at an edge).
-          locator->FindClosestNPoints(fitSamples, centroid.data(), ids);
-          weight = 0;
-          reach = 0;
-          vtkIdType kept = 0;
-          for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-          {
-            const vtkIdType other = ids->GetId(k);
-            const double d = std::sqrt(
-              vtkMath::Distance2BetweenPoints(centroid.data(), &cells.Centroids[3 * other]));
-            if (d <= 2 * radius)
-            {
-              ids->SetId(kept++, other);
-              weight += cells.Weights[other];
-              reach = std::max(reach, d);
-            }
-          }
-          ids->SetNumberOfIds(kept);
-          m = kept;
-          if (!(reach > 0))
-          {
-            reach = radius;
-          }
-        }
-        if (weight >= 8) // else too few for a plane: the average of their normals
-        {
-          jet = FitJet(cells, ids, centroid, reach);
-        }
-        for (const vtkIdType* s = first; s != last && *s < n; ++s)
-        {
-          if (keep && !(*keep)[*s])
-          {
-            continue;
-          }
-          const float* own = &samples.Normals[3 * *s];
-          double sum[3] = { 0, 0, 0 };
-          if (weight >= 8)
-          {
-            const Eigen::Vector3d nrm =
-              jet.NormalAt(Eigen::Map<const Eigen::Vector3d>(&samples.Origins[3 * *s]));
-            const double sign = own[0] * nrm[0] + own[1] * nrm[1] + own[2] * nrm[2] < 0 ? -1 : 1;
-            for (int a = 0; a < 3; ++a)
-            {
-              sum[a] = sign * nrm[a];
-            }
-          }
-          else
-          {
-            for (vtkIdType k = 0; k < m; ++k)
-            {
-              const float* other = &cells.Normals[3 * ids->GetId(k)];
-              const double sign =
-                own[0] * other[0] + own[1] * other[1] + own[2] * other[2] < 0 ? -1 : 1;
-              for (int a = 0; a < 3; ++a)
-              {
-                sum[a] += sign * other[a];
-              }
-            }
-          }
-          if (!Normalize(sum))
-          {
-            std::copy(own, own + 3, sum);
-          }
+          const float* other = &cells.Normals[3 * ids->GetId(k)];
+          const double sign =
+            own[0] * other[0] + own[1] * other[1] + own[2] * other[2] < 0 ? -1 : 1;
           for (int a = 0; a < 3; ++a)
           {
-            normals[3 * *s + a] = static_cast<float>(sum[a]);
+            sum[a] += sign * other[a];
           }
         }
       }
+      if (!Normalize(sum))
+      {
+        std::copy(own, own + 3, sum);
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        normals[3 * s + a] = static_cast<float>(sum[a]);
+      }
+    }
+  };
+
+  // The cells within the radius of each cell's centroid, found bucket by bucket
+  // (buckets of side `radius`), the candidates of a bucket's cells those of the 27
+  // buckets around it, gathered once. (A k-d tree's query per cell took 1.8 s of a
+  // neuron's 12 s, on one thread.)
+  const vtkIdType nCells = cells.GetNumberOfCells();
+  const Buckets buckets(cells.Centroids.data(), nCells, radius);
+  const vtkIdType nBuckets = buckets.GetNumberOfBuckets();
+  const double r2 = radius * radius;
+  std::vector<char> tooFew(nCells, 0); // cells whose radius holds under fitSamples samples
+  vtkSMPThreadLocalObject<vtkIdList> neighbours;
+  vtkSMPThreadLocal<std::vector<vtkIdType>> candidateLists, memberLists;
+  const bool found = ForInBatches(
+    nBuckets,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkIdList* ids = neighbours.Local();
+      std::vector<vtkIdType>& candidates = candidateLists.Local();
+      std::vector<vtkIdType>& members = memberLists.Local();
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        buckets.Members(b, members);
+        if (std::none_of(members.begin(), members.end(), toFit))
+        {
+          continue;
+        }
+        buckets.Around(&cells.Centroids[3 * members[0]], 1, candidates);
+        for (const vtkIdType c : members)
+        {
+          if (!toFit(c))
+          {
+            continue;
+          }
+          const double* centroid = &cells.Centroids[3 * c];
+          ids->Reset();
+          double weight = 0;
+          for (const vtkIdType other : candidates)
+          {
+            if (vtkMath::Distance2BetweenPoints(centroid, &cells.Centroids[3 * other]) <= r2)
+            {
+              ids->InsertNextId(other);
+              weight += cells.Weights[other];
+            }
+          }
+          if (weight < fitSamples)
+          {
+            tooFew[c] = 1; // fitted below, farther
+            continue;
+          }
+          fit(c, ids, weight, radius);
+        }
+      }
     },
-    progress.Part(0.2, 1));
-  return done;
+    progress.Part(0.3, 0.9));
+  if (!found)
+  {
+    return false;
+  }
+  // Too few to pin a quadric down against noise within the radius (a sparse scan,
+  // its edges): the nearest fitSamples cells within twice the radius (the ghosts'
+  // reach: the 125 buckets around), the fit's reach as far as the farthest
+  // (averaging their normals instead turned a bare cloud's rays there by up to 60
+  // degrees: its normals are planes of 16 points, tilted at an edge).
+  std::vector<vtkIdType> farther;
+  for (vtkIdType c = 0; c < nCells; ++c)
+  {
+    if (tooFew[c])
+    {
+      farther.push_back(c);
+    }
+  }
+  return ForInBatches(
+    static_cast<vtkIdType>(farther.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkIdList* ids = neighbours.Local();
+      std::vector<vtkIdType>& candidates = candidateLists.Local();
+      std::vector<std::pair<double, vtkIdType>> nearest;
+      for (vtkIdType f = begin; f < end; ++f)
+      {
+        const vtkIdType c = farther[f];
+        const double* centroid = &cells.Centroids[3 * c];
+        buckets.Around(centroid, 2, candidates);
+        nearest.clear();
+        for (const vtkIdType other : candidates)
+        {
+          const double d2 = vtkMath::Distance2BetweenPoints(centroid, &cells.Centroids[3 * other]);
+          if (d2 <= 4 * r2)
+          {
+            nearest.emplace_back(d2, other);
+          }
+        }
+        const size_t kept = std::min<size_t>(fitSamples, nearest.size());
+        std::partial_sort(nearest.begin(), nearest.begin() + kept, nearest.end());
+        std::sort(nearest.begin(), nearest.begin() + kept,
+          [](const std::pair<double, vtkIdType>& p, const std::pair<double, vtkIdType>& q)
+          { return p.second < q.second; });
+        ids->Reset();
+        double weight = 0, reach = 0;
+        for (size_t k = 0; k < kept; ++k)
+        {
+          ids->InsertNextId(nearest[k].second);
+          weight += cells.Weights[nearest[k].second];
+          reach = std::max(reach, std::sqrt(nearest[k].first));
+        }
+        fit(c, ids, weight, reach > 0 ? reach : radius);
+      }
+    },
+    progress.Part(0.9, 1));
 }
 
 } // namespace centerlinevote

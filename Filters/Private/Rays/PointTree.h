@@ -3,8 +3,8 @@
 /**
  * Internal to CenterlineVote::Filters (not installed, not wrapped).
  *
- * A k-d tree over points, for the neighbour queries of the normal
- * fitting (NormalFitting, over cells) and of a bare cloud's normals (RaySamples).
+ * A k-d tree over points, for the neighbour queries of a bare cloud's normals
+ * (RaySamples; the normal fitting has buckets of its radius, NormalFitting).
  * A k-d tree, not vtkStaticPointLocator: uniform bins over the bounding box hold
  * thousands of points each where thin tubes cross a wide box (a neuron).
  */
