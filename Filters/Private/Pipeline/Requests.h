@@ -85,13 +85,16 @@ private:
  * reporting `progress` after each, so that the bar moves and a request to stop is
  * heard within a second; false when it stopped early. The items must be
  * independent (the result does not depend on the batches), and the functor must not
- * have Initialize/Reduce (they would run once per batch).
+ * have Initialize/Reduce (they would run once per batch). The first batch is of
+ * `first` items, then twice or half as many as the last took under 0.05 s or over
+ * 0.2 s: give 1 when an item can be long (a bucket of hundreds of fits).
  */
 template <typename Functor>
-bool ForInBatches(vtkIdType n, Functor&& functor, const StageProgress& progress)
+bool ForInBatches(
+  vtkIdType n, Functor&& functor, const StageProgress& progress, vtkIdType first = 256)
 {
   using Clock = std::chrono::steady_clock;
-  vtkIdType size = 256;
+  vtkIdType size = std::max<vtkIdType>(1, first);
   for (vtkIdType begin = 0; begin < n;)
   {
     const vtkIdType end = std::min(n, begin + size);

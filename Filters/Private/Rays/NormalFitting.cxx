@@ -780,7 +780,9 @@ bool SmoothNormals(RaySamples& samples, double radius, const Ranks& ranks,
         }
       }
     },
-    progress.Part(0.3, 0.9));
+    progress.Part(0.3, 0.9),
+    /*first=*/1); // (a bucket of a dense cloud's cells is hundreds of fits: 256 of them
+                  // took seconds that a request to stop waited for)
   if (!found)
   {
     return false;
