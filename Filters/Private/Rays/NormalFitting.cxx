@@ -83,11 +83,23 @@ std::vector<double> GhostSamples(const RaySamples& samples, double radius, const
   }
   return ghosts;
 }
-} // namespace
 
-std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
-  const double* xyz, vtkIdType n, double& side, const StageProgress& progress, uint64_t* strides)
+// The cells of side `side`, anchored at the world's origin, that span the `n` points
+// `xyz`: the first one's indices and how many along each axis; `side` doubles
+// until fewer than `limit` cells do (wider cells in the unlikely case that so many
+// would not span them). No points: one cell.
+struct CellSpan
 {
+  double First[3] = { 0, 0, 0 };
+  double Count[3] = { 1, 1, 1 };
+};
+CellSpan SpanCells(const double* xyz, vtkIdType n, double& side, double limit)
+{
+  CellSpan span;
+  if (n == 0)
+  {
+    return span;
+  }
   constexpr double inf = std::numeric_limits<double>::infinity();
   double low[3] = { inf, inf, inf }, high[3] = { -inf, -inf, -inf };
   for (vtkIdType s = 0; s < n; ++s)
@@ -98,24 +110,32 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
       high[a] = std::max(high[a], xyz[3 * s + a]);
     }
   }
-  // A cell's key: its indices in mixed radix over the cells that span the samples,
-  // in 64 bits (wider cells in the unlikely case that 2^63 of them would not do).
-  double first[3], count[3];
   for (;;)
   {
     double cells = 1;
     for (int a = 0; a < 3; ++a)
     {
-      first[a] = std::floor(low[a] / side);
-      count[a] = std::floor(high[a] / side) - first[a] + 1;
-      cells *= count[a];
+      span.First[a] = std::floor(low[a] / side);
+      span.Count[a] = std::floor(high[a] / side) - span.First[a] + 1;
+      cells *= span.Count[a];
     }
-    if (cells < 0x1p63)
+    if (cells < limit)
     {
-      break;
+      return span;
     }
     side *= 2;
   }
+}
+} // namespace
+
+std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
+  const double* xyz, vtkIdType n, double& side, const StageProgress& progress, uint64_t* strides)
+{
+  // A cell's key: its indices in mixed radix over the cells that span the samples,
+  // in 64 bits.
+  const CellSpan span = SpanCells(xyz, n, side, 0x1p63);
+  const double* first = span.First;
+  const double* count = span.Count;
   const uint64_t stride[3] = { static_cast<uint64_t>(count[1]) * static_cast<uint64_t>(count[2]),
     static_cast<uint64_t>(count[2]), 1 };
   if (strides)
@@ -485,30 +505,11 @@ public:
   Buckets(const double* xyz, vtkIdType n, double side)
     : Next(n, -1)
   {
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    double low[3] = { inf, inf, inf }, high[3] = { -inf, -inf, -inf };
-    for (vtkIdType p = 0; p < n; ++p)
+    const CellSpan span = SpanCells(xyz, n, side, 0x1p62);
+    for (int a = 0; a < 3; ++a)
     {
-      for (int a = 0; a < 3; ++a)
-      {
-        low[a] = std::min(low[a], xyz[3 * p + a]);
-        high[a] = std::max(high[a], xyz[3 * p + a]);
-      }
-    }
-    for (;;) // (wider buckets in the unlikely case that 2^62 of them would not do)
-    {
-      double cells = 1;
-      for (int a = 0; a < 3; ++a)
-      {
-        this->First[a] = std::floor(low[a] / side);
-        this->Count[a] = static_cast<int64_t>(std::floor(high[a] / side) - this->First[a]) + 1;
-        cells *= static_cast<double>(this->Count[a]);
-      }
-      if (n == 0 || cells < 0x1p62)
-      {
-        break;
-      }
-      side *= 2;
+      this->First[a] = span.First[a];
+      this->Count[a] = static_cast<int64_t>(span.Count[a]);
     }
     this->Side = side;
     // Each bucket's points linked from its head, in decreasing order (a point's
