@@ -494,7 +494,7 @@ Jet FitJet(const SampleCells& cells, vtkIdList* ids, const Eigen::Vector3d& cent
   return jet;
 }
 
-// Points in buckets of side `side` (or more, see SortIntoCells), anchored at the
+// Points in buckets of side `side` (or more, see SpanCells), anchored at the
 // world's origin, hashed: only the buckets that hold points are made, however wide
 // the box (a neuron's at its normal fits' radius would be 700 million), at 8 bytes
 // a point and a bucket's entry (sorted keys, or a k-d tree, took twice that: the
