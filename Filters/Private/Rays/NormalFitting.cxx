@@ -90,12 +90,38 @@ std::vector<double> GhostSamples(const RaySamples& samples, double radius, const
 // would not span them). No points: one cell.
 struct CellSpan
 {
+  double Side = 1;
   double First[3] = { 0, 0, 0 };
   double Count[3] = { 1, 1, 1 };
+
+  /** The indices of the cell that holds `x` (the nearest cell, outside the span). */
+  void Place(const double* x, int64_t at[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const double cell = std::floor(x[a] / this->Side) - this->First[a];
+      at[a] = static_cast<int64_t>(std::min(std::max(cell, 0.0), this->Count[a] - 1));
+    }
+  }
+  /** The cell's key: its indices in mixed radix, i (Count[1] Count[2]) + j Count[2] + k. */
+  uint64_t Key(const int64_t at[3]) const
+  {
+    return (static_cast<uint64_t>(at[0]) * static_cast<uint64_t>(this->Count[1]) +
+             static_cast<uint64_t>(at[1])) *
+      static_cast<uint64_t>(this->Count[2]) +
+      static_cast<uint64_t>(at[2]);
+  }
+  uint64_t Key(const double* x) const
+  {
+    int64_t at[3];
+    this->Place(x, at);
+    return this->Key(at);
+  }
 };
 CellSpan SpanCells(const double* xyz, vtkIdType n, double& side, double limit)
 {
   CellSpan span;
+  span.Side = side;
   if (n == 0)
   {
     return span;
@@ -121,6 +147,7 @@ CellSpan SpanCells(const double* xyz, vtkIdType n, double& side, double limit)
     }
     if (cells < limit)
     {
+      span.Side = side;
       return span;
     }
     side *= 2;
@@ -134,7 +161,6 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
   // A cell's key: its indices in mixed radix over the cells that span the samples,
   // in 64 bits.
   const CellSpan span = SpanCells(xyz, n, side, 0x1p63);
-  const double* first = span.First;
   const double* count = span.Count;
   const uint64_t stride[3] = { static_cast<uint64_t>(count[1]) * static_cast<uint64_t>(count[2]),
     static_cast<uint64_t>(count[2]), 1 };
@@ -149,13 +175,7 @@ std::vector<std::pair<uint64_t, vtkIdType>> SortIntoCells(
         {
           for (vtkIdType s = begin; s < end; ++s)
           {
-            uint64_t key = 0;
-            for (int a = 0; a < 3; ++a)
-            {
-              const double cell = std::floor(xyz[3 * s + a] / side) - first[a];
-              key += stride[a] * static_cast<uint64_t>(std::min(std::max(cell, 0.0), count[a] - 1));
-            }
-            keys[s] = { key, s };
+            keys[s] = { span.Key(&xyz[3 * s]), s };
           }
         },
         progress.Part(0, 0.1)))
@@ -503,25 +523,18 @@ class Buckets
 {
 public:
   Buckets(const double* xyz, vtkIdType n, double side)
-    : Next(n, -1)
+    : Span(SpanCells(xyz, n, side, 0x1p62))
+    , Next(n, -1)
   {
-    const CellSpan span = SpanCells(xyz, n, side, 0x1p62);
-    for (int a = 0; a < 3; ++a)
-    {
-      this->First[a] = span.First[a];
-      this->Count[a] = static_cast<int64_t>(span.Count[a]);
-    }
-    this->Side = side;
     // Each bucket's points linked from its head, in decreasing order (a point's
     // next is the one before it in the bucket).
     for (vtkIdType p = 0; p < n; ++p)
     {
-      int64_t at[3];
-      this->Place(&xyz[3 * p], at);
-      const auto inserted = this->Head.emplace(this->Key(at), p);
+      const uint64_t key = this->Span.Key(&xyz[3 * p]);
+      const auto inserted = this->Head.emplace(key, p);
       if (inserted.second)
       {
-        this->Keys.push_back(this->Key(at));
+        this->Keys.push_back(key);
       }
       else
       {
@@ -552,7 +565,7 @@ public:
   void Around(const double* x, int span, std::vector<vtkIdType>& points) const
   {
     int64_t at[3];
-    this->Place(x, at);
+    this->Span.Place(x, at);
     points.clear();
     int64_t b[3];
     for (b[0] = at[0] - span; b[0] <= at[0] + span; ++b[0])
@@ -561,12 +574,12 @@ public:
       {
         for (b[2] = at[2] - span; b[2] <= at[2] + span; ++b[2])
         {
-          if (b[0] < 0 || b[1] < 0 || b[2] < 0 || b[0] >= this->Count[0] ||
-            b[1] >= this->Count[1] || b[2] >= this->Count[2])
+          if (b[0] < 0 || b[1] < 0 || b[2] < 0 || b[0] >= this->Span.Count[0] ||
+            b[1] >= this->Span.Count[1] || b[2] >= this->Span.Count[2])
           {
             continue;
           }
-          const auto found = this->Head.find(this->Key(b));
+          const auto found = this->Head.find(this->Span.Key(b));
           for (vtkIdType p = found == this->Head.end() ? -1 : found->second; p >= 0;
                p = this->Next[p])
           {
@@ -579,26 +592,7 @@ public:
   }
 
 private:
-  void Place(const double* x, int64_t at[3]) const
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      const double cell = std::floor(x[a] / this->Side) - this->First[a];
-      at[a] = static_cast<int64_t>(
-        std::min(std::max(cell, 0.0), static_cast<double>(this->Count[a] - 1)));
-    }
-  }
-  uint64_t Key(const int64_t at[3]) const
-  {
-    return (static_cast<uint64_t>(at[0]) * static_cast<uint64_t>(this->Count[1]) +
-             static_cast<uint64_t>(at[1])) *
-      static_cast<uint64_t>(this->Count[2]) +
-      static_cast<uint64_t>(at[2]);
-  }
-
-  double Side = 1;
-  double First[3] = { 0, 0, 0 };
-  int64_t Count[3] = { 1, 1, 1 };
+  CellSpan Span;
   std::unordered_map<uint64_t, vtkIdType> Head; // bucket key: its last point
   std::vector<vtkIdType> Next;                  // per point: the bucket's point before it, or -1
   std::vector<uint64_t> Keys;                   // the buckets, in the order of their first points
